@@ -1,0 +1,363 @@
+//! Emission: the Rust items of one leg type, from its model and expressions.
+//!
+//! A unit struct for the leg type, a parameter struct when the leg has
+//! run-time geometry, an inherent `impl` with the documented closed-form
+//! functions, and the `Leg` trait impl that forwards to them. Every path is
+//! absolute through the facade crate, so the user needs nothing in scope.
+
+mod body;
+mod docs;
+mod schedule;
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::expr::print::Symbols;
+use crate::expr::{ExprId, Graph};
+use crate::kin::LegExprs;
+use crate::model::{JointKind, Model, Space};
+use body::{Body, params_type};
+use schedule::Schedule;
+
+/// One generated function: what it returns and what it is made of.
+struct Function {
+    name: &'static str,
+    summary: &'static str,
+    roots: Vec<ExprId>,
+    rates: bool,
+    /// Formulas shown in the docs, or none for the big derivative tensors.
+    formulas: Vec<(String, ExprId)>,
+}
+
+/// All items for one leg (without its `SOURCE` constant).
+pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> TokenStream {
+    let krate = &model.krate;
+    let na = quote!(#krate::__private::nalgebra);
+    let name = &model.name;
+    let vis = &model.vis;
+    let user_docs = &model.docs;
+    let n = Literal::usize_unsuffixed(model.joints.len());
+    let m = Literal::usize_unsuffixed(model.space.task_rows());
+    let (n_joints, rows) = (model.joints.len(), model.space.task_rows());
+    let (space, pose_ty) = match model.space {
+        Space::Planar => (quote!(#krate::Planar), quote!(#krate::PlanarPose<T>)),
+        Space::Spatial => (quote!(#krate::Spatial), quote!(#krate::SpatialPose<T>)),
+    };
+    let has_params = !model.params.is_empty();
+    let params_ty = if has_params {
+        let p = params_type(model);
+        quote!(#p<T>)
+    } else {
+        quote!(())
+    };
+    let mat_ty = quote!(#na::SMatrix<T, #m, #n>);
+    let sig_q = quote!(q: &#na::SVector<T, #n>);
+    let sig_qd = quote!(q_dot: &#na::SVector<T, #n>);
+
+    let g = &exprs.graph;
+    let mut fns = Vec::new();
+    for f in functions(model, exprs, symbols) {
+        let schedule = Schedule::plan(g, &f.roots, n_joints, model.params.len());
+        let body = Body {
+            graph: g,
+            schedule: &schedule,
+            model,
+            na: &na,
+        };
+        let prologue = body.prologue(f.rates);
+        let (ret_ty, value) = match f.name {
+            "pose" => (pose_ty.clone(), pose_value(model, &body, &exprs.pose, &na)),
+            "jacobian" | "jacobian_dot" => {
+                (mat_ty.clone(), matrix_value(&body, &f.roots, rows, &na))
+            }
+            "jacobian_partials" => {
+                let mats = f
+                    .roots
+                    .chunks(rows * n_joints)
+                    .map(|c| matrix_value(&body, c, rows, &na));
+                (quote!([#mat_ty; #n]), quote!([#(#mats),*]))
+            }
+            _ => {
+                let pose = pose_value(model, &body, &exprs.pose, &na);
+                let jac = matrix_value(&body, &exprs.jacobian, rows, &na);
+                let jac_dot = matrix_value(&body, &exprs.jacobian_dot, rows, &na);
+                (
+                    quote!(#krate::LegKinematics<T, #pose_ty, #m, #n>),
+                    quote!(#krate::LegKinematics { pose: #pose, jacobian: #jac, jacobian_dot: #jac_dot }),
+                )
+            }
+        };
+        let mut doc = vec![f.summary.to_string()];
+        if !f.formulas.is_empty() {
+            doc.push(String::new());
+            doc.extend(docs::formulas(
+                g,
+                &schedule,
+                symbols,
+                &exprs.labels,
+                &f.formulas,
+            ));
+        }
+        doc.push(String::new());
+        doc.push(docs::counts(&schedule.counts));
+        let doc = spaced(&doc);
+        let fname = format_ident!("{}", f.name);
+        let args = if f.rates {
+            quote!(#sig_q, #sig_qd,)
+        } else {
+            quote!(#sig_q,)
+        };
+        fns.push(quote! {
+            #(#[doc = #doc])*
+            #[inline]
+            #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
+            pub fn #fname<T: #na::RealField + Copy>(#args params: &#params_ty) -> #ret_ty {
+                #prologue
+                #value
+            }
+        });
+    }
+
+    let params_item = has_params.then(|| params_struct(model));
+    let joint_consts = model.joints.iter().map(|j| {
+        let jname = j.name.to_string();
+        let kind = match j.kind {
+            JointKind::Revolute => quote!(Revolute),
+            JointKind::Prismatic => quote!(Prismatic),
+        };
+        let active = j.active;
+        quote!(#krate::Joint { name: #jname, kind: #krate::JointKind::#kind, active: #active })
+    });
+    let n_active = model.joints.iter().filter(|j| j.active).count();
+    let name_str = name.to_string();
+    let leg_doc = spaced(&leg_summary(model, symbols));
+    let forward = |f: &str, rates: bool, ret: TokenStream| {
+        let f = format_ident!("{}", f);
+        let (args, call) = if rates {
+            (quote!(#sig_q, #sig_qd,), quote!(q, q_dot,))
+        } else {
+            (quote!(#sig_q,), quote!(q,))
+        };
+        quote! {
+            #[inline]
+            fn #f<T: #na::RealField + Copy>(#args params: &Self::Params<T>) -> #ret {
+                Self::#f(#call params)
+            }
+        }
+    };
+    let fwd = [
+        forward("pose", false, pose_ty.clone()),
+        forward("jacobian", false, mat_ty.clone()),
+        forward("jacobian_partials", false, quote!([#mat_ty; #n])),
+        forward("jacobian_dot", true, mat_ty.clone()),
+        forward(
+            "kinematics",
+            true,
+            quote!(#krate::LegKinematics<T, #pose_ty, #m, #n>),
+        ),
+    ];
+    quote! {
+        #(#user_docs)*
+        #(#[doc = #leg_doc])*
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+        #vis struct #name;
+
+        #params_item
+
+        impl #name {
+            #(#fns)*
+        }
+
+        impl #krate::Leg<#m, #n> for #name {
+            type Space = #space;
+            type Params<T: #na::RealField + Copy> = #params_ty;
+            const NAME: &'static str = #name_str;
+            const JOINTS: [#krate::Joint; #n] = [#(#joint_consts),*];
+            const N_ACTIVE: usize = #n_active;
+            #(#fwd)*
+        }
+    }
+}
+
+/// The five functions of a leg, with their roots and doc formulas.
+fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Function> {
+    let pose_labels: Vec<String> = match model.space {
+        Space::Planar => vec!["x".into(), "y".into(), "φ".into()],
+        Space::Spatial => {
+            let mut l: Vec<String> = ["p_x", "p_y", "p_z"].map(String::from).to_vec();
+            for i in 1..=3 {
+                for j in 1..=3 {
+                    l.push(format!("R_{i}{j}"));
+                }
+            }
+            l
+        }
+    };
+    let rows: Vec<String> = match model.space {
+        Space::Planar => vec!["∂x".into(), "∂y".into(), "∂φ".into()],
+        Space::Spatial => ["∂p_x", "∂p_y", "∂p_z", "ω_x", "ω_y", "ω_z"]
+            .map(String::from)
+            .to_vec(),
+    };
+    let m = rows.len();
+    let jac_formulas: Vec<(String, ExprId)> = e
+        .jacobian
+        .iter()
+        .enumerate()
+        .filter(|(_, id)| !e.graph.is_const(**id, 0.0))
+        .map(|(i, id)| {
+            let (row, col) = (i % m, i / m);
+            let joint = &sym.joints[col];
+            let label = if row < 3 || model.space == Space::Planar {
+                format!("{}/∂{joint}", rows[row])
+            } else {
+                format!("{}[{joint}]", rows[row])
+            };
+            (label, *id)
+        })
+        .collect();
+    let mut fused = e.pose.clone();
+    fused.extend(&e.jacobian);
+    fused.extend(&e.jacobian_dot);
+    vec![
+        Function {
+            name: "pose",
+            summary: "Forward kinematics `F(q)`: the pose of the leg's end frame in the base frame.",
+            roots: e.pose.clone(),
+            rates: false,
+            formulas: pose_labels
+                .into_iter()
+                .zip(e.pose.iter().copied())
+                .collect(),
+        },
+        Function {
+            name: "jacobian",
+            summary: match model.space {
+                Space::Planar => {
+                    "The Jacobian `J(q) = ∂(x, y, φ)/∂q`. Entries not listed are zero."
+                }
+                Space::Spatial => {
+                    "The Jacobian `J(q)`: rows 1-3 `∂p/∂q`, rows 4-6 the world-frame angular velocity of each joint. Entries not listed are zero."
+                }
+            },
+            roots: e.jacobian.clone(),
+            rates: false,
+            formulas: jac_formulas,
+        },
+        Function {
+            name: "jacobian_partials",
+            summary: "The partial derivatives `∂J/∂q_k`, one matrix per joint `k`, in joint order.",
+            roots: e.partials.iter().flatten().copied().collect(),
+            rates: false,
+            formulas: Vec::new(),
+        },
+        Function {
+            name: "jacobian_dot",
+            summary: "The time derivative `J̇(q, q̇) = Σ_k ∂J/∂q_k q̇_k`, contracted symbolically: no `∂J/∂q_k` is formed.",
+            roots: e.jacobian_dot.clone(),
+            rates: true,
+            formulas: Vec::new(),
+        },
+        Function {
+            name: "kinematics",
+            summary: "Pose, `J` and `J̇` in one call, sharing every subexpression.",
+            roots: fused,
+            rates: true,
+            formulas: Vec::new(),
+        },
+    ]
+}
+
+fn pose_value(model: &Model, body: &Body<'_>, pose: &[ExprId], na: &TokenStream) -> TokenStream {
+    let krate = &model.krate;
+    let v: Vec<TokenStream> = pose.iter().map(|id| body.refer(*id)).collect();
+    match model.space {
+        Space::Planar => quote!(#krate::PlanarPose::new(#(#v),*)),
+        Space::Spatial => {
+            let (p, r) = v.split_at(3);
+            quote!(#krate::SpatialPose::new(#na::Vector3::new(#(#p),*), #na::Matrix3::new(#(#r),*)))
+        }
+    }
+}
+
+/// A column-major list of entries as a fixed-size matrix, built from its
+/// array storage (no bounds checks, no panics).
+fn matrix_value(body: &Body<'_>, entries: &[ExprId], rows: usize, na: &TokenStream) -> TokenStream {
+    let cols = entries.chunks(rows).map(|c| {
+        let c = c.iter().map(|id| body.refer(*id));
+        quote!([#(#c),*])
+    });
+    quote!(#na::SMatrix::from_array_storage(#na::ArrayStorage([#(#cols),*])))
+}
+
+fn params_struct(model: &Model) -> TokenStream {
+    let ty = params_type(model);
+    let vis = &model.vis;
+    let name = &model.name;
+    let doc =
+        format!(" Run-time geometry of [`{name}`]: one value per `param` of its declaration.");
+    let fields = model.params.iter().map(|p| {
+        let d = format!(" Parameter `{p}`.");
+        quote!(#[doc = #d] pub #p: T,)
+    });
+    quote! {
+        #[doc = #doc]
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #vis struct #ty<T> {
+            #(#fields)*
+        }
+    }
+}
+
+/// The generated part of the leg type's docs: its joints.
+fn leg_summary(model: &Model, sym: &Symbols) -> Vec<String> {
+    let space = match model.space {
+        Space::Planar => "planar (SE(2), pose `(x, y, φ)`)",
+        Space::Spatial => "spatial (SE(3), pose `(p, R)`)",
+    };
+    let mut lines = vec![
+        String::new(),
+        format!(
+            "A {space} leg of {} joints, generated by `leg!`:",
+            model.joints.len()
+        ),
+        String::new(),
+    ];
+    for (j, shown) in model.joints.iter().zip(&sym.joints) {
+        let kind = if j.kind == JointKind::Revolute {
+            "revolute"
+        } else {
+            "prismatic"
+        };
+        let act = if j.active { "active" } else { "passive" };
+        lines.push(format!("- `{}` ({shown}): {kind}, {act}", j.name));
+    }
+    lines
+}
+
+/// Doc lines as `#[doc]` strings: `///` followed by a space, as written by hand.
+fn spaced(lines: &[String]) -> Vec<String> {
+    lines
+        .iter()
+        .map(|l| {
+            if l.is_empty() {
+                String::new()
+            } else {
+                format!(" {l}")
+            }
+        })
+        .collect()
+}
+
+/// Rejects graphs whose folded constants overflowed `f64`.
+pub(crate) fn check_constants(g: &Graph, model: &Model) -> syn::Result<()> {
+    if g.ids()
+        .any(|id| g.constant(id).is_some_and(|v| !v.is_finite()))
+    {
+        return Err(syn::Error::new_spanned(
+            &model.name,
+            "the constants of this leg overflow `f64` once multiplied out; use smaller numbers",
+        ));
+    }
+    Ok(())
+}

@@ -1,0 +1,191 @@
+//! Which nodes of one generated function get a `let`, under what name, and
+//! in which order. The body emitter and the docs both follow this plan, so
+//! the docs name the same temporaries as the code.
+//!
+//! A node gets a temporary when it is an output, is used more than once, or
+//! is the argument of a `sin`/`cos`; every other operation is written inline
+//! where it is used. Each angle gets one `sin_cos`.
+
+use crate::expr::{ExprId, Graph, Node};
+
+/// How generated code refers to a node.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) enum Name {
+    /// Joint value, by the joint's name.
+    Joint(usize),
+    /// Joint rate, `<joint>_dot`.
+    Rate(usize),
+    /// Parameter, by its name.
+    Param(usize),
+    /// A constant bound once: `zero`, `one` or `k<i>`.
+    Const(String),
+    /// `sin_<angle>` (`sine`) or `cos_<angle>`.
+    Trig { sine: bool, stem: Stem },
+    /// `t<i>`.
+    Temp(usize),
+}
+
+/// What a `sin`/`cos` is named after: its angle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Stem {
+    Joint(usize),
+    Param(usize),
+    Temp(usize),
+}
+
+/// One `let` of the function, in order.
+pub(crate) enum Let {
+    Const {
+        id: ExprId,
+        name: String,
+    },
+    /// `let (sin_a, cos_a) = a.sin_cos();` (or only one of them when only one is used).
+    Trig {
+        angle: ExprId,
+        sin: bool,
+        cos: bool,
+        stem: Stem,
+    },
+    Temp {
+        id: ExprId,
+        index: usize,
+    },
+}
+
+/// Operation counts of one function.
+#[derive(Clone, Copy, Default, Debug, PartialEq, Eq)]
+pub(crate) struct OpCounts {
+    pub(crate) sin_cos: usize,
+    pub(crate) mul: usize,
+    pub(crate) add: usize,
+    pub(crate) neg: usize,
+}
+
+pub(crate) struct Schedule {
+    pub(crate) lets: Vec<Let>,
+    names: Vec<Option<Name>>,
+    pub(crate) counts: OpCounts,
+    /// Joints and rates the function reads.
+    pub(crate) joints_used: Vec<bool>,
+    pub(crate) rates_used: Vec<bool>,
+    pub(crate) params_used: Vec<bool>,
+}
+
+impl Schedule {
+    /// Plans the function computing `roots`.
+    pub(crate) fn plan(g: &Graph, roots: &[ExprId], n_joints: usize, n_params: usize) -> Schedule {
+        let live = g.reachable(roots);
+        let mut uses = vec![0usize; g.len()];
+        let mut trig_arg = vec![false; g.len()];
+        for id in g.ids().filter(|id| live[id.index()]) {
+            for c in g.children(id) {
+                uses[c.index()] += 1;
+            }
+            if let Node::Sin(u) | Node::Cos(u) = g.node(id) {
+                trig_arg[u.index()] = true;
+            }
+        }
+        for r in roots {
+            uses[r.index()] += 2;
+        }
+
+        let mut s = Schedule {
+            lets: Vec::new(),
+            names: vec![None; g.len()],
+            counts: OpCounts::default(),
+            joints_used: vec![false; n_joints],
+            rates_used: vec![false; n_joints],
+            params_used: vec![false; n_params],
+        };
+        let mut n_consts = 0;
+        let mut n_temps = 0;
+        for id in g.ids().filter(|id| live[id.index()]) {
+            let i = id.index();
+            match g.node(id) {
+                Node::Joint(j) => {
+                    s.joints_used[j as usize] = true;
+                    s.names[i] = Some(Name::Joint(j as usize));
+                }
+                Node::Rate(j) => {
+                    s.rates_used[j as usize] = true;
+                    s.names[i] = Some(Name::Rate(j as usize));
+                }
+                Node::Param(p) => {
+                    s.params_used[p as usize] = true;
+                    s.names[i] = Some(Name::Param(p as usize));
+                }
+                Node::Const(bits) => {
+                    let v = f64::from_bits(bits);
+                    let name = if v == 0.0 {
+                        "zero".to_string()
+                    } else if v == 1.0 {
+                        "one".to_string()
+                    } else {
+                        n_consts += 1;
+                        format!("k{}", n_consts - 1)
+                    };
+                    s.names[i] = Some(Name::Const(name.clone()));
+                    s.lets.push(Let::Const { id, name });
+                }
+                Node::Sin(u) | Node::Cos(u) => {
+                    if s.names[i].is_none() {
+                        s.trig(g, u, &live);
+                    }
+                }
+                Node::Add(..) | Node::Sub(..) => s.counts.add += 1,
+                Node::Mul(..) => s.counts.mul += 1,
+                Node::Neg(_) => s.counts.neg += 1,
+            }
+            let arithmetic = matches!(
+                g.node(id),
+                Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(_)
+            );
+            if arithmetic && (uses[i] >= 2 || trig_arg[i]) {
+                s.names[i] = Some(Name::Temp(n_temps));
+                s.lets.push(Let::Temp { id, index: n_temps });
+                n_temps += 1;
+            }
+        }
+        s
+    }
+
+    /// Binds the `sin` and `cos` of `angle` (whichever are live) together.
+    fn trig(&mut self, g: &Graph, angle: ExprId, live: &[bool]) {
+        let find = |want_sin: bool| {
+            g.ids().find(|&id| {
+                live[id.index()]
+                    && match g.node(id) {
+                        Node::Sin(u) => want_sin && u == angle,
+                        Node::Cos(u) => !want_sin && u == angle,
+                        _ => false,
+                    }
+            })
+        };
+        let (sin, cos) = (find(true), find(false));
+        let stem = match self.names[angle.index()] {
+            Some(Name::Joint(j)) => Stem::Joint(j),
+            Some(Name::Param(p)) => Stem::Param(p),
+            Some(Name::Temp(t)) => Stem::Temp(t),
+            // Constant angles are folded and other leaves are never angles;
+            // name it after the node so the code still compiles.
+            _ => Stem::Temp(angle.index()),
+        };
+        for (id, sine) in [(sin, true), (cos, false)] {
+            if let Some(id) = id {
+                self.names[id.index()] = Some(Name::Trig { sine, stem });
+            }
+        }
+        self.counts.sin_cos += 1;
+        self.lets.push(Let::Trig {
+            angle,
+            sin: sin.is_some(),
+            cos: cos.is_some(),
+            stem,
+        });
+    }
+
+    /// The name of a node, when it is not written inline.
+    pub(crate) fn name(&self, id: ExprId) -> Option<&Name> {
+        self.names.get(id.index()).and_then(Option::as_ref)
+    }
+}

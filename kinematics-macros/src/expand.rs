@@ -1,0 +1,58 @@
+//! The pipeline of `leg!`: parse → model → expressions → emit.
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+use crate::expr::print::Symbols;
+use crate::lang::ast::LegDecl;
+use crate::{emit, kin, model};
+
+/// Expands one `leg!` invocation. Errors become `compile_error!`s pointing
+/// at the user's tokens, next to a bare leg type so that code using it does
+/// not add a cascade of "cannot find type" errors.
+pub(crate) fn leg(input: TokenStream) -> TokenStream {
+    let decl: LegDecl = match syn::parse2(input) {
+        Ok(decl) => decl,
+        Err(e) => return e.into_compile_error(),
+    };
+    let (vis, name) = (decl.vis.clone(), decl.name.clone());
+    match model::check(decl).and_then(|m| generate(&m)) {
+        Ok((items, _)) => items,
+        Err(e) => {
+            let errors = e.into_compile_error();
+            quote!(#errors #vis struct #name;)
+        }
+    }
+}
+
+/// The items of a checked leg, with its `SOURCE` constant, and that source.
+pub(crate) fn generate(model: &model::Model) -> syn::Result<(TokenStream, String)> {
+    let symbols = Symbols::new(model.joints.iter().map(|j| &j.name), &model.params);
+    let exprs = kin::build(model, &symbols);
+    emit::check_constants(&exprs.graph, model)?;
+    let items = emit::items(model, &exprs, &symbols);
+    let file: syn::File = syn::parse2(items.clone()).map_err(|e| {
+        syn::Error::new_spanned(
+            &model.name,
+            format!("kinematics: internal error, generated code does not parse: {e}"),
+        )
+    })?;
+    let source = prettyplease::unparse(&file);
+    let name = &model.name;
+    let items = quote! {
+        #items
+        impl #name {
+            /// The code `leg!` generated for this leg, formatted (this constant aside).
+            pub const SOURCE: &'static str = #source;
+        }
+    };
+    Ok((items, source))
+}
+
+/// The formatted expansion of a declaration, for tests and inspection.
+#[cfg(test)]
+pub(crate) fn source(input: TokenStream) -> Result<String, String> {
+    let decl: LegDecl = syn::parse2(input).map_err(|e| e.to_string())?;
+    let model = model::check(decl).map_err(|e| e.to_string())?;
+    generate(&model).map(|(_, s)| s).map_err(|e| e.to_string())
+}

@@ -1,0 +1,88 @@
+//! Leg kinematics as expressions: walks the model's chain of transforms on
+//! the expression graph and differentiates the result.
+//!
+//! Produces, for one leg, the graph nodes of the pose `F`, the Jacobian `J`,
+//! every `∂J/∂q_k` and `J̇ = Σ_k ∂J/∂q_k q̇_k`, all in one graph so that they
+//! share subexpressions. Knows the kinematics, not the Rust that is emitted.
+
+mod planar;
+mod spatial;
+
+use std::collections::HashMap;
+
+use crate::expr::diff::Var;
+use crate::expr::print::Symbols;
+use crate::expr::{ExprId, Graph};
+use crate::model::{Const, Model, Space};
+
+/// The expressions of one leg, all in [`LegExprs::graph`].
+pub(crate) struct LegExprs {
+    pub(crate) graph: Graph,
+    /// Planar `[x, y, φ]`; spatial `[px, py, pz]` then `R` row by row.
+    pub(crate) pose: Vec<ExprId>,
+    /// `J`, column-major: entry `(row, k)` at `k * rows + row`.
+    pub(crate) jacobian: Vec<ExprId>,
+    /// `∂J/∂q_k` for each joint `k`, each column-major like `jacobian`.
+    pub(crate) partials: Vec<Vec<ExprId>>,
+    /// `J̇`, column-major.
+    pub(crate) jacobian_dot: Vec<ExprId>,
+    /// Readable names for nodes in the docs, e.g. `cos(θ + ψ)` for the
+    /// expanded cosine of a planar angle sum.
+    pub(crate) labels: HashMap<ExprId, String>,
+}
+
+/// Builds every expression of the leg.
+pub(crate) fn build(model: &Model, symbols: &Symbols) -> LegExprs {
+    let mut graph = Graph::default();
+    let mut labels = HashMap::new();
+    let (pose, jacobian) = match model.space {
+        Space::Planar => {
+            let mut l = planar::Labels {
+                names: &mut labels,
+                symbols,
+            };
+            planar::walk(model, &mut graph, &mut l)
+        }
+        Space::Spatial => spatial::walk(model, &mut graph),
+    };
+    let partials = (0..model.joints.len())
+        .map(|k| graph.derivatives(&jacobian, Var::Joint(k)))
+        .collect();
+    let jacobian_dot = graph.derivatives(&jacobian, Var::AlongRates);
+    LegExprs {
+        graph,
+        pose,
+        jacobian,
+        partials,
+        jacobian_dot,
+        labels,
+    }
+}
+
+/// The graph node of a checked constant.
+fn constant(graph: &mut Graph, c: &Const) -> ExprId {
+    match c {
+        Const::Number(v) => graph.num(*v),
+        Const::Param(i) => graph.param(*i),
+        Const::Neg(a) => {
+            let a = constant(graph, a);
+            graph.neg(a)
+        }
+        Const::Add(a, b) | Const::Sub(a, b) | Const::Mul(a, b) => {
+            let (x, y) = (constant(graph, a), constant(graph, b));
+            match c {
+                Const::Add(..) => graph.add(x, y),
+                Const::Sub(..) => graph.sub(x, y),
+                _ => graph.mul(x, y),
+            }
+        }
+        Const::Sin(a) => {
+            let a = constant(graph, a);
+            graph.sin(a)
+        }
+        Const::Cos(a) => {
+            let a = constant(graph, a);
+            graph.cos(a)
+        }
+    }
+}

@@ -1,0 +1,119 @@
+//! The planar chain: a rotation `(cos φ, sin φ)`, the angle `φ` and the
+//! position, updated transform by transform.
+//!
+//! Consecutive translations in one frame are summed before they are rotated
+//! into the base frame, so `translate(a); prismatic ρ; translate(b)` costs
+//! one rotation of `a + ρ + b`. Each joint angle enters only through its own
+//! `sin`/`cos`: the cosine of an angle sum is built as `c₁c₂ − s₁s₂`, and the
+//! docs label that node `cos(θ₁ + θ₂)`.
+
+use std::collections::HashMap;
+
+use super::constant;
+use crate::expr::diff::Var;
+use crate::expr::print::{Symbols, math};
+use crate::expr::{ExprId, Graph, Node};
+use crate::model::{Element, JointKind, Model};
+
+/// Where the labels of angle sums go, and the names to write them with.
+pub(super) struct Labels<'a> {
+    pub(super) names: &'a mut HashMap<ExprId, String>,
+    pub(super) symbols: &'a Symbols,
+}
+
+struct Frame {
+    cos: ExprId,
+    sin: ExprId,
+    phi: ExprId,
+    position: [ExprId; 2],
+    /// Translation in the current frame not yet rotated into the base.
+    pending: [ExprId; 2],
+}
+
+impl Frame {
+    fn flush(&mut self, g: &mut Graph) {
+        let [tx, ty] = self.pending;
+        let (c, s) = (self.cos, self.sin);
+        let (ctx, sty, stx, cty) = (g.mul(c, tx), g.mul(s, ty), g.mul(s, tx), g.mul(c, ty));
+        let dx = g.sub(ctx, sty);
+        let dy = g.add(stx, cty);
+        self.position = [g.add(self.position[0], dx), g.add(self.position[1], dy)];
+        self.pending = [g.zero(), g.zero()];
+    }
+
+    /// Turns the frame by `angle` (a graph node), keeping one `sin`/`cos`
+    /// per angle.
+    fn rotate(&mut self, g: &mut Graph, angle: ExprId, labels: &mut Labels<'_>) {
+        self.flush(g);
+        let (ca, sa) = (g.cos(angle), g.sin(angle));
+        let (c, s) = (self.cos, self.sin);
+        let (cc, ss, sc, cs) = (g.mul(c, ca), g.mul(s, sa), g.mul(s, ca), g.mul(c, sa));
+        self.cos = g.sub(cc, ss);
+        self.sin = g.add(sc, cs);
+        self.phi = g.add(self.phi, angle);
+        let text = math(g, self.phi, labels.symbols, &|_| None);
+        for (node, f) in [(self.cos, "cos"), (self.sin, "sin")] {
+            if g.constant(node).is_none() && matches!(g.node(node), Node::Add(..) | Node::Sub(..)) {
+                labels
+                    .names
+                    .entry(node)
+                    .or_insert_with(|| format!("{f}({text})"));
+            }
+        }
+    }
+}
+
+/// Pose `[x, y, φ]` and the Jacobian (column-major, 3 rows).
+pub(super) fn walk(
+    model: &Model,
+    g: &mut Graph,
+    labels: &mut Labels<'_>,
+) -> (Vec<ExprId>, Vec<ExprId>) {
+    let zero = g.zero();
+    let one = g.one();
+    let mut f = Frame {
+        cos: one,
+        sin: zero,
+        phi: zero,
+        position: [zero; 2],
+        pending: [zero; 2],
+    };
+    for element in &model.chain {
+        match element {
+            Element::Translate(t) => {
+                for (slot, c) in f.pending.iter_mut().zip(t) {
+                    let v = constant(g, c);
+                    *slot = g.add(*slot, v);
+                }
+            }
+            Element::Rotate { axis, angle } => {
+                let a = constant(g, angle);
+                let signed = if axis[2] < 0.0 { g.neg(a) } else { a };
+                f.rotate(g, signed, labels);
+            }
+            Element::Joint { index, axis } => {
+                let q = g.joint(*index);
+                match model.joints[*index].kind {
+                    JointKind::Revolute => {
+                        let signed = if axis[2] < 0.0 { g.neg(q) } else { q };
+                        f.rotate(g, signed, labels);
+                    }
+                    JointKind::Prismatic => {
+                        for (slot, a) in f.pending.iter_mut().zip(axis) {
+                            let ka = g.num(*a);
+                            let v = g.mul(ka, q);
+                            *slot = g.add(*slot, v);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    f.flush(g);
+    let pose = vec![f.position[0], f.position[1], f.phi];
+    let mut jacobian = Vec::with_capacity(3 * model.joints.len());
+    for k in 0..model.joints.len() {
+        jacobian.extend(g.derivatives(&pose, Var::Joint(k)));
+    }
+    (pose, jacobian)
+}

@@ -1,0 +1,206 @@
+//! `syn::Parse` for the leg declaration and its statements.
+//!
+//! The body is read one `;`-terminated statement at a time. A statement that
+//! does not parse is recorded and skipped, so that one build reports every
+//! malformed statement, not only the first.
+
+use proc_macro2::{Delimiter, Group, TokenStream, TokenTree};
+use quote::{ToTokens, quote};
+use syn::parse::{Parse, ParseStream, Parser};
+use syn::punctuated::Punctuated;
+use syn::{Attribute, Ident, Result, Token, Visibility, braced, parenthesized};
+
+use super::ast::{AxisSpec, ConstExpr, JointDecl, LegDecl, Stmt};
+
+impl Parse for LegDecl {
+    fn parse(input: ParseStream) -> Result<Self> {
+        let attrs = input.call(Attribute::parse_outer)?;
+        let vis: Visibility = input.parse()?;
+        let space: Ident = input.parse().map_err(|e| {
+            syn::Error::new(
+                e.span(),
+                "expected `planar leg Name { … }` or `spatial leg Name { … }`",
+            )
+        })?;
+        if space != "planar" && space != "spatial" {
+            return Err(syn::Error::new_spanned(
+                &space,
+                format!("unknown leg space `{space}`: expected `planar` or `spatial`"),
+            ));
+        }
+        let leg_kw: Ident = input.parse()?;
+        if leg_kw != "leg" {
+            return Err(syn::Error::new_spanned(
+                &leg_kw,
+                format!("expected `leg` after `{space}`"),
+            ));
+        }
+        let name: Ident = input.parse()?;
+        let content;
+        braced!(content in input);
+        if !input.is_empty() {
+            return Err(input.error("expected one leg declaration per `leg!` invocation"));
+        }
+        let body: TokenStream = content.parse()?;
+
+        let mut stmts = Vec::new();
+        let mut syntax_errors = Vec::new();
+        for stmt_tokens in split_statements(body) {
+            match Stmt::parse.parse2(stmt_tokens) {
+                Ok(stmt) => stmts.push(stmt),
+                Err(err) => syntax_errors.push(err),
+            }
+        }
+        Ok(LegDecl {
+            attrs,
+            vis,
+            space,
+            name,
+            stmts,
+            syntax_errors,
+        })
+    }
+}
+
+/// Cuts the body after each top-level `;`. The `;` stays with its statement,
+/// so that a statement cut short reports the error at its `;`.
+fn split_statements(body: TokenStream) -> Vec<TokenStream> {
+    let mut out = Vec::new();
+    let mut current = Vec::new();
+    for tt in body {
+        let end = matches!(&tt, TokenTree::Punct(p) if p.as_char() == ';');
+        current.push(tt);
+        if end {
+            out.push(current.drain(..).collect());
+        }
+    }
+    if !current.is_empty() {
+        out.push(current.into_iter().collect());
+    }
+    out
+}
+
+impl Stmt {
+    fn parse(input: ParseStream) -> Result<Self> {
+        let keyword: Ident = input.parse().map_err(|e| {
+            syn::Error::new(
+                e.span(),
+                "expected a statement: `param`, `revolute`, `prismatic`, `translate` or `rotate`",
+            )
+        })?;
+        let stmt = match keyword.to_string().as_str() {
+            "param" => {
+                let names = Punctuated::<Ident, Token![,]>::parse_separated_nonempty(input)?;
+                Stmt::Param(names.into_iter().collect())
+            }
+            "revolute" | "prismatic" => Stmt::Joint(parse_joint(keyword.clone(), input)?),
+            "translate" => {
+                let content;
+                let parens = parenthesized!(content in input);
+                let args = Punctuated::<ConstExpr, Token![,]>::parse_terminated(&content)?;
+                Stmt::Translate {
+                    keyword: keyword.clone(),
+                    args: args.into_iter().collect(),
+                    parens: parens.span.join(),
+                }
+            }
+            "rotate" => {
+                let content;
+                parenthesized!(content in input);
+                let axis = parse_axis(&content)?;
+                content.parse::<Token![,]>()?;
+                let angle: ConstExpr = content.parse()?;
+                if !content.is_empty() {
+                    return Err(
+                        content.error("expected `)`: `rotate(axis, angle)` takes two arguments")
+                    );
+                }
+                Stmt::Rotate { axis, angle }
+            }
+            other => {
+                return Err(syn::Error::new_spanned(
+                    &keyword,
+                    format!(
+                        "unknown statement `{other}`: expected `param`, `revolute`, `prismatic`, `translate` or `rotate`"
+                    ),
+                ));
+            }
+        };
+        if input.is_empty() {
+            return Err(syn::Error::new_spanned(
+                &keyword,
+                "expected `;` at the end of this statement",
+            ));
+        }
+        input.parse::<Token![;]>()?;
+        if !input.is_empty() {
+            return Err(input.error("unexpected tokens after `;`"));
+        }
+        Ok(stmt)
+    }
+}
+
+fn parse_joint(kind: Ident, input: ParseStream) -> Result<JointDecl> {
+    let name: Ident = input.parse()?;
+    let expected = if kind == "revolute" { "about" } else { "along" };
+    let preposition: Ident = input.parse().map_err(|e| {
+        syn::Error::new(
+            e.span(),
+            format!("expected `{expected}` and an axis after the joint name"),
+        )
+    })?;
+    if preposition != expected {
+        return Err(syn::Error::new_spanned(
+            &preposition,
+            format!(
+                "expected `{expected}`: a {kind} joint is written `{kind} {name} {expected} z`"
+            ),
+        ));
+    }
+    let axis = parse_axis(input)?;
+    let actuation = if input.peek(Token![,]) {
+        input.parse::<Token![,]>()?;
+        Some(input.parse::<Ident>()?)
+    } else {
+        None
+    };
+    Ok(JointDecl {
+        kind,
+        name,
+        axis,
+        actuation,
+    })
+}
+
+fn parse_axis(input: ParseStream) -> Result<AxisSpec> {
+    if input.peek(syn::token::Paren) {
+        let content;
+        let parens = parenthesized!(content in input);
+        let components = Punctuated::<ConstExpr, Token![,]>::parse_terminated(&content)?;
+        let inner = components.to_token_stream();
+        let mut group = Group::new(Delimiter::Parenthesis, inner);
+        group.set_span(parens.span.join());
+        return Ok(AxisSpec::Vector {
+            components: components.into_iter().collect(),
+            tokens: group.into_token_stream(),
+        });
+    }
+    let minus: Option<Token![-]> = input.parse()?;
+    let name: Ident = input.parse().map_err(|e| {
+        syn::Error::new(
+            e.span(),
+            "expected an axis: `x`, `y`, `z`, `-x`, … or `(ax, ay, az)`",
+        )
+    })?;
+    Ok(AxisSpec::Named {
+        negated: minus.is_some(),
+        tokens: quote!(#minus #name),
+        name,
+    })
+}
+
+impl ToTokens for ConstExpr {
+    fn to_tokens(&self, tokens: &mut TokenStream) {
+        tokens.extend(self.tokens.clone());
+    }
+}

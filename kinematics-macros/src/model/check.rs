@@ -1,0 +1,327 @@
+//! From the AST to the [`Model`]: resolves names and axes, folds constants
+//! and checks everything a leg must satisfy. Every semantic error is
+//! collected and reported together.
+
+use quote::ToTokens;
+use syn::{Attribute, Ident, Path};
+
+use super::consts::lower;
+use super::{Axis, Const, Element, Errors, Joint, JointKind, MAX_JOINTS, Model, Space};
+use crate::lang::ast::{AxisSpec, ConstExpr, JointDecl, LegDecl, Stmt};
+
+/// Checks a parsed declaration. All errors, syntax ones first, come back
+/// combined into one `syn::Error`.
+pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
+    let mut errors = Errors::default();
+    for e in decl.syntax_errors {
+        errors.push(e);
+    }
+    let (docs, krate) = attributes(decl.attrs, &mut errors);
+    let space = if decl.space == "planar" {
+        Space::Planar
+    } else {
+        Space::Spatial
+    };
+
+    let params = declare_params(&decl.stmts, &mut errors);
+    let mut joints: Vec<Joint> = Vec::new();
+    let mut chain = Vec::new();
+    let mut used = vec![false; params.len()];
+    let mut mark_used = |c: &Const| c.for_each_param(&mut |i| used[i] = true);
+
+    for stmt in &decl.stmts {
+        match stmt {
+            Stmt::Param(_) => {}
+            Stmt::Joint(j) => {
+                if let Some((joint, axis)) = joint(j, space, &params, &joints, &mut errors) {
+                    chain.push(Element::Joint {
+                        index: joints.len(),
+                        axis,
+                    });
+                    joints.push(joint);
+                }
+            }
+            Stmt::Translate {
+                keyword,
+                args,
+                parens,
+            } => {
+                let want = if space == Space::Planar { 2 } else { 3 };
+                if args.len() != want {
+                    let form = if want == 2 {
+                        "translate(x, y)"
+                    } else {
+                        "translate(x, y, z)"
+                    };
+                    let space_name = if want == 2 { "planar" } else { "spatial" };
+                    errors.push(syn::Error::new(
+                        *parens,
+                        format!("`{keyword}` in a {space_name} leg takes {want} components, `{form}`; found {}", args.len()),
+                    ));
+                    continue;
+                }
+                let lowered: Vec<Option<Const>> = args
+                    .iter()
+                    .map(|a| lower(a, &params, &mut errors))
+                    .collect();
+                if let [Some(x), Some(y), rest @ ..] = lowered.as_slice() {
+                    let z = match rest {
+                        [Some(z)] => z.clone(),
+                        [None] => continue,
+                        _ => Const::ZERO,
+                    };
+                    let t = [x.clone(), y.clone(), z];
+                    t.iter().for_each(&mut mark_used);
+                    chain.push(Element::Translate(t));
+                }
+            }
+            Stmt::Rotate { axis, angle, .. } => {
+                let axis = resolve_axis(axis, space, "rotate", &mut errors);
+                let angle = lower(angle, &params, &mut errors);
+                if let (Some(axis), Some(angle)) = (axis, angle) {
+                    mark_used(&angle);
+                    chain.push(Element::Rotate { axis, angle });
+                }
+            }
+        }
+    }
+
+    if joints.is_empty() && !decl.stmts.iter().any(|s| matches!(s, Stmt::Joint(_))) {
+        errors.at(
+            &decl.name,
+            "a leg needs at least one joint: add `revolute q about z;` or `prismatic d along x;`",
+        );
+    }
+    if joints.len() > MAX_JOINTS {
+        errors.at(
+            &decl.name,
+            format!(
+                "this leg has {} joints; a leg may have at most {MAX_JOINTS}",
+                joints.len()
+            ),
+        );
+    }
+    for (p, used) in params.iter().zip(&used) {
+        if !used {
+            errors.at(p, format!("parameter `{p}` is declared but never used"));
+        }
+    }
+    errors.finish()?;
+    Ok(Model {
+        name: decl.name,
+        vis: decl.vis,
+        docs,
+        krate,
+        space,
+        params,
+        joints,
+        chain,
+    })
+}
+
+/// Keeps doc comments, reads `#[kinematics(crate = path)]`, refuses the rest.
+fn attributes(attrs: Vec<Attribute>, errors: &mut Errors) -> (Vec<Attribute>, Path) {
+    let mut docs = Vec::new();
+    let mut krate: Path = syn::parse_quote!(::kinematics);
+    for attr in attrs {
+        if attr.path().is_ident("doc") {
+            docs.push(attr);
+        } else if attr.path().is_ident("kinematics") {
+            let result = attr.parse_nested_meta(|meta| {
+                if meta.path.is_ident("crate") {
+                    krate = meta.value()?.parse()?;
+                    Ok(())
+                } else {
+                    Err(meta.error("unknown `kinematics` option: expected `crate = path`"))
+                }
+            });
+            if let Err(e) = result {
+                errors.push(e);
+            }
+        } else {
+            errors.at(
+                attr.path(),
+                "only doc comments and `#[kinematics(crate = path)]` are accepted on a leg declaration",
+            );
+        }
+    }
+    (docs, krate)
+}
+
+/// Collects the `param` statements, refusing duplicates and reserved names.
+fn declare_params(stmts: &[Stmt], errors: &mut Errors) -> Vec<Ident> {
+    let mut params: Vec<Ident> = Vec::new();
+    for stmt in stmts {
+        if let Stmt::Param(names) = stmt {
+            for name in names {
+                if params.contains(name) {
+                    errors.at(name, format!("parameter `{name}` is declared twice"));
+                } else if let Some(why) = reserved(name) {
+                    errors.at(name, format!("`{name}` cannot name a parameter: {why}"));
+                } else {
+                    params.push(name.clone());
+                }
+            }
+        }
+    }
+    params
+}
+
+fn joint(
+    decl: &JointDecl,
+    space: Space,
+    params: &[Ident],
+    earlier: &[Joint],
+    errors: &mut Errors,
+) -> Option<(Joint, Axis)> {
+    let mut ok = true;
+    let name = &decl.name;
+    if earlier.iter().any(|j| &j.name == name) {
+        errors.at(name, format!("joint `{name}` is declared twice"));
+        ok = false;
+    } else if params.contains(name) {
+        errors.at(name, format!("`{name}` names both a parameter and a joint"));
+        ok = false;
+    } else if let Some(why) = reserved(name) {
+        errors.at(name, format!("`{name}` cannot name a joint: {why}"));
+        ok = false;
+    }
+    let kind = if decl.kind == "revolute" {
+        JointKind::Revolute
+    } else {
+        JointKind::Prismatic
+    };
+    let active = match &decl.actuation {
+        None => false,
+        Some(word) if word == "active" => true,
+        Some(word) if word == "passive" => false,
+        Some(word) => {
+            errors.at(
+                word,
+                format!("unknown joint modifier `{word}`: expected `active` or `passive`"),
+            );
+            ok = false;
+            false
+        }
+    };
+    let what = if kind == JointKind::Revolute {
+        "revolute"
+    } else {
+        "prismatic"
+    };
+    let axis = resolve_axis(&decl.axis, space, what, errors);
+    match (ok, axis) {
+        (true, Some(axis)) => Some((
+            Joint {
+                name: name.clone(),
+                kind,
+                active,
+            },
+            axis,
+        )),
+        _ => None,
+    }
+}
+
+/// Turns an axis into a unit vector and checks it against the space: planar
+/// rotations are about `z` only, planar translations lie in the plane.
+fn resolve_axis(spec: &AxisSpec, space: Space, what: &str, errors: &mut Errors) -> Option<Axis> {
+    let axis = match spec {
+        AxisSpec::Named { negated, name, .. } => {
+            let mut a = match name.to_string().as_str() {
+                "x" => [1.0, 0.0, 0.0],
+                "y" => [0.0, 1.0, 0.0],
+                "z" => [0.0, 0.0, 1.0],
+                other => {
+                    errors.at(
+                        spec.tokens(),
+                        format!("unknown axis `{other}`: expected `x`, `y`, `z`, a negated one such as `-z`, or a vector `(ax, ay, az)`"),
+                    );
+                    return None;
+                }
+            };
+            if *negated {
+                a = a.map(|v: f64| -v);
+            }
+            a
+        }
+        AxisSpec::Vector { components, .. } => vector_axis(spec, components, errors)?,
+    };
+    let rotation = what != "prismatic";
+    match space {
+        Space::Planar if rotation && (axis[0] != 0.0 || axis[1] != 0.0) => {
+            errors.at(
+                spec.tokens(),
+                "a planar leg rotates only about `z` (or `-z`)",
+            );
+            None
+        }
+        Space::Planar if !rotation && axis[2] != 0.0 => {
+            errors.at(
+                spec.tokens(),
+                "a planar leg translates only in the plane: the axis needs a zero `z` component",
+            );
+            None
+        }
+        _ => Some(axis),
+    }
+}
+
+fn vector_axis(spec: &AxisSpec, components: &[ConstExpr], errors: &mut Errors) -> Option<Axis> {
+    if components.len() != 3 {
+        errors.at(
+            spec.tokens(),
+            format!(
+                "an axis vector has three components `(ax, ay, az)`; found {}",
+                components.len()
+            ),
+        );
+        return None;
+    }
+    let mut a = [0.0; 3];
+    for (slot, c) in a.iter_mut().zip(components) {
+        match lower(c, &[], &mut Errors::default()) {
+            Some(Const::Number(v)) => *slot = v,
+            _ => {
+                errors.at(
+                    c.to_token_stream(),
+                    "axis components must be numbers known at expansion (axes are normalised then), not run-time parameters",
+                );
+                return None;
+            }
+        }
+    }
+    let norm = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+    if !norm.is_finite() {
+        errors.at(spec.tokens(), "this axis is too long to normalise in `f64`");
+        return None;
+    }
+    if norm < 1e-12 {
+        errors.at(spec.tokens(), "the zero vector is not an axis");
+        return None;
+    }
+    Some(a.map(|v| v / norm))
+}
+
+/// Names generated code uses for itself; a user name must not shadow them.
+fn reserved(name: &Ident) -> Option<&'static str> {
+    let s = name.to_string();
+    let digits_after = |prefix: &str| {
+        s.strip_prefix(prefix)
+            .is_some_and(|rest| !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()))
+    };
+    if matches!(
+        s.as_str(),
+        "q" | "q_dot" | "params" | "zero" | "one" | "pi" | "T"
+    ) {
+        Some("the name is reserved by the generated code")
+    } else if digits_after("t") || digits_after("k") {
+        Some("names `t0`, `t1`, … and `k0`, `k1`, … are the generated code's temporaries")
+    } else if s.starts_with("sin_") || s.starts_with("cos_") || s.ends_with("_dot") {
+        Some("names starting `sin_`/`cos_` or ending `_dot` are the generated code's")
+    } else if s.starts_with('_') {
+        Some("names starting with `_` are reserved")
+    } else {
+        None
+    }
+}

@@ -1,0 +1,79 @@
+//! The validated model of a leg: its space, parameters, joints and the chain
+//! of elementary transforms, with every axis a unit vector and every constant
+//! checked. Built from the AST by [`check`]; it holds no tokens but names.
+//!
+//! This layer knows what is meaningful, not how kinematics is computed.
+
+mod check;
+mod consts;
+mod errors;
+
+use syn::{Attribute, Ident, Path, Visibility};
+
+pub(crate) use check::check;
+pub(crate) use consts::Const;
+pub(crate) use errors::Errors;
+
+/// Where the leg lives.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum Space {
+    /// SE(2), pose `(x, y, φ)`.
+    Planar,
+    /// SE(3), pose `(p, R)`.
+    Spatial,
+}
+
+impl Space {
+    /// Rows of the task space: 3 planar, 6 spatial.
+    pub(crate) fn task_rows(self) -> usize {
+        match self {
+            Space::Planar => 3,
+            Space::Spatial => 6,
+        }
+    }
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum JointKind {
+    Revolute,
+    Prismatic,
+}
+
+/// One joint of the leg, in chain order.
+pub(crate) struct Joint {
+    pub(crate) name: Ident,
+    pub(crate) kind: JointKind,
+    pub(crate) active: bool,
+}
+
+/// A unit axis, fixed at expansion.
+pub(crate) type Axis = [f64; 3];
+
+/// One elementary transform of the chain, applied in the frame the previous
+/// ones leave.
+pub(crate) enum Element {
+    /// Joint `index` of [`Model::joints`] about or along `axis`.
+    Joint { index: usize, axis: Axis },
+    /// A constant translation (`z` is zero for planar legs).
+    Translate([Const; 3]),
+    /// A constant rotation about `axis` by `angle`.
+    Rotate { axis: Axis, angle: Const },
+}
+
+/// A leg declaration that passed every check.
+pub(crate) struct Model {
+    pub(crate) name: Ident,
+    pub(crate) vis: Visibility,
+    /// The user's doc comments, passed through to the leg type.
+    pub(crate) docs: Vec<Attribute>,
+    /// Path of the facade (or runtime) crate in generated code.
+    pub(crate) krate: Path,
+    pub(crate) space: Space,
+    pub(crate) params: Vec<Ident>,
+    pub(crate) joints: Vec<Joint>,
+    pub(crate) chain: Vec<Element>,
+}
+
+/// The most joints one leg may have: beyond this the generated partials grow
+/// past what is reasonable to compile, and no real leg needs more.
+pub(crate) const MAX_JOINTS: usize = 12;
