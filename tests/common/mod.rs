@@ -1,0 +1,135 @@
+//! Test support: a seeded generator, an independent numeric chain evaluator,
+//! and the pose differences finite-difference checks need.
+#![allow(dead_code, unreachable_pub, missing_docs)]
+
+use kinematics::{PlanarPose, SpatialPose};
+use nalgebra::{Rotation3, SVector, Unit, Vector3};
+
+/// SplitMix64: small, seeded, reproducible.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Rng(seed)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `[lo, hi)`.
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        let unit = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        lo + (hi - lo) * unit
+    }
+}
+
+/// One elementary transform, evaluated numerically: the oracle the
+/// generated code is checked against. Axes need not be unit.
+#[derive(Clone, Copy, Debug)]
+pub enum Elem {
+    Translate([f64; 3]),
+    Rotate([f64; 3], f64),
+    Revolute([f64; 3]),
+    Prismatic([f64; 3]),
+}
+
+/// The pose of a chain at `q`: the product of its transforms, at run time.
+pub fn chain_pose(chain: &[Elem], q: &[f64]) -> (Vector3<f64>, Rotation3<f64>) {
+    let mut p = Vector3::zeros();
+    let mut r = Rotation3::identity();
+    let mut joints = q.iter();
+    let rot = |axis: [f64; 3], angle: f64| {
+        Rotation3::from_axis_angle(&Unit::new_normalize(Vector3::from(axis)), angle)
+    };
+    for e in chain {
+        match *e {
+            Elem::Translate(t) => p += r * Vector3::from(t),
+            Elem::Rotate(a, angle) => r *= rot(a, angle),
+            Elem::Revolute(a) => r *= rot(a, *joints.next().expect("joint value")),
+            Elem::Prismatic(a) => {
+                p += r * Vector3::from(a).normalize() * *joints.next().expect("joint value")
+            }
+        }
+    }
+    (p, r)
+}
+
+/// What the checks need of a pose type.
+pub trait TestPose<const M: usize>: Copy {
+    /// Position and rotation, planar poses lifted into space.
+    fn iso(&self) -> (Vector3<f64>, Rotation3<f64>);
+    /// `self ⊖ other` as an M-vector: planar component differences (φ is
+    /// continuous, not wrapped); spatial `(Δp, vee(log(R_self R_otherᵀ)))`.
+    fn minus(&self, other: &Self) -> SVector<f64, M>;
+    /// The position, in f64.
+    fn position(&self) -> Vector3<f64> {
+        self.iso().0
+    }
+}
+
+macro_rules! test_pose {
+    ($t:ty) => {
+        impl TestPose<3> for PlanarPose<$t> {
+            fn iso(&self) -> (Vector3<f64>, Rotation3<f64>) {
+                let (x, y, phi) = (self.x as f64, self.y as f64, self.phi as f64);
+                (
+                    Vector3::new(x, y, 0.0),
+                    Rotation3::from_axis_angle(&Vector3::z_axis(), phi),
+                )
+            }
+            fn minus(&self, o: &Self) -> SVector<f64, 3> {
+                (self.to_vector() - o.to_vector()).cast()
+            }
+        }
+
+        impl TestPose<6> for SpatialPose<$t> {
+            fn iso(&self) -> (Vector3<f64>, Rotation3<f64>) {
+                (
+                    self.position.cast(),
+                    Rotation3::from_matrix_unchecked(self.rotation.matrix().cast()),
+                )
+            }
+            fn minus(&self, o: &Self) -> SVector<f64, 6> {
+                let (p, r) = self.iso();
+                let (po, ro) = o.iso();
+                let w = log_map(&(r * ro.inverse()));
+                SVector::<f64, 6>::from_iterator((p - po).iter().chain(w.iter()).copied())
+            }
+        }
+    };
+}
+
+test_pose!(f64);
+test_pose!(f32);
+
+/// The rotation vector of `r` (the log map of SO(3)), accurate for small
+/// angles, where `acos` of the trace is not.
+pub fn log_map(r: &Rotation3<f64>) -> Vector3<f64> {
+    let m = r.matrix();
+    let v = Vector3::new(
+        m[(2, 1)] - m[(1, 2)],
+        m[(0, 2)] - m[(2, 0)],
+        m[(1, 0)] - m[(0, 1)],
+    ) / 2.0;
+    let s = v.norm();
+    let c = (m.trace() - 1.0) / 2.0;
+    let theta = s.atan2(c);
+    if s < 1e-9 {
+        v * (1.0 + theta * theta / 6.0)
+    } else if theta > 3.0 {
+        // Near π the antisymmetric part vanishes; Rotation3 is accurate there.
+        r.scaled_axis()
+    } else {
+        v * (theta / s)
+    }
+}
+
+/// `max(1, |x|)`: the scale relative tolerances are taken against.
+pub fn scale(x: f64) -> f64 {
+    x.abs().max(1.0)
+}
