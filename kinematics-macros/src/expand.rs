@@ -52,7 +52,13 @@ pub(crate) fn generate(model: &model::Model) -> syn::Result<(TokenStream, String
 /// The formatted expansion of a declaration, for tests and inspection.
 #[cfg(test)]
 pub(crate) fn source(input: TokenStream) -> Result<String, String> {
-    let decl: LegDecl = syn::parse2(input).map_err(|e| e.to_string())?;
-    let model = model::check(decl).map_err(|e| e.to_string())?;
-    generate(&model).map(|(_, s)| s).map_err(|e| e.to_string())
+    let all = |e: syn::Error| {
+        e.into_iter()
+            .map(|e| e.to_string())
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let decl: LegDecl = syn::parse2(input).map_err(all)?;
+    let model = model::check(decl).map_err(all)?;
+    generate(&model).map(|(_, s)| s).map_err(all)
 }

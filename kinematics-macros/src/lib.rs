@@ -8,6 +8,11 @@
 //!
 //! See the `kinematics` facade crate for the language and examples.
 
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
+
 mod emit;
 mod expand;
 mod expr;

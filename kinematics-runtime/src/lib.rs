@@ -8,6 +8,10 @@
 //! The closed-loop assembly of several legs into a parallel manipulator builds
 //! on [`Leg`] and lives here too.
 #![cfg_attr(not(feature = "std"), no_std)]
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
 
 mod leg;
 mod pose;

@@ -25,6 +25,7 @@ pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
 
     let params = declare_params(&decl.stmts, &mut errors);
     let mut joints: Vec<Joint> = Vec::new();
+    let mut joint_names: Vec<Ident> = Vec::new();
     let mut chain = Vec::new();
     let mut used = vec![false; params.len()];
     let mut mark_used = |c: &Const| c.for_each_param(&mut |i| used[i] = true);
@@ -33,7 +34,9 @@ pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
         match stmt {
             Stmt::Param(_) => {}
             Stmt::Joint(j) => {
-                if let Some((joint, axis)) = joint(j, space, &params, &joints, &mut errors) {
+                let valid = joint(j, space, &params, &joint_names, &mut errors);
+                joint_names.push(j.name.clone());
+                if let Some((joint, axis)) = valid {
                     chain.push(Element::Joint {
                         index: joints.len(),
                         axis,
@@ -86,7 +89,7 @@ pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
         }
     }
 
-    if joints.is_empty() && !decl.stmts.iter().any(|s| matches!(s, Stmt::Joint(_))) {
+    if joint_names.is_empty() {
         errors.at(
             &decl.name,
             "a leg needs at least one joint: add `revolute q about z;` or `prismatic d along x;`",
@@ -171,12 +174,12 @@ fn joint(
     decl: &JointDecl,
     space: Space,
     params: &[Ident],
-    earlier: &[Joint],
+    earlier: &[Ident],
     errors: &mut Errors,
 ) -> Option<(Joint, Axis)> {
     let mut ok = true;
     let name = &decl.name;
-    if earlier.iter().any(|j| &j.name == name) {
+    if earlier.contains(name) {
         errors.at(name, format!("joint `{name}` is declared twice"));
         ok = false;
     } else if params.contains(name) {

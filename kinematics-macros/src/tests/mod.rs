@@ -1,1 +1,140 @@
+//! In-process expansion tests: snapshots of the formatted output of the
+//! reference legs, determinism, and the simplifier.
 
+mod graph;
+
+use quote::quote;
+
+use crate::expand::source;
+
+fn expand(tokens: proc_macro2::TokenStream) -> String {
+    match source(tokens) {
+        Ok(s) => s,
+        Err(e) => panic!("expansion failed: {e}"),
+    }
+}
+
+fn paper_rpr() -> proc_macro2::TokenStream {
+    quote! {
+        /// The paper's R-P-R leg (SPEC §10).
+        pub planar leg PaperRpr {
+            param bx, by, x1, x2, x3;
+            translate(bx, by);
+            revolute theta about z;
+            translate(x1, 0.0);
+            prismatic rho along x, active;
+            translate(x2, 0.0);
+            revolute psi about z;
+            translate(x3, 0.0);
+        }
+    }
+}
+
+fn ups() -> proc_macro2::TokenStream {
+    quote! {
+        /// The U-P-S leg of a Stewart-Gough platform.
+        pub spatial leg Ups {
+            param bx, by, bz, px, py, pz;
+            translate(bx, by, bz);
+            revolute u1 about x;
+            revolute u2 about y;
+            prismatic d along z, active;
+            revolute s1 about x;
+            revolute s2 about y;
+            revolute s3 about z;
+            translate(-px, -py, -pz);
+        }
+    }
+}
+
+fn ur5() -> proc_macro2::TokenStream {
+    quote! {
+        /// A 6R arm with UR5 constants (standard DH, metres).
+        pub spatial leg Ur5 {
+            revolute q1 about z, active;
+            translate(0, 0, 0.089159);
+            rotate(x, pi / 2);
+            revolute q2 about z, active;
+            translate(-0.425, 0, 0);
+            revolute q3 about z, active;
+            translate(-0.39225, 0, 0);
+            revolute q4 about z, active;
+            translate(0, 0, 0.10915);
+            rotate(x, pi / 2);
+            revolute q5 about z, active;
+            translate(0, 0, 0.09465);
+            rotate(x, -pi / 2);
+            revolute q6 about z, active;
+            translate(0, 0, 0.0823);
+        }
+    }
+}
+
+#[test]
+fn snapshot_paper_rpr() {
+    insta::assert_snapshot!("paper_rpr", expand(paper_rpr()));
+}
+
+#[test]
+fn snapshot_ups() {
+    insta::assert_snapshot!("ups", expand(ups()));
+}
+
+#[test]
+fn snapshot_ur5() {
+    insta::assert_snapshot!("ur5", expand(ur5()));
+}
+
+#[test]
+fn expansion_is_deterministic() {
+    for leg in [paper_rpr(), ups(), ur5()] {
+        assert_eq!(expand(leg.clone()), expand(leg));
+    }
+}
+
+#[test]
+fn one_sin_cos_per_joint_angle() {
+    let ur5 = expand(ur5());
+    let functions: Vec<&str> = ur5.split("pub fn ").skip(1).collect();
+    assert_eq!(functions.len(), 5);
+    for f in &functions {
+        for q in 1..=6 {
+            let calls = f.matches(&format!("q{q}.sin_cos()")).count();
+            assert!(
+                calls <= 1,
+                "q{q} has {calls} sin_cos calls in `{}`",
+                &f[..20]
+            );
+        }
+        assert!(!f.contains(".sin()") && !f.contains(".cos()"));
+    }
+    // The pose depends on every joint, each through one `sin_cos`.
+    for q in 1..=6 {
+        assert_eq!(functions[0].matches(&format!("q{q}.sin_cos()")).count(), 1);
+    }
+}
+
+#[test]
+fn semantic_errors_are_reported_together() {
+    let err = source(quote! {
+        planar leg Bad {
+            param a, a;
+            revolute q about x;
+            prismatic d along (0, 0, 0);
+            revolute q about z;
+            translate(b, 0);
+        }
+    })
+    .err()
+    .unwrap_or_default();
+    for needle in [
+        "parameter `a` is declared twice",
+        "rotates only about `z`",
+        "the zero vector is not an axis",
+        "joint `q` is declared twice",
+        "undeclared parameter `b`",
+        "parameter `a` is declared but never used",
+    ] {
+        assert!(err.contains(needle), "missing `{needle}` in: {err}");
+    }
+}
