@@ -20,7 +20,7 @@ pub(crate) fn leg(input: TokenStream) -> TokenStream {
         Ok((items, _)) => items,
         Err(e) => {
             let errors = e.into_compile_error();
-            quote!(#errors #vis struct #name;)
+            quote!(#errors #[allow(dead_code)] #vis struct #name;)
         }
     }
 }

@@ -65,8 +65,7 @@ fn parse_unary(input: ParseStream) -> Result<ConstExpr> {
 }
 
 fn parse_atom(input: ParseStream) -> Result<ConstExpr> {
-    let lookahead = input.lookahead1();
-    if lookahead.peek(LitFloat) {
+    if input.peek(LitFloat) {
         let lit: LitFloat = input.parse()?;
         check_suffix(lit.suffix(), &lit)?;
         let value = lit.base10_parse::<f64>()?;
@@ -74,7 +73,7 @@ fn parse_atom(input: ParseStream) -> Result<ConstExpr> {
             tokens: lit.into_token_stream(),
             kind: ExprKind::Number(value),
         })
-    } else if lookahead.peek(LitInt) {
+    } else if input.peek(LitInt) {
         let lit: LitInt = input.parse()?;
         check_suffix(lit.suffix(), &lit)?;
         let value = lit.base10_parse::<f64>()?;
@@ -82,7 +81,7 @@ fn parse_atom(input: ParseStream) -> Result<ConstExpr> {
             tokens: lit.into_token_stream(),
             kind: ExprKind::Number(value),
         })
-    } else if lookahead.peek(Ident) {
+    } else if input.peek(Ident) {
         let name: Ident = input.parse()?;
         if input.peek(syn::token::Paren) {
             let content;
@@ -102,7 +101,7 @@ fn parse_atom(input: ParseStream) -> Result<ConstExpr> {
             tokens: name.to_token_stream(),
             kind: ExprKind::Name(name),
         })
-    } else if lookahead.peek(syn::token::Paren) {
+    } else if input.peek(syn::token::Paren) {
         let content;
         let parens = parenthesized!(content in input);
         let inner: ConstExpr = content.parse()?;
@@ -116,7 +115,7 @@ fn parse_atom(input: ParseStream) -> Result<ConstExpr> {
             kind: inner.kind,
         })
     } else {
-        Err(lookahead.error())
+        Err(input.error("expected a constant: a number, a parameter name, `pi`, a function such as `sqrt(…)`, or `(`"))
     }
 }
 

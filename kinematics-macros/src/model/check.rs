@@ -7,14 +7,14 @@ use syn::{Attribute, Ident, Path};
 
 use super::consts::lower;
 use super::{Axis, Const, Element, Errors, Joint, JointKind, MAX_JOINTS, Model, Space};
-use crate::lang::ast::{AxisSpec, ConstExpr, JointDecl, LegDecl, Stmt};
+use crate::lang::ast::{AxisSpec, ConstExpr, ExprKind, JointDecl, LegDecl, Stmt};
 
 /// Checks a parsed declaration. All errors, syntax ones first, come back
 /// combined into one `syn::Error`.
 pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
     let mut errors = Errors::default();
-    for e in decl.syntax_errors {
-        errors.push(e);
+    for e in &decl.syntax_errors {
+        errors.push(e.clone());
     }
     let (docs, krate) = attributes(decl.attrs, &mut errors);
     let space = if decl.space == "planar" {
@@ -27,8 +27,7 @@ pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
     let mut joints: Vec<Joint> = Vec::new();
     let mut joint_names: Vec<Ident> = Vec::new();
     let mut chain = Vec::new();
-    let mut used = vec![false; params.len()];
-    let mut mark_used = |c: &Const| c.for_each_param(&mut |i| used[i] = true);
+    let used = params_named(&decl.stmts, &params);
 
     for stmt in &decl.stmts {
         match stmt {
@@ -73,23 +72,21 @@ pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
                         [None] => continue,
                         _ => Const::ZERO,
                     };
-                    let t = [x.clone(), y.clone(), z];
-                    t.iter().for_each(&mut mark_used);
-                    chain.push(Element::Translate(t));
+                    chain.push(Element::Translate([x.clone(), y.clone(), z]));
                 }
             }
             Stmt::Rotate { axis, angle, .. } => {
                 let axis = resolve_axis(axis, space, "rotate", &mut errors);
                 let angle = lower(angle, &params, &mut errors);
                 if let (Some(axis), Some(angle)) = (axis, angle) {
-                    mark_used(&angle);
                     chain.push(Element::Rotate { axis, angle });
                 }
             }
         }
     }
 
-    if joint_names.is_empty() {
+    // A statement that did not parse may have been a joint.
+    if joint_names.is_empty() && decl.syntax_errors.is_empty() {
         errors.at(
             &decl.name,
             "a leg needs at least one joint: add `revolute q about z;` or `prismatic d along x;`",
@@ -120,6 +117,46 @@ pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
         joints,
         chain,
     })
+}
+
+/// Which parameters some expression names, valid or not: a parameter used
+/// in a rejected expression is not also reported as unused.
+fn params_named(stmts: &[Stmt], params: &[Ident]) -> Vec<bool> {
+    fn visit(e: &ConstExpr, params: &[Ident], used: &mut [bool]) {
+        match &e.kind {
+            ExprKind::Number(_) => {}
+            ExprKind::Name(n) => {
+                if let Some(i) = params.iter().position(|p| p == n) {
+                    used[i] = true;
+                }
+            }
+            ExprKind::Call(_, a) | ExprKind::Neg(a) => visit(a, params, used),
+            ExprKind::Binary(_, a, b) => {
+                visit(a, params, used);
+                visit(b, params, used);
+            }
+        }
+    }
+    let mut used = vec![false; params.len()];
+    for stmt in stmts {
+        let exprs: Vec<&ConstExpr> = match stmt {
+            Stmt::Translate { args, .. } => args.iter().collect(),
+            Stmt::Rotate { axis, angle, .. } => axis_exprs(axis).chain([angle]).collect(),
+            Stmt::Joint(j) => axis_exprs(&j.axis).collect(),
+            Stmt::Param(_) => Vec::new(),
+        };
+        for e in exprs {
+            visit(e, params, &mut used);
+        }
+    }
+    used
+}
+
+fn axis_exprs(axis: &AxisSpec) -> impl Iterator<Item = &ConstExpr> {
+    match axis {
+        AxisSpec::Vector { components, .. } => components.iter(),
+        AxisSpec::Named { .. } => [].iter(),
+    }
 }
 
 /// Keeps doc comments, reads `#[kinematics(crate = path)]`, refuses the rest.

@@ -28,19 +28,6 @@ impl Const {
             _ => None,
         }
     }
-
-    /// Calls `f` on every parameter index the constant uses.
-    pub(crate) fn for_each_param(&self, f: &mut impl FnMut(usize)) {
-        match self {
-            Const::Number(_) => {}
-            Const::Param(i) => f(*i),
-            Const::Neg(a) | Const::Sin(a) | Const::Cos(a) => a.for_each_param(f),
-            Const::Add(a, b) | Const::Sub(a, b) | Const::Mul(a, b) => {
-                a.for_each_param(f);
-                b.for_each_param(f);
-            }
-        }
-    }
 }
 
 /// Resolves names against `params` and folds literal parts. Returns `None`

@@ -1,0 +1,7 @@
+kinematics::leg! {
+    planar leg L {
+        prismatic d along z;
+    }
+}
+
+fn main() {}

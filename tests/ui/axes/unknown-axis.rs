@@ -1,0 +1,7 @@
+kinematics::leg! {
+    spatial leg L {
+        revolute q1 about w;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,7 @@
+kinematics::leg! {
+    spatial leg L {
+        prismatic d along (0, 0, 0);
+    }
+}
+
+fn main() {}

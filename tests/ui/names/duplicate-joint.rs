@@ -1,0 +1,8 @@
+kinematics::leg! {
+    planar leg L {
+        revolute q1 about z;
+        revolute q1 about z;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,7 @@
+kinematics::leg! {
+    planar leg L {
+        revolute q about z;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,9 @@
+kinematics::leg! {
+    planar leg L {
+        param a, b;
+        revolute q1 about z;
+        translate(a, 0.0);
+    }
+}
+
+fn main() {}

@@ -1,0 +1,7 @@
+kinematics::leg! {
+    planar leg L {
+        revolute q1 about z, actuated;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,7 @@
+kinematics::leg! {
+    planar Rpr {
+        revolute q1 about z;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,7 @@
+kinematics::leg! {
+    cylindrical leg L {
+        revolute q1 about z;
+    }
+}
+
+fn main() {}
