@@ -1,10 +1,10 @@
 //! The `leg!` procedural macro: a declarative description of a serial leg
 //! in, specialised closed-form kinematics out.
 //!
-//! This file is only the door. Behind it, one module per layer:
-//! [`lang`] reads the leg language, [`model`] checks it, [`kin`] builds the
-//! kinematics on the expression graph of [`expr`], and [`emit`] writes Rust.
-//! The pipeline itself is [`expand`].
+//! This file is only the door. Behind it, one module per layer: `lang`
+//! reads the leg language, `model` checks it, `kin` builds the kinematics on
+//! the expression graph of `expr`, and `emit` writes Rust. The pipeline
+//! itself is `expand`.
 //!
 //! See the `kinematics` facade crate for the language and examples.
 

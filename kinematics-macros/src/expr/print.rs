@@ -68,10 +68,10 @@ pub(crate) fn display_name(name: &str) -> String {
     ];
     // `theta1` → `θ1`, `theta_2` → `θ_2`.
     for (word, letter) in GREEK {
-        if let Some(rest) = name.strip_prefix(word) {
-            if rest.is_empty() || rest.starts_with(|c: char| c.is_ascii_digit() || c == '_') {
-                return format!("{letter}{rest}");
-            }
+        if let Some(rest) = name.strip_prefix(word)
+            && (rest.is_empty() || rest.starts_with(|c: char| c.is_ascii_digit() || c == '_'))
+        {
+            return format!("{letter}{rest}");
         }
     }
     name.to_string()

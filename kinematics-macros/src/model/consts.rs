@@ -98,7 +98,7 @@ pub(crate) fn lower(expr: &ConstExpr, params: &[syn::Ident], errors: &mut Errors
                 (BinOp::Add, Some(x), Some(y)) => Const::Number(x + y),
                 (BinOp::Sub, Some(x), Some(y)) => Const::Number(x - y),
                 (BinOp::Mul, Some(x), Some(y)) => Const::Number(x * y),
-                (BinOp::Div, _, Some(y)) if y == 0.0 => {
+                (BinOp::Div, _, Some(0.0)) => {
                     errors.at(&b.tokens, "division by zero");
                     return None;
                 }
@@ -119,11 +119,11 @@ pub(crate) fn lower(expr: &ConstExpr, params: &[syn::Ident], errors: &mut Errors
             }
         }
     };
-    if let Const::Number(v) = c {
-        if !v.is_finite() {
-            errors.at(&expr.tokens, "this constant overflows an `f64`");
-            return None;
-        }
+    if let Const::Number(v) = c
+        && !v.is_finite()
+    {
+        errors.at(&expr.tokens, "this constant overflows an `f64`");
+        return None;
     }
     Some(c)
 }

@@ -1,0 +1,83 @@
+//! Declares legs through the facade and calls every generated function in
+//! `f32`, without `std`.
+#![no_std]
+
+use core::panic::PanicInfo;
+
+use kinematics::__private::nalgebra::{Vector3, Vector6};
+use kinematics::Leg;
+
+kinematics::leg! {
+    /// The paper's R-P-R leg.
+    planar leg Rpr {
+        param bx, by, a, b, c;
+        translate(bx, by);
+        revolute theta about z;
+        translate(a, 0.0);
+        prismatic rho along x, active;
+        translate(b, 0.0);
+        revolute psi about z;
+        translate(c, 0.0);
+    }
+}
+
+kinematics::leg! {
+    /// The U-P-S leg of a Stewart-Gough platform.
+    spatial leg Ups {
+        param bx, by, px, py;
+        translate(bx, by, 0);
+        revolute u1 about x;
+        revolute u2 about y;
+        prismatic d along z, active;
+        revolute s1 about x;
+        revolute s2 about y;
+        revolute s3 about z;
+        translate(-px, -py, 0);
+    }
+}
+
+/// Every planar leg function, reduced to one number so none is optimised out.
+#[unsafe(no_mangle)]
+pub extern "C" fn rpr_check(theta: f32, rho: f32, psi: f32) -> f32 {
+    let params = RprParams {
+        bx: 0.0,
+        by: 0.0,
+        a: 0.5,
+        b: 0.5,
+        c: 1.0,
+    };
+    let q = Vector3::new(theta, rho, psi);
+    let q_dot = Vector3::new(0.1, -0.2, 0.3);
+    let pose = Rpr::pose(&q, &params);
+    let j = Rpr::jacobian(&q, &params);
+    let partials = Rpr::jacobian_partials(&q, &params);
+    let j_dot = Rpr::jacobian_dot(&q, &q_dot, &params);
+    let all = <Rpr as Leg<3, 3>>::kinematics(&q, &q_dot, &params);
+    pose.x + j.sum() + partials[2].sum() + j_dot.sum() + all.jacobian_dot.sum()
+}
+
+/// Every spatial leg function, reduced to one number.
+#[unsafe(no_mangle)]
+pub extern "C" fn ups_check(d: f32) -> f32 {
+    let params = UpsParams {
+        bx: 1.0,
+        by: 0.0,
+        px: 0.2,
+        py: 0.1,
+    };
+    let q = Vector6::new(0.1, -0.2, d, 0.3, 0.2, -0.1);
+    let pose = Ups::pose(&q, &params);
+    let j = Ups::jacobian(&q, &params);
+    let partials = Ups::jacobian_partials(&q, &params);
+    let all = Ups::kinematics(&q, &q, &params);
+    pose.position.x
+        + pose.rotation.matrix().sum()
+        + j.sum()
+        + partials[5].sum()
+        + all.jacobian_dot.sum()
+}
+
+#[panic_handler]
+fn panic(_: &PanicInfo) -> ! {
+    loop {}
+}
