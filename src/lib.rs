@@ -3,7 +3,68 @@
 //! This facade is the one dependency a user adds. It re-exports the
 //! [`leg!`] macro, which expands a declarative description of a serial leg
 //! into specialised closed-form forward kinematics, Jacobian and Jacobian
-//! derivatives, and the runtime those legs plug into.
+//! derivatives, and the runtime those legs plug into ([`Leg`], the pose
+//! types). Everything works without `std` (disable the default `std`
+//! feature) and in `f32` as in `f64`.
+//!
+//! # The leg language
+//!
+//! One `leg!` declares one leg *type*: a chain of elementary transforms from
+//! the base to the platform, applied left to right, each in the frame the
+//! previous ones leave.
+//!
+//! ```text
+//! /// Docs, passed through to the generated type.
+//! pub planar leg Name {          // `planar` (SE(2)) or `spatial` (SE(3)); any visibility
+//!     param a, b;                // run-time geometry: fields of the `NameParams<T>` struct
+//!     revolute q1 about z;       // a joint: name, axis; passive unless marked `active`
+//!     prismatic d along x, active;
+//!     translate(a, 0.5 * b);     // constant translation: 2 components planar, 3 spatial
+//!     rotate(z, pi / 2);         // constant rotation about an axis by an angle
+//! }
+//! ```
+//!
+//! - **Axes** are `x`, `y`, `z`, their negations `-x`, `-y`, `-z`, or a
+//!   vector of numbers `(0, 0.6, 0.8)`, normalised at expansion (the zero
+//!   vector is an error). A planar leg rotates only about `±z` and translates
+//!   only in the plane.
+//! - **Constants** are numbers (folded at expansion), `pi`, declared
+//!   parameters, `+ - * /` (dividing by numbers only), unary `-`,
+//!   parentheses, and `sin`, `cos`, `tan`, `sqrt` of numbers (`sin` and
+//!   `cos` also of parameters). Numbers take no type suffix: the scalar type
+//!   is the caller's.
+//! - **Names** of joints and parameters are distinct; the generated code
+//!   reserves `q`, `q_dot`, `params`, `zero`, `one`, `pi`, `T`, `t0…`,
+//!   `k0…`, and names starting `sin_`, `cos_` or `_`, or ending `_dot`.
+//! - `#[kinematics(crate = path)]` on the declaration names the crate the
+//!   generated code refers to, when it is used without this facade.
+//!
+//! Mistakes are compile errors at the offending token; every semantic
+//! mistake of a declaration is reported in the same build.
+//!
+//! # What a declaration expands to
+//!
+//! For `pub planar leg Rpr { … }` with `n` joints and `m` task rows (3
+//! planar, 6 spatial): a unit struct `Rpr`, a `RprParams<T>` struct when the
+//! leg has parameters (else the functions take `&()`), and, generic over
+//! `T: RealField + Copy`:
+//!
+//! | function | returns |
+//! |---|---|
+//! | `Rpr::pose(&q, &params)` | [`PlanarPose`] `(x, y, φ)` or [`SpatialPose`] `(p, R)` |
+//! | `Rpr::jacobian(&q, &params)` | `SMatrix<T, m, n>`: planar `∂(x, y, φ)/∂q`; spatial `∂p/∂q` over world-frame angular velocity columns |
+//! | `Rpr::jacobian_partials(&q, &params)` | `[SMatrix<T, m, n>; n]`, `∂J/∂q_k` |
+//! | `Rpr::jacobian_dot(&q, &q_dot, &params)` | `J̇ = Σ_k ∂J/∂q_k q̇_k` |
+//! | `Rpr::kinematics(&q, &q_dot, &params)` | [`LegKinematics`]: pose, `J` and `J̇` sharing every subexpression |
+//!
+//! The same functions implement [`Leg<m, n>`](Leg), so code can be generic
+//! over legs. Each function's rustdoc shows its closed form and operation
+//! counts, and `Rpr::SOURCE` holds the whole generated code, formatted
+//! (`cargo run --example inspect` prints it for the paper's leg).
+//!
+//! # Examples
+//!
+//! The R-P-R leg of a 3-RPR robot, at the paper's Table 1:
 //!
 //! ```
 //! kinematics::leg! {
@@ -24,6 +85,35 @@
 //! let q = nalgebra::Vector3::new(core::f64::consts::FRAC_PI_3, 1.0, 0.0);
 //! let pose = Rpr::pose(&q, &params);
 //! assert!((pose.x - 1.5).abs() < 1e-12);
+//! assert!((pose.y - 2.598076211353316).abs() < 1e-12);
+//! // ∂x/∂ρ = cos θ
+//! assert!((Rpr::jacobian(&q, &params)[(0, 1)] - 0.5).abs() < 1e-12);
+//! ```
+//!
+//! A spatial leg with a universal, a prismatic and a spherical joint (the
+//! U-P-S leg of a Stewart-Gough platform), in `f32`:
+//!
+//! ```
+//! kinematics::leg! {
+//!     pub spatial leg Ups {
+//!         param bx, by, px, py;
+//!         translate(bx, by, 0);
+//!         revolute u1 about x;
+//!         revolute u2 about y;
+//!         prismatic d along z, active;
+//!         revolute s1 about x;
+//!         revolute s2 about y;
+//!         revolute s3 about z;
+//!         translate(-px, -py, 0);
+//!     }
+//! }
+//!
+//! let params = UpsParams { bx: 1.0f32, by: 0.0, px: 0.2, py: 0.0 };
+//! let q = nalgebra::Vector6::new(0.0, 0.0, 0.8, 0.0, 0.0, 0.0);
+//! let pose = Ups::pose(&q, &params);
+//! assert!((pose.position - nalgebra::Vector3::new(0.8, 0.0, 0.8)).norm() < 1e-6);
+//! let j = Ups::jacobian(&q, &params);
+//! assert_eq!(j.column(2).as_slice(), &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]); // ∂p/∂d = z
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 
