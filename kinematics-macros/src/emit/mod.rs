@@ -129,6 +129,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
         quote!(#krate::Joint { name: #jname, kind: #krate::JointKind::#kind, active: #active })
     });
     let n_active = model.joints.iter().filter(|j| j.active).count();
+    let active_flags = model.joints.iter().map(|j| j.active);
     let name_str = name.to_string();
     let leg_doc = spaced(&leg_summary(model, symbols));
     let forward = |f: &str, rates: bool, ret: TokenStream| {
@@ -165,6 +166,15 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
         #params_item
 
         impl #name {
+            /// Number of joints of the leg.
+            pub const N_JOINTS: usize = #n;
+            /// Number of active joints.
+            pub const N_ACTIVE: usize = #n_active;
+            /// Task rows of the leg's space: 3 planar, 6 spatial.
+            pub const TASK_ROWS: usize = #m;
+            /// Which joints are active, in chain order.
+            pub const ACTIVE: [bool; #n] = [#(#active_flags),*];
+
             #(#fns)*
         }
 
@@ -173,7 +183,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             type Params<T: #na::RealField + Copy> = #params_ty;
             const NAME: &'static str = #name_str;
             const JOINTS: [#krate::Joint; #n] = [#(#joint_consts),*];
-            const N_ACTIVE: usize = #n_active;
+            const N_ACTIVE: usize = Self::N_ACTIVE;
             #(#fwd)*
         }
     }
