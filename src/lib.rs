@@ -117,5 +117,5 @@
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 
-pub use kinematics_macros::leg;
+pub use kinematics_macros::{leg, mechanism};
 pub use kinematics_runtime::*;

@@ -18,6 +18,7 @@ mod expand;
 mod expr;
 mod kin;
 mod lang;
+mod mechanism;
 mod model;
 #[cfg(test)]
 mod tests;
@@ -45,4 +46,22 @@ use proc_macro::TokenStream;
 #[proc_macro]
 pub fn leg(input: TokenStream) -> TokenStream {
     expand::leg(input.into()).into()
+}
+
+/// Assembles legs declared with `leg!` into a parallel manipulator.
+///
+/// ```ignore
+/// kinematics::mechanism! {
+///     /// A 3-RPR planar parallel robot.
+///     pub planar mechanism ThreeRpr {
+///         legs: Rpr, Rpr, Rpr;
+///         task: x, y, phi;
+///     }
+/// }
+/// ```
+///
+/// See the `kinematics` crate for what it generates.
+#[proc_macro]
+pub fn mechanism(input: TokenStream) -> TokenStream {
+    mechanism::expand(input.into()).into()
 }

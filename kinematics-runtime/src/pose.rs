@@ -60,3 +60,108 @@ impl<T: RealField + Copy> SpatialPose<T> {
         }
     }
 }
+
+/// A pose whose difference closes a loop: `self ⊖ other` as `M` task rows.
+pub trait TaskPose<T: RealField + Copy, const M: usize>: Copy {
+    /// Planar `(Δx, Δy, wrap(Δφ))`; spatial `(Δp, vee(log(R_self R_otherᵀ)))`,
+    /// the rotation error in the base frame.
+    fn error(&self, other: &Self) -> nalgebra::SVector<T, M>;
+
+    /// Whether every component is finite.
+    fn is_finite(&self) -> bool;
+}
+
+impl<T: RealField + Copy> TaskPose<T, 3> for PlanarPose<T> {
+    fn error(&self, other: &Self) -> Vector3<T> {
+        Vector3::new(
+            self.x - other.x,
+            self.y - other.y,
+            wrap_angle(self.phi - other.phi),
+        )
+    }
+
+    fn is_finite(&self) -> bool {
+        self.x.is_finite() && self.y.is_finite() && self.phi.is_finite()
+    }
+}
+
+impl<T: RealField + Copy> TaskPose<T, 6> for SpatialPose<T> {
+    fn error(&self, other: &Self) -> nalgebra::SVector<T, 6> {
+        let dp = self.position - other.position;
+        let w = log_so3(&(self.rotation.matrix() * other.rotation.matrix().transpose()));
+        nalgebra::SVector::<T, 6>::new(dp.x, dp.y, dp.z, w.x, w.y, w.z)
+    }
+
+    fn is_finite(&self) -> bool {
+        self.position.iter().all(|v| v.is_finite())
+            && self.rotation.matrix().iter().all(|v| v.is_finite())
+    }
+}
+
+/// An angle wrapped to `(−π, π]`.
+///
+/// ```
+/// use core::f64::consts::PI;
+/// assert!((kinematics_runtime::wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+/// assert_eq!(kinematics_runtime::wrap_angle(-PI), PI);
+/// ```
+pub fn wrap_angle<T: RealField + Copy>(a: T) -> T {
+    let pi = T::pi();
+    let two_pi = T::two_pi();
+    let w = a - two_pi * ((a + pi) / two_pi).floor();
+    if w <= -pi { w + two_pi } else { w }
+}
+
+/// The rotation vector of a rotation matrix (the log map of SO(3)),
+/// accurate near zero, where `acos` of the trace loses half the digits.
+///
+/// ```
+/// use nalgebra::{Rotation3, Vector3};
+/// let w = Vector3::new(1e-7, -2e-7, 3e-7);
+/// let r = Rotation3::new(w);
+/// assert!((kinematics_runtime::log_so3(r.matrix()) - w).norm() < 1e-20);
+/// ```
+pub fn log_so3<T: RealField + Copy>(m: &Matrix3<T>) -> Vector3<T> {
+    let half = nalgebra::convert::<f64, T>(0.5);
+    let v = Vector3::new(
+        m[(2, 1)] - m[(1, 2)],
+        m[(0, 2)] - m[(2, 0)],
+        m[(1, 0)] - m[(0, 1)],
+    ) * half;
+    let s = v.norm();
+    let c = (m.trace() - T::one()) * half;
+    let theta = s.atan2(c);
+    if theta > nalgebra::convert::<f64, T>(3.0) {
+        // Near π the antisymmetric part vanishes: read the axis from the
+        // symmetric part, `R + Rᵀ = 2 cos θ I + 2 (1 − cos θ) a aᵀ`.
+        let one_minus_c = T::one() - c;
+        let mut axis = Vector3::new(
+            ((m[(0, 0)] - c) / one_minus_c).max(T::zero()).sqrt(),
+            ((m[(1, 1)] - c) / one_minus_c).max(T::zero()).sqrt(),
+            ((m[(2, 2)] - c) / one_minus_c).max(T::zero()).sqrt(),
+        );
+        // Signs relative to the largest component, then along v.
+        let k = axis.imax();
+        for i in 0..3 {
+            if i != k {
+                let sym = m[(i, k)] + m[(k, i)];
+                if sym < T::zero() {
+                    axis[i] = -axis[i];
+                }
+            }
+        }
+        if axis.dot(&v) < T::zero() {
+            axis = -axis;
+        }
+        let n = axis.norm();
+        if n > T::zero() {
+            axis * (theta / n)
+        } else {
+            axis
+        }
+    } else if s < nalgebra::convert::<f64, T>(1e-9) {
+        v * (T::one() + theta * theta / nalgebra::convert::<f64, T>(6.0))
+    } else {
+        v * (theta / s)
+    }
+}

@@ -1,0 +1,133 @@
+//! The items of one mechanism: the struct, its parameters, its sizes and
+//! the `Mechanism` impl.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+use syn::Index;
+
+use super::parse::MechanismDecl;
+use crate::model::Space;
+
+pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
+    let krate = &decl.krate;
+    let na = quote!(#krate::__private::nalgebra);
+    let pv = quote!(#krate::__private);
+    let (name, vis, attrs) = (&decl.name, &decl.vis, &decl.attrs);
+    let params = format_ident!("{}Params", name);
+    let legs = &decl.legs;
+    let nl = Literal::usize_unsuffixed(legs.len());
+    let k = Literal::usize_unsuffixed(task.len());
+    let m = Literal::usize_unsuffixed(decl.space.task_rows());
+    let (space, pose, space_name) = match decl.space {
+        Space::Planar => (quote!(Planar), quote!(#krate::PlanarPose<T>), "planar"),
+        Space::Spatial => (quote!(Spatial), quote!(#krate::SpatialPose<T>), "spatial"),
+    };
+    let sizes = quote!({ #name::TASK_ROWS }, { #name::N_JOINTS }, { #name::N_ACTIVE }, { #name::N_PASSIVE }, { #name::CLOSURE_ROWS });
+    let nc = quote!({ #name::N_JOINTS });
+    let kk = quote!({ #name::TASK_ROWS });
+    let r = quote!({ #name::CLOSURE_ROWS });
+    let offsets: Vec<TokenStream> = (0..legs.len())
+        .map(|i| {
+            let before = &legs[..i];
+            quote!(0 #(+ #before::N_JOINTS)*)
+        })
+        .collect();
+    let idx: Vec<Index> = (0..legs.len()).map(Index::from).collect();
+    let leg_n: Vec<TokenStream> = legs.iter().map(|l| quote!({ #l::N_JOINTS })).collect();
+    let task_rows = task.iter().map(|&t| Literal::usize_unsuffixed(t));
+    let name_str = name.to_string();
+    let msg_dof = format!(
+        "{name}: the legs' active joints must number as many as the task rows (a non-redundant mechanism)"
+    );
+    let msg_rows = format!(
+        "{name}: fewer closure equations than passive joints, so the passive joints are not determined"
+    );
+    let msg_space = format!("{name}: every leg of a {space_name} mechanism must be {space_name}");
+    let params_doc =
+        format!(" Run-time geometry of [`{name}`]: each leg's parameters, in leg order.");
+    quote! {
+        #(#attrs)*
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+        #vis struct #name;
+
+        #[doc = #params_doc]
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #vis struct #params<T: #na::RealField + Copy>(
+            #(pub <#legs as #krate::Leg<#m, #leg_n>>::Params<T>),*
+        );
+
+        impl #name {
+            /// Number of legs.
+            pub const N_LEGS: usize = #nl;
+            /// All joints, `n_c`.
+            pub const N_JOINTS: usize = 0 #(+ #legs::N_JOINTS)*;
+            /// Active joints, `n_a`.
+            pub const N_ACTIVE: usize = 0 #(+ #legs::N_ACTIVE)*;
+            /// Passive joints, `n_p`.
+            pub const N_PASSIVE: usize = Self::N_JOINTS - Self::N_ACTIVE;
+            /// Task rows the legs close on (rows of `J_c`).
+            pub const TASK_ROWS: usize = #k;
+            /// Closure equations: task rows for each leg after the first.
+            pub const CLOSURE_ROWS: usize = #k * (#nl - 1);
+            const ACTIVE_FLAGS: [bool; #name::N_JOINTS] = #pv::concat_flags::<{ #name::N_JOINTS }>(&[#(&#legs::ACTIVE),*]);
+        }
+
+        const _: () = {
+            assert!(#name::N_ACTIVE == #name::TASK_ROWS, #msg_dof);
+            assert!(#name::CLOSURE_ROWS >= #name::N_PASSIVE, #msg_rows);
+            #(assert!(#legs::TASK_ROWS == #m, #msg_space);)*
+        };
+
+        impl #krate::Mechanism<#sizes> for #name {
+            type Params<T: #na::RealField + Copy> = #params<T>;
+            type Pose<T: #na::RealField + Copy> = #pose;
+            const NAME: &'static str = #name_str;
+            const SPACE: #krate::SpaceKind = #krate::SpaceKind::#space;
+            const N_LEGS: usize = #nl;
+            const ACTIVE: [usize; #name::N_ACTIVE] = #pv::indices::<#nc, { #name::N_ACTIVE }>(&#name::ACTIVE_FLAGS, true);
+            const PASSIVE: [usize; #name::N_PASSIVE] = #pv::indices::<#nc, { #name::N_PASSIVE }>(&#name::ACTIVE_FLAGS, false);
+            const TASK: [usize; #name::TASK_ROWS] = [#(#task_rows),*];
+            const LEG_OFFSETS: &'static [usize] = &[#(#offsets),*];
+
+            fn closure<T: #na::RealField + Copy>(
+                q_c: &#na::SVector<T, #nc>,
+                q_c_dot: ::core::option::Option<&#na::SVector<T, #nc>>,
+                params: &#params<T>,
+            ) -> #krate::Closure<T, #pose, #kk, #nc, #r> {
+                let legs = [#(#pv::leg_eval::<#legs, T, #m, #leg_n, #nc>(q_c, q_c_dot, #offsets, &params.#idx)),*];
+                #pv::assemble::<T, #pose, #m, #kk, #nc, #r, #nl>(&legs, &<Self as #krate::Mechanism<#sizes>>::TASK)
+            }
+
+            fn task_error<T: #na::RealField + Copy>(target: &#pose, actual: &#pose) -> #na::SVector<T, #kk> {
+                let e = <#pose as #krate::TaskPose<T, #m>>::error(target, actual);
+                let task = <Self as #krate::Mechanism<#sizes>>::TASK;
+                #na::SVector::from_fn(|i, _| e[task[i]])
+            }
+
+            fn pose_is_finite<T: #na::RealField + Copy>(pose: &#pose) -> bool {
+                <#pose as #krate::TaskPose<T, #m>>::is_finite(pose)
+            }
+
+            fn solve_legs<T: #na::RealField + Copy>(
+                target: &#pose,
+                q_c: &mut #na::SVector<T, #nc>,
+                params: &#params<T>,
+                options: &#krate::IkOptions<T>,
+            ) -> #krate::LegsIk<T> {
+                let task = <Self as #krate::Mechanism<#sizes>>::TASK;
+                let mut summary = #krate::LegsIk::new();
+                #(summary.add(#idx, &#pv::leg_ik::<#legs, T, #m, #leg_n, #nc, #kk>(target, q_c, #offsets, &params.#idx, &task, options));)*
+                summary
+            }
+
+            fn leg_conditioning<T: #na::RealField + Copy>(
+                q_c: &#na::SVector<T, #nc>,
+                params: &#params<T>,
+            ) -> #krate::LegConditioning<T> {
+                let task = <Self as #krate::Mechanism<#sizes>>::TASK;
+                let all = [#(#pv::leg_jacobian_conditioning::<#legs, T, #m, #leg_n, #nc, #kk>(q_c, #offsets, &params.#idx, &task)),*];
+                #pv::worst_leg(&all)
+            }
+        }
+    }
+}

@@ -1,0 +1,138 @@
+//! The mechanism declaration and its checks.
+
+use syn::parse::{Parse, ParseStream};
+use syn::{Attribute, Ident, Path, Result, Token, Visibility, braced};
+
+use crate::model::{Errors, Space};
+
+pub(crate) struct MechanismDecl {
+    pub(crate) attrs: Vec<Attribute>,
+    pub(crate) vis: Visibility,
+    pub(crate) space: Space,
+    pub(crate) name: Ident,
+    pub(crate) legs: Vec<Path>,
+    pub(crate) task: Vec<Ident>,
+    pub(crate) krate: Path,
+}
+
+fn expect_word(input: ParseStream, word: &str, hint: &str) -> Result<Ident> {
+    let ident: Ident = input.parse().map_err(|e| syn::Error::new(e.span(), hint))?;
+    if ident != word {
+        return Err(syn::Error::new_spanned(&ident, hint));
+    }
+    Ok(ident)
+}
+
+impl Parse for MechanismDecl {
+    fn parse(input: ParseStream) -> Result<Self> {
+        let mut attrs = input.call(Attribute::parse_outer)?;
+        let vis: Visibility = input.parse()?;
+        let space_kw: Ident = input.parse()?;
+        let space = match space_kw.to_string().as_str() {
+            "planar" => Space::Planar,
+            "spatial" => Space::Spatial,
+            other => {
+                return Err(syn::Error::new_spanned(
+                    &space_kw,
+                    format!("unknown mechanism space `{other}`: expected `planar` or `spatial`"),
+                ));
+            }
+        };
+        expect_word(input, "mechanism", "expected `mechanism` after the space")?;
+        let name: Ident = input.parse()?;
+        let content;
+        braced!(content in input);
+        expect_word(&content, "legs", "expected `legs: LegA, LegB, …;`")?;
+        content.parse::<Token![:]>()?;
+        let mut legs = Vec::new();
+        while !content.peek(Token![;]) {
+            legs.push(content.parse::<Path>()?);
+            if !content.peek(Token![;]) {
+                content.parse::<Token![,]>()?;
+            }
+        }
+        content.parse::<Token![;]>()?;
+        expect_word(
+            &content,
+            "task",
+            "expected `task: x, y, phi;` (the rows the legs close on)",
+        )?;
+        content.parse::<Token![:]>()?;
+        let mut task = Vec::new();
+        while !content.peek(Token![;]) {
+            task.push(content.parse::<Ident>()?);
+            if !content.peek(Token![;]) {
+                content.parse::<Token![,]>()?;
+            }
+        }
+        content.parse::<Token![;]>()?;
+        if !content.is_empty() {
+            return Err(content.error("expected the end of the mechanism after `task: …;`"));
+        }
+        let mut krate: Path = syn::parse_quote!(::kinematics);
+        let mut errors = Errors::default();
+        attrs.retain(|attr| {
+            if attr.path().is_ident("kinematics") {
+                let r = attr.parse_nested_meta(|meta| {
+                    if meta.path.is_ident("crate") {
+                        krate = meta.value()?.parse()?;
+                        Ok(())
+                    } else {
+                        Err(meta.error("unknown `kinematics` option: expected `crate = path`"))
+                    }
+                });
+                if let Err(e) = r {
+                    errors.push(e);
+                }
+                false
+            } else {
+                if !attr.path().is_ident("doc") {
+                    errors.at(attr.path(), "only doc comments and `#[kinematics(crate = path)]` are accepted on a mechanism");
+                }
+                true
+            }
+        });
+        errors.finish()?;
+        Ok(MechanismDecl {
+            attrs,
+            vis,
+            space,
+            name,
+            legs,
+            task,
+            krate,
+        })
+    }
+}
+
+/// Resolves the task rows to indices into the legs' rows: planar `x, y, phi`;
+/// spatial `x, y, z` (position) and `rx, ry, rz` (rotation).
+pub(crate) fn check(decl: &MechanismDecl) -> Result<Vec<usize>> {
+    let mut errors = Errors::default();
+    if decl.legs.len() < 2 {
+        errors.at(&decl.name, "a parallel mechanism needs at least two legs");
+    }
+    let names: &[&str] = match decl.space {
+        Space::Planar => &["x", "y", "phi"],
+        Space::Spatial => &["x", "y", "z", "rx", "ry", "rz"],
+    };
+    let mut rows = Vec::new();
+    for t in &decl.task {
+        match names.iter().position(|n| t == n) {
+            Some(i) if rows.contains(&i) => errors.at(t, format!("task row `{t}` is listed twice")),
+            Some(i) => rows.push(i),
+            None => errors.at(
+                t,
+                format!(
+                    "unknown task row `{t}`: expected one of {}",
+                    names.join(", ")
+                ),
+            ),
+        }
+    }
+    if decl.task.is_empty() {
+        errors.at(&decl.name, "the task needs at least one row");
+    }
+    errors.finish()?;
+    Ok(rows)
+}

@@ -1,0 +1,279 @@
+//! Dense linear algebra on fixed-size matrices of any const size: a
+//! Householder QR for (least-squares) solves and a one-sided Jacobi SVD for
+//! singular values. Both are allocation-free, bounded, and written for
+//! generic `const` sizes, which nalgebra's decompositions (bounded through
+//! typenum) cannot be in generic code.
+
+use nalgebra::{RealField, SMatrix, SVector};
+
+/// A Householder QR factorisation of an `R × C` matrix, `R ≥ C`.
+///
+/// Factor once, then solve for as many right-hand sides as needed: the
+/// closed-loop Jacobian and its derivative share one factorisation of `B_p`.
+#[derive(Clone, Copy, Debug)]
+pub struct Qr<T, const R: usize, const C: usize> {
+    /// `R` above the diagonal, Householder vectors below it.
+    qr: SMatrix<T, R, C>,
+    /// The diagonal of `R`.
+    diag: SVector<T, C>,
+    /// The `β` of each reflector.
+    beta: SVector<T, C>,
+}
+
+impl<T: RealField + Copy, const R: usize, const C: usize> Qr<T, R, C> {
+    /// Factors `a`. Never fails: rank deficiency shows as a small diagonal
+    /// of `R` (see [`Qr::min_abs_diagonal`]), and solving then returns
+    /// non-finite values only if a diagonal entry is exactly zero.
+    pub fn new(mut a: SMatrix<T, R, C>) -> Self {
+        let mut diag = SVector::<T, C>::zeros();
+        let mut beta = SVector::<T, C>::zeros();
+        for k in 0..C.min(R) {
+            let mut norm2 = T::zero();
+            for i in k..R {
+                norm2 += a[(i, k)] * a[(i, k)];
+            }
+            let norm = norm2.sqrt();
+            if norm == T::zero() {
+                continue;
+            }
+            let alpha = if a[(k, k)] > T::zero() { -norm } else { norm };
+            // v = x − α e_k, stored in place; β = 2 / vᵀv.
+            a[(k, k)] -= alpha;
+            let mut vtv = T::zero();
+            for i in k..R {
+                vtv += a[(i, k)] * a[(i, k)];
+            }
+            let b = (T::one() + T::one()) / vtv;
+            for j in k + 1..C {
+                let mut dot = T::zero();
+                for i in k..R {
+                    dot += a[(i, k)] * a[(i, j)];
+                }
+                let f = b * dot;
+                for i in k..R {
+                    let v = a[(i, k)];
+                    a[(i, j)] -= f * v;
+                }
+            }
+            diag[k] = alpha;
+            beta[k] = b;
+        }
+        Qr { qr: a, diag, beta }
+    }
+
+    /// The smallest `|R_kk|`: zero when the matrix is rank deficient, and a
+    /// cheap (not exact) indicator of how close it is.
+    pub fn min_abs_diagonal(&self) -> T {
+        self.diag
+            .iter()
+            .fold(T::max_value().unwrap_or(T::one()), |m, d| m.min(d.abs()))
+    }
+
+    /// The least-squares solution `X` of `A X = B` (the exact one for square,
+    /// invertible `A`).
+    pub fn solve<const K: usize>(&self, b: &SMatrix<T, R, K>) -> SMatrix<T, C, K> {
+        let mut y = *b;
+        // Apply Qᵀ: reflectors in order.
+        for k in 0..C.min(R) {
+            if self.beta[k] == T::zero() {
+                continue;
+            }
+            for col in 0..K {
+                let mut dot = T::zero();
+                for i in k..R {
+                    dot += self.qr[(i, k)] * y[(i, col)];
+                }
+                let f = self.beta[k] * dot;
+                for i in k..R {
+                    y[(i, col)] -= f * self.qr[(i, k)];
+                }
+            }
+        }
+        // Back-substitute with the upper triangle.
+        let mut x = SMatrix::<T, C, K>::zeros();
+        for col in 0..K {
+            for k in (0..C.min(R)).rev() {
+                let mut s = y[(k, col)];
+                for j in k + 1..C {
+                    s -= self.qr[(k, j)] * x[(j, col)];
+                }
+                x[(k, col)] = s / self.diag[k];
+            }
+        }
+        x
+    }
+}
+
+/// Singular values and vectors of an `R × C` matrix, `R ≥ C`, by one-sided
+/// Jacobi rotations: `A = U Σ Vᵀ` with `U` `R × C`.
+#[derive(Clone, Copy, Debug)]
+pub struct Svd<T, const R: usize, const C: usize> {
+    /// Left singular vectors (columns), paired with `singular_values`.
+    pub u: SMatrix<T, R, C>,
+    /// Singular values, largest first.
+    pub singular_values: SVector<T, C>,
+    /// Right singular vectors (columns).
+    pub v: SMatrix<T, C, C>,
+    /// Whether the sweeps met the tolerance within their bound.
+    pub converged: bool,
+}
+
+/// At most this many Jacobi sweeps; a handful suffice in practice.
+const MAX_SWEEPS: usize = 60;
+
+impl<T: RealField + Copy, const R: usize, const C: usize> Svd<T, R, C> {
+    /// Decomposes `a`. Bounded: after [`MAX_SWEEPS`] sweeps it stops and
+    /// says so in `converged`. Non-finite input gives non-finite output.
+    pub fn new(a: SMatrix<T, R, C>) -> Self {
+        let mut u = a;
+        let mut v = SMatrix::<T, C, C>::identity();
+        let eps = T::default_epsilon();
+        let two = T::one() + T::one();
+        let mut converged = false;
+        for _ in 0..MAX_SWEEPS {
+            let mut rotated = false;
+            for p in 0..C {
+                for q in p + 1..C {
+                    let (mut alpha, mut beta, mut gamma) = (T::zero(), T::zero(), T::zero());
+                    for i in 0..R {
+                        alpha += u[(i, p)] * u[(i, p)];
+                        beta += u[(i, q)] * u[(i, q)];
+                        gamma += u[(i, p)] * u[(i, q)];
+                    }
+                    if gamma.abs() <= eps * (alpha * beta).sqrt() || gamma == T::zero() {
+                        continue;
+                    }
+                    rotated = true;
+                    let zeta = (beta - alpha) / (two * gamma);
+                    let sign = if zeta >= T::zero() {
+                        T::one()
+                    } else {
+                        -T::one()
+                    };
+                    let t = sign / (zeta.abs() + (T::one() + zeta * zeta).sqrt());
+                    let c = T::one() / (T::one() + t * t).sqrt();
+                    let s = c * t;
+                    for i in 0..R {
+                        let (up, uq) = (u[(i, p)], u[(i, q)]);
+                        u[(i, p)] = c * up - s * uq;
+                        u[(i, q)] = s * up + c * uq;
+                    }
+                    for i in 0..C {
+                        let (vp, vq) = (v[(i, p)], v[(i, q)]);
+                        v[(i, p)] = c * vp - s * vq;
+                        v[(i, q)] = s * vp + c * vq;
+                    }
+                }
+            }
+            if !rotated {
+                converged = true;
+                break;
+            }
+        }
+        let mut sigma = SVector::<T, C>::zeros();
+        for j in 0..C {
+            let mut n2 = T::zero();
+            for i in 0..R {
+                n2 += u[(i, j)] * u[(i, j)];
+            }
+            sigma[j] = n2.sqrt();
+            if sigma[j] > T::zero() {
+                for i in 0..R {
+                    u[(i, j)] /= sigma[j];
+                }
+            }
+        }
+        // Sort, largest first (selection sort: C is small).
+        for j in 0..C {
+            let mut best = j;
+            for k in j + 1..C {
+                if sigma[k] > sigma[best] {
+                    best = k;
+                }
+            }
+            if best != j {
+                sigma.swap_rows(j, best);
+                u.swap_columns(j, best);
+                v.swap_columns(j, best);
+            }
+        }
+        Svd {
+            u,
+            singular_values: sigma,
+            v,
+            converged,
+        }
+    }
+
+    /// The smallest singular value.
+    pub fn sigma_min(&self) -> T {
+        if C == 0 {
+            T::zero()
+        } else {
+            self.singular_values[C - 1]
+        }
+    }
+
+    /// The largest singular value.
+    pub fn sigma_max(&self) -> T {
+        if C == 0 {
+            T::zero()
+        } else {
+            self.singular_values[0]
+        }
+    }
+
+    /// `σ_max / σ_min` (infinite when `σ_min` is zero).
+    pub fn condition_number(&self) -> T {
+        let min = self.sigma_min();
+        if min == T::zero() {
+            T::max_value().unwrap_or(T::one())
+        } else {
+            self.sigma_max() / min
+        }
+    }
+}
+
+/// Singular values of any `R × C` matrix (through its transpose when it is
+/// wide), smallest last, with the condition number.
+pub fn conditioning<T: RealField + Copy, const R: usize, const C: usize>(
+    a: &SMatrix<T, R, C>,
+) -> Conditioning<T> {
+    if R >= C {
+        let s = Svd::new(*a);
+        Conditioning {
+            sigma_min: s.sigma_min(),
+            sigma_max: s.sigma_max(),
+            converged: s.converged,
+        }
+    } else {
+        let s = Svd::new(a.transpose());
+        Conditioning {
+            sigma_min: s.sigma_min(),
+            sigma_max: s.sigma_max(),
+            converged: s.converged,
+        }
+    }
+}
+
+/// The extreme singular values of a matrix.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Conditioning<T> {
+    /// Smallest singular value: zero at a singularity.
+    pub sigma_min: T,
+    /// Largest singular value.
+    pub sigma_max: T,
+    /// Whether the SVD met its tolerance within its sweep bound.
+    pub converged: bool,
+}
+
+impl<T: RealField + Copy> Conditioning<T> {
+    /// `σ_max / σ_min`, or `T::max_value()` at a singularity.
+    pub fn condition_number(&self) -> T {
+        if self.sigma_min == T::zero() {
+            T::max_value().unwrap_or(T::one())
+        } else {
+            self.sigma_max / self.sigma_min
+        }
+    }
+}

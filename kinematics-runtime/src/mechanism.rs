@@ -1,0 +1,278 @@
+//! A parallel manipulator: legs on one platform, sized at compile time.
+//!
+//! The `mechanism!` macro implements [`Mechanism`] for a set of legs: it
+//! lays their joints out in `q_c` and evaluates them into the [`Closure`].
+//! Everything else — forward and inverse kinematics, `J_c`, `J̇_c`, the
+//! singularity report — is written once here, on the trait's provided
+//! methods, generic over the sizes:
+//!
+//! - `K`: task rows the mechanism closes on (and rows of `J_c`),
+//! - `NC`, `NA`, `NP`: all, active and passive joints (`NC = NA + NP`),
+//! - `R`: closure equations, `K · (legs − 1)`.
+
+use core::fmt::Debug;
+
+use nalgebra::{RealField, SMatrix, SVector};
+
+use crate::closure::{Closure, columns, select};
+use crate::error::{Input, KinematicsError};
+use crate::leg::SpaceKind;
+use crate::linalg::{Conditioning, Qr, conditioning};
+use crate::solve::{self, FkOptions, ForwardKinematics, IkOptions, InverseKinematics, LegsIk};
+
+/// Which leg is worst conditioned, and how badly.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegConditioning<T> {
+    /// Index of the leg (declaration order, from 0).
+    pub leg: usize,
+    /// Singular values of that leg's Jacobian on the task rows.
+    pub conditioning: Conditioning<T>,
+}
+
+/// Distances to the two kinds of singularity at one configuration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SingularityReport<T> {
+    /// Type II ("parallel"): `B_p` loses rank and the platform gains freedom
+    /// with the actuators locked.
+    pub type_two: Conditioning<T>,
+    /// Type I ("serial"): a leg Jacobian loses rank and an actuator loses
+    /// effect on the platform. The worst leg.
+    pub type_one: LegConditioning<T>,
+}
+
+/// The first-order kinematics of the closed loop at one configuration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Differential<T, const K: usize, const NA: usize, const NP: usize> {
+    /// `∂q_p/∂q_a = −B_p⁻¹ B_a`.
+    pub dqp_dqa: SMatrix<T, NP, NA>,
+    /// `J_c`: `ẋ = J_c q̇_a` on the task rows.
+    pub jacobian: SMatrix<T, K, NA>,
+    /// `J̇_c(q, q̇_a)` (zero when no `q̇_a` was given).
+    pub jacobian_dot: SMatrix<T, K, NA>,
+    /// `q̇_p = ∂q_p/∂q_a q̇_a` (zero when no `q̇_a` was given).
+    pub q_p_dot: SVector<T, NP>,
+}
+
+/// A parallel manipulator of `NC` joints (`NA` active, `NP` passive) closing
+/// on `K` task rows with `R` closure equations. Implemented by `mechanism!`.
+pub trait Mechanism<
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>: Sized
+{
+    /// Each leg's parameters, in leg order.
+    type Params<T: RealField + Copy>: Copy + Debug;
+    /// The platform pose (the legs' pose type).
+    type Pose<T: RealField + Copy>: Copy + Debug;
+
+    /// The mechanism's name in its declaration.
+    const NAME: &'static str;
+    /// Planar or spatial.
+    const SPACE: SpaceKind;
+    /// Number of legs.
+    const N_LEGS: usize;
+    /// Index in `q_c` of each active joint, in `q_a` order (the map `S_a`).
+    const ACTIVE: [usize; NA];
+    /// Index in `q_c` of each passive joint, in `q_p` order (the map `S_p`).
+    const PASSIVE: [usize; NP];
+    /// Which of the legs' task rows the mechanism closes on.
+    const TASK: [usize; K];
+    /// Index in `q_c` of each leg's first joint (the maps `S_j`).
+    const LEG_OFFSETS: &'static [usize];
+
+    /// Evaluates every leg at `q_c` (and `q̇_c`) and assembles the closure.
+    fn closure<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        q_c_dot: Option<&SVector<T, NC>>,
+        params: &Self::Params<T>,
+    ) -> Closure<T, Self::Pose<T>, K, NC, R>;
+
+    /// `target ⊖ actual` on the task rows.
+    fn task_error<T: RealField + Copy>(
+        target: &Self::Pose<T>,
+        actual: &Self::Pose<T>,
+    ) -> SVector<T, K>;
+
+    /// Whether every component of a pose is finite.
+    fn pose_is_finite<T: RealField + Copy>(pose: &Self::Pose<T>) -> bool;
+
+    /// Solves each leg for `target` from the joints in `q_c`, in place.
+    fn solve_legs<T: RealField + Copy>(
+        target: &Self::Pose<T>,
+        q_c: &mut SVector<T, NC>,
+        params: &Self::Params<T>,
+        options: &IkOptions<T>,
+    ) -> LegsIk<T>;
+
+    /// The worst-conditioned leg Jacobian (on the task rows) at `q_c`.
+    fn leg_conditioning<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        params: &Self::Params<T>,
+    ) -> LegConditioning<T>;
+
+    /// `q_c = S_aᵀ q_a + S_pᵀ q_p` (eq. 30).
+    fn compose<T: RealField + Copy>(q_a: &SVector<T, NA>, q_p: &SVector<T, NP>) -> SVector<T, NC> {
+        let mut q_c = SVector::<T, NC>::zeros();
+        for (i, &at) in Self::ACTIVE.iter().enumerate() {
+            q_c[at] = q_a[i];
+        }
+        for (i, &at) in Self::PASSIVE.iter().enumerate() {
+            q_c[at] = q_p[i];
+        }
+        q_c
+    }
+
+    /// `q_a = S_a q_c` (eq. 26).
+    fn active<T: RealField + Copy>(q_c: &SVector<T, NC>) -> SVector<T, NA> {
+        select(q_c, &Self::ACTIVE)
+    }
+
+    /// `q_p = S_p q_c` (eq. 25).
+    fn passive<T: RealField + Copy>(q_c: &SVector<T, NC>) -> SVector<T, NP> {
+        select(q_c, &Self::PASSIVE)
+    }
+
+    /// `S_a` as a matrix, for inspection: the code uses the index map.
+    fn selection_active<T: RealField + Copy>() -> SMatrix<T, NA, NC> {
+        SMatrix::from_fn(|i, c| {
+            if Self::ACTIVE[i] == c {
+                T::one()
+            } else {
+                T::zero()
+            }
+        })
+    }
+
+    /// `S_p` as a matrix, for inspection.
+    fn selection_passive<T: RealField + Copy>() -> SMatrix<T, NP, NC> {
+        SMatrix::from_fn(|i, c| {
+            if Self::PASSIVE[i] == c {
+                T::one()
+            } else {
+                T::zero()
+            }
+        })
+    }
+
+    /// Forward kinematics `F_c` (SPEC §3): Newton on the closure from the
+    /// passive guess `q_p`, with the exact `B_p`.
+    fn forward_kinematics<T: RealField + Copy>(
+        q_a: &SVector<T, NA>,
+        q_p: &SVector<T, NP>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
+        solve::forward_kinematics::<Self, T, K, NC, NA, NP, R>(q_a, q_p, params, options)
+    }
+
+    /// Forward kinematics warm-started from the previous cycle: the first
+    /// guess is the predictor `q_p + (∂q_p/∂q_a) Δq_a`.
+    fn forward_kinematics_warm<T: RealField + Copy>(
+        q_a: &SVector<T, NA>,
+        previous_q_c: &SVector<T, NC>,
+        dqp_dqa: &SMatrix<T, NP, NA>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
+        let guess = Self::passive(previous_q_c) + dqp_dqa * (q_a - Self::active(previous_q_c));
+        Self::forward_kinematics(q_a, &guess, params, options)
+    }
+
+    /// `∂q_p/∂q_a`, `J_c` (SPEC §4) and, given `q̇_a`, `J̇_c` (SPEC §5), at a
+    /// closed configuration `q_c`. One QR factorisation of `B_p` serves both.
+    /// Fails when `σ_min(B_p) < singular_threshold`: there `J_c` does not exist.
+    fn differential<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        q_a_dot: Option<&SVector<T, NA>>,
+        params: &Self::Params<T>,
+        singular_threshold: T,
+    ) -> Result<Differential<T, K, NA, NP>, KinematicsError<T>> {
+        crate::error::check_finite(q_c.as_slice(), Input::JointValues)?;
+        if let Some(v) = q_a_dot {
+            crate::error::check_finite(v.as_slice(), Input::JointRates)?;
+        }
+        let c = Self::closure(q_c, None, params);
+        crate::error::check_finite(c.b.as_slice(), Input::Parameters)?;
+        let b_p = columns(&c.b, &Self::PASSIVE);
+        let b_a = columns(&c.b, &Self::ACTIVE);
+        let qr = Qr::new(b_p);
+        let scale = b_p.amax().max(T::one());
+        if qr.min_abs_diagonal() <= singular_threshold * scale {
+            let sigma_min = conditioning(&b_p).sigma_min;
+            if sigma_min < singular_threshold {
+                return Err(KinematicsError::Singular {
+                    sigma_min,
+                    threshold: singular_threshold,
+                });
+            }
+        }
+        // M = B_p⁻¹ B_a; ∂q_p/∂q_a = −M; J_c = W Q = W_a − W_p M.
+        let m = qr.solve(&b_a);
+        let w_a = columns(&c.w, &Self::ACTIVE);
+        let w_p = columns(&c.w, &Self::PASSIVE);
+        let jacobian = w_a - w_p * m;
+        let (jacobian_dot, q_p_dot) = match q_a_dot {
+            None => (SMatrix::zeros(), SVector::zeros()),
+            Some(q_a_dot) => {
+                let q_p_dot = -(m * q_a_dot);
+                let q_c_dot = Self::compose(q_a_dot, &q_p_dot);
+                let rates = Self::closure(q_c, Some(&q_c_dot), params);
+                // Ṁ = B_p⁻¹ (Ḃ_a − Ḃ_p M); J̇_c = Ẇ Q − W_p Ṁ.
+                let b_dot_a = columns(&rates.b_dot, &Self::ACTIVE);
+                let b_dot_p = columns(&rates.b_dot, &Self::PASSIVE);
+                let m_dot = qr.solve(&(b_dot_a - b_dot_p * m));
+                let wd_a = columns(&rates.w_dot, &Self::ACTIVE);
+                let wd_p = columns(&rates.w_dot, &Self::PASSIVE);
+                (wd_a - wd_p * m - w_p * m_dot, q_p_dot)
+            }
+        };
+        let out = Differential {
+            dqp_dqa: -m,
+            jacobian,
+            jacobian_dot,
+            q_p_dot,
+        };
+        crate::error::check_finite(out.jacobian.as_slice(), Input::Parameters)?;
+        Ok(out)
+    }
+
+    /// `∂J_c/∂q_a,i`: `J̇_c` along `q̇_a = e_i`.
+    fn jacobian_partial<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        i: usize,
+        params: &Self::Params<T>,
+        singular_threshold: T,
+    ) -> Result<SMatrix<T, K, NA>, KinematicsError<T>> {
+        let mut e = SVector::<T, NA>::zeros();
+        if i < NA {
+            e[i] = T::one();
+        }
+        Ok(Self::differential(q_c, Some(&e), params, singular_threshold)?.jacobian_dot)
+    }
+
+    /// Position inverse kinematics (SPEC §9): each leg solved for `target`
+    /// on its own, from the joints of `seed`.
+    fn inverse_kinematics<T: RealField + Copy>(
+        target: &Self::Pose<T>,
+        seed: &SVector<T, NC>,
+        params: &Self::Params<T>,
+        options: &IkOptions<T>,
+    ) -> Result<InverseKinematics<T, NC, NA>, KinematicsError<T>> {
+        solve::inverse_kinematics::<Self, T, K, NC, NA, NP, R>(target, seed, params, options)
+    }
+
+    /// Distances to Type I and Type II singularities at `q_c`.
+    fn singularities<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        params: &Self::Params<T>,
+    ) -> SingularityReport<T> {
+        let c = Self::closure(q_c, None, params);
+        SingularityReport {
+            type_two: conditioning(&columns(&c.b, &Self::PASSIVE)),
+            type_one: Self::leg_conditioning(q_c, params),
+        }
+    }
+}

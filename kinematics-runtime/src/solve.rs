@@ -1,0 +1,377 @@
+//! The iterative solvers: forward kinematics by Newton on the closure, and
+//! inverse kinematics leg by leg by damped least squares. Both bounded,
+//! both with a typed outcome.
+
+use nalgebra::{RealField, SMatrix, SVector};
+
+use crate::closure::{columns, slice};
+use crate::error::{Input, KinematicsError, check_finite};
+use crate::leg::{Leg, PoseOf};
+use crate::linalg::{Conditioning, Qr, conditioning};
+use crate::mechanism::{LegConditioning, Mechanism};
+use crate::pose::TaskPose;
+
+/// How forward kinematics iterates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FkOptions<T> {
+    /// Newton iterations at most.
+    pub max_iterations: usize,
+    /// Converged when `‖r‖ ≤ tolerance`.
+    pub tolerance: T,
+    /// Levenberg-Marquardt damping `μ` of the step `(B_pᵀB_p + μ²I)⁻¹ B_pᵀ r`;
+    /// zero for the plain Newton step `B_p⁻¹ r`.
+    pub damping: T,
+    /// Singular when `σ_min(B_p)` is under this.
+    pub singular_threshold: T,
+}
+
+impl<T: RealField + Copy> Default for FkOptions<T> {
+    /// 50 iterations, `‖r‖ ≤ 1000 ε`, no damping, `σ_min < √ε` singular.
+    fn default() -> Self {
+        let eps = T::default_epsilon();
+        FkOptions {
+            max_iterations: 50,
+            tolerance: eps * nalgebra::convert::<f64, T>(1000.0),
+            damping: T::zero(),
+            singular_threshold: eps.sqrt(),
+        }
+    }
+}
+
+/// How a forward kinematics solve ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FkStatus {
+    /// The closure residual met the tolerance, away from any singularity.
+    Converged,
+    /// The iteration bound was reached first.
+    DidNotConverge,
+    /// `σ_min(B_p)` is under the threshold (a Type II singularity): the pose
+    /// returned closes the loop but is not determined by `q_a` alone.
+    Singular,
+}
+
+/// The answer of forward kinematics, with how it was reached.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForwardKinematics<T, P, const NC: usize> {
+    /// How the solve ended.
+    pub status: FkStatus,
+    /// The platform pose at `q_c`.
+    pub pose: P,
+    /// All joints: `q_a` as given, `q_p` as solved.
+    pub q_c: SVector<T, NC>,
+    /// Newton steps taken.
+    pub iterations: usize,
+    /// `‖r(q_c)‖` at the answer.
+    pub residual: T,
+    /// `σ_min(B_p)` at the answer.
+    pub sigma_min: T,
+}
+
+pub(crate) fn forward_kinematics<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    q_a: &SVector<T, NA>,
+    q_p: &SVector<T, NP>,
+    params: &M::Params<T>,
+    options: &FkOptions<T>,
+) -> Result<ForwardKinematics<T, M::Pose<T>, NC>, KinematicsError<T>>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    check_finite(q_a.as_slice(), Input::JointValues)?;
+    check_finite(q_p.as_slice(), Input::JointValues)?;
+    let mut q_c = M::compose(q_a, q_p);
+    let mut iterations = 0;
+    let mut status = FkStatus::DidNotConverge;
+    let c = loop {
+        let c = M::closure(&q_c, None, params);
+        check_finite(c.residual.as_slice(), Input::Parameters)?;
+        check_finite(c.b.as_slice(), Input::Parameters)?;
+        if c.residual.norm() <= options.tolerance {
+            status = FkStatus::Converged;
+            break c;
+        }
+        if iterations >= options.max_iterations {
+            break c;
+        }
+        let b_p = columns(&c.b, &M::PASSIVE);
+        let step = if options.damping == T::zero() && R == NP {
+            Qr::new(b_p).solve(&c.residual)
+        } else {
+            let bt = b_p.transpose();
+            let normal =
+                bt * b_p + SMatrix::<T, NP, NP>::identity() * (options.damping * options.damping);
+            Qr::new(normal).solve(&(bt * c.residual))
+        };
+        if step.iter().any(|v| !v.is_finite()) {
+            // B_p is exactly singular: no Newton step exists.
+            status = FkStatus::Singular;
+            break c;
+        }
+        for (i, &at) in M::PASSIVE.iter().enumerate() {
+            q_c[at] -= step[i];
+        }
+        iterations += 1;
+    };
+    let sigma_min = conditioning(&columns(&c.b, &M::PASSIVE)).sigma_min;
+    if sigma_min < options.singular_threshold {
+        status = FkStatus::Singular;
+    }
+    Ok(ForwardKinematics {
+        status,
+        pose: c.pose,
+        q_c,
+        iterations,
+        residual: c.residual.norm(),
+        sigma_min,
+    })
+}
+
+/// How inverse kinematics iterates, leg by leg.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkOptions<T> {
+    /// Iterations per leg at most.
+    pub max_iterations: usize,
+    /// Converged when `‖target ⊖ F_j(q_j)‖ ≤ tolerance` on the task rows.
+    pub tolerance: T,
+    /// Damping `λ` of the step `Jᵀ (J Jᵀ + λ² I)⁻¹ e`.
+    pub damping: T,
+    /// Singular when the smallest singular value of a leg Jacobian (on the
+    /// task rows) is under this: a Type I singularity.
+    pub singular_threshold: T,
+}
+
+impl<T: RealField + Copy> Default for IkOptions<T> {
+    /// 50 iterations, `‖e‖ ≤ 1000 ε`, `λ = √ε`, `σ_min < √ε` singular.
+    fn default() -> Self {
+        let eps = T::default_epsilon();
+        IkOptions {
+            max_iterations: 50,
+            tolerance: eps * nalgebra::convert::<f64, T>(1000.0),
+            damping: eps.sqrt(),
+            singular_threshold: eps.sqrt(),
+        }
+    }
+}
+
+/// How an inverse kinematics solve ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IkStatus {
+    /// Every leg reached the target.
+    Converged,
+    /// Leg `leg` did not within the iteration bound (the target may be out
+    /// of its reach).
+    DidNotConverge {
+        /// The first leg that did not converge.
+        leg: usize,
+    },
+    /// Every leg reached the target, but leg `leg`'s Jacobian is singular
+    /// there (a Type I singularity).
+    Singular {
+        /// The worst leg.
+        leg: usize,
+    },
+}
+
+/// One leg's inverse kinematics.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegIk<T> {
+    /// Whether the leg reached the target.
+    pub converged: bool,
+    /// Iterations taken.
+    pub iterations: usize,
+    /// `‖target ⊖ F_j(q_j)‖` on the task rows at the end.
+    pub residual: T,
+    /// Singular values of the leg Jacobian on the task rows at the end.
+    pub conditioning: Conditioning<T>,
+}
+
+/// Every leg's inverse kinematics, summarised.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegsIk<T> {
+    /// The first leg that did not converge, if any.
+    pub failed: Option<usize>,
+    /// The most iterations any leg took.
+    pub iterations: usize,
+    /// The largest residual.
+    pub residual: T,
+    /// The worst-conditioned leg.
+    pub worst: LegConditioning<T>,
+}
+
+impl<T: RealField + Copy> LegsIk<T> {
+    /// The summary of no leg yet.
+    pub fn new() -> Self {
+        LegsIk {
+            failed: None,
+            iterations: 0,
+            residual: T::zero(),
+            worst: LegConditioning {
+                leg: 0,
+                conditioning: Conditioning {
+                    sigma_min: T::max_value().unwrap_or(T::one()),
+                    sigma_max: T::zero(),
+                    converged: true,
+                },
+            },
+        }
+    }
+
+    /// Adds leg `leg`'s outcome.
+    pub fn add(&mut self, leg: usize, ik: &LegIk<T>) {
+        if !ik.converged && self.failed.is_none() {
+            self.failed = Some(leg);
+        }
+        self.iterations = self.iterations.max(ik.iterations);
+        self.residual = self.residual.max(ik.residual);
+        if ik.conditioning.sigma_min < self.worst.conditioning.sigma_min {
+            self.worst = LegConditioning {
+                leg,
+                conditioning: ik.conditioning,
+            };
+        }
+    }
+}
+
+impl<T: RealField + Copy> Default for LegsIk<T> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// The answer of inverse kinematics.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InverseKinematics<T, const NC: usize, const NA: usize> {
+    /// How the solve ended.
+    pub status: IkStatus,
+    /// All joints, leg by leg.
+    pub q_c: SVector<T, NC>,
+    /// The actuator set points, `S_a q_c`.
+    pub q_a: SVector<T, NA>,
+    /// Per-leg summary.
+    pub legs: LegsIk<T>,
+}
+
+pub(crate) fn inverse_kinematics<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    target: &M::Pose<T>,
+    seed: &SVector<T, NC>,
+    params: &M::Params<T>,
+    options: &IkOptions<T>,
+) -> Result<InverseKinematics<T, NC, NA>, KinematicsError<T>>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    if !M::pose_is_finite(target) {
+        return Err(KinematicsError::NonFinite {
+            input: Input::Target,
+            index: 0,
+        });
+    }
+    check_finite(seed.as_slice(), Input::JointValues)?;
+    let mut q_c = *seed;
+    let legs = M::solve_legs(target, &mut q_c, params, options);
+    check_finite(q_c.as_slice(), Input::Parameters)?;
+    let status = match legs.failed {
+        Some(leg) => IkStatus::DidNotConverge { leg },
+        None if legs.worst.conditioning.sigma_min < options.singular_threshold => {
+            IkStatus::Singular {
+                leg: legs.worst.leg,
+            }
+        }
+        None => IkStatus::Converged,
+    };
+    Ok(InverseKinematics {
+        status,
+        q_c,
+        q_a: M::active(&q_c),
+        legs,
+    })
+}
+
+/// Solves leg `L` (joints `q_c[offset..offset + N]`) for `target` on the
+/// task rows, in place, by damped least squares on its Jacobian.
+pub fn leg_ik<L, T, const M: usize, const N: usize, const NC: usize, const K: usize>(
+    target: &PoseOf<L, T, M, N>,
+    q_c: &mut SVector<T, NC>,
+    offset: usize,
+    params: &L::Params<T>,
+    task: &[usize; K],
+    options: &IkOptions<T>,
+) -> LegIk<T>
+where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+    PoseOf<L, T, M, N>: TaskPose<T, M>,
+{
+    let mut q = slice::<T, N, NC>(q_c, offset);
+    let mut iterations = 0;
+    let lambda2 = options.damping * options.damping;
+    let (converged, residual, jac) = loop {
+        let e_full = target.error(&L::pose(&q, params));
+        let e = SVector::<T, K>::from_fn(|i, _| e_full[task[i]]);
+        let full = L::jacobian(&q, params);
+        let jac = SMatrix::<T, K, N>::from_fn(|i, k| full[(task[i], k)]);
+        let residual = e.norm();
+        if !residual.is_finite() {
+            break (false, residual, jac);
+        }
+        if residual <= options.tolerance {
+            break (true, residual, jac);
+        }
+        if iterations >= options.max_iterations {
+            break (false, residual, jac);
+        }
+        let jjt = jac * jac.transpose() + SMatrix::<T, K, K>::identity() * lambda2;
+        let step = jac.transpose() * Qr::new(jjt).solve(&e);
+        if step.iter().any(|v| !v.is_finite()) {
+            break (false, residual, jac);
+        }
+        q += step;
+        iterations += 1;
+    };
+    q_c.fixed_rows_mut::<N>(offset).copy_from(&q);
+    LegIk {
+        converged,
+        iterations,
+        residual,
+        conditioning: conditioning(&jac),
+    }
+}
+
+/// The singular values of leg `L`'s Jacobian on the task rows.
+pub fn leg_jacobian_conditioning<
+    L,
+    T,
+    const M: usize,
+    const N: usize,
+    const NC: usize,
+    const K: usize,
+>(
+    q_c: &SVector<T, NC>,
+    offset: usize,
+    params: &L::Params<T>,
+    task: &[usize; K],
+) -> Conditioning<T>
+where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+{
+    let full = L::jacobian(&slice::<T, N, NC>(q_c, offset), params);
+    conditioning(&SMatrix::<T, K, N>::from_fn(|i, k| full[(task[i], k)]))
+}
