@@ -1,0 +1,47 @@
+// The legs and mechanisms of the paper's example (SPEC §10), shared by the
+// `three_rpr` example and its snapshot test.
+
+kinematics::leg! {
+    /// The paper's R-P-R leg: base, R, offset, actuated P, offset, R, offset
+    /// along the current x axis.
+    pub planar leg PaperRpr {
+        param bx, by, x1, x2, x3;
+        translate(bx, by);
+        revolute theta about z;
+        translate(x1, 0.0);
+        prismatic rho along x, active;
+        translate(x2, 0.0);
+        revolute psi about z;
+        translate(x3, 0.0);
+    }
+}
+
+kinematics::leg! {
+    /// The general 3-RPR leg: base point, R, actuated P, R, then from the
+    /// platform attachment point back to the platform origin.
+    pub planar leg Rpr {
+        param bx, by, px, py;
+        translate(bx, by);
+        revolute theta about z;
+        prismatic rho along x, active;
+        revolute psi about z;
+        translate(-px, -py);
+    }
+}
+
+kinematics::mechanism! {
+    /// The paper's 3-RPR (Table 1): bases where closure at Table 1 puts them.
+    pub planar mechanism PaperThreeRpr {
+        legs: PaperRpr, PaperRpr, PaperRpr;
+        task: x, y, phi;
+    }
+}
+
+kinematics::mechanism! {
+    /// A well-conditioned 3-RPR: bases (0, 0), (4, 0), (1.5, 3); platform
+    /// points (0, 0), (1, 0), (0.4, 0.8).
+    pub planar mechanism ThreeRpr {
+        legs: Rpr, Rpr, Rpr;
+        task: x, y, phi;
+    }
+}
