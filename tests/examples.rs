@@ -40,4 +40,5 @@ fn three_rpr_report() {
         "three_rpr_json",
         serde_json::to_string_pretty(&j).unwrap_or_default()
     );
+    insta::assert_snapshot!("three_rpr_text", report::text(&j));
 }

@@ -226,7 +226,7 @@ fn fmt_vec(v: &Value) -> String {
 /// A residual: rounded to zero in the JSON, so shown as a bound.
 fn fmt_residual(v: &Value) -> String {
     match v.as_f64() {
-        Some(x) if x == 0.0 => "< 1e-10".to_string(),
+        Some(0.0) => "< 1e-10".to_string(),
         Some(x) => format!("{x:.1e}"),
         None => v.to_string(),
     }
