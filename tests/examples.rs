@@ -13,7 +13,10 @@ fn three_rpr_report() {
     assert_eq!(paper["leg1_pose_eq49"]["x"], 1.5);
     assert_eq!(paper["leg1_pose_eq49"]["y"], 2.5980762114);
     let phi = paper["leg1_pose_eq49"]["phi"].as_f64().unwrap_or(f64::NAN);
-    assert!((phi - core::f64::consts::FRAC_PI_3).abs() < 1e-10, "φ = {phi}");
+    assert!(
+        (phi - core::f64::consts::FRAC_PI_3).abs() < 1e-10,
+        "φ = {phi}"
+    );
     assert_eq!(paper["bases"][1], serde_json::json!([2.0, 0.0]));
     assert_eq!(paper["bases"][2], serde_json::json!([2.0, 3.4641016151]));
     let fk = &paper["forward_kinematics"];
