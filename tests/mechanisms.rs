@@ -67,7 +67,7 @@ kinematics::mechanism! {
 fn stewart_params() -> StewartParams<f64> {
     let leg = |j: usize| {
         let pair = (j / 2) as f64;
-        let sign = if j % 2 == 0 { -1.0 } else { 1.0 };
+        let sign = if j.is_multiple_of(2) { -1.0 } else { 1.0 };
         let b = (120.0 * pair + 15.0 * sign).to_radians();
         let p = (120.0 * pair + 60.0 * sign).to_radians();
         UpsParams {
