@@ -335,7 +335,7 @@ fn warm_started_fk_along_a_trajectory_takes_at_most_3_iterations() {
 fn fk_from_perturbed_seeds_on_10000_poses_and_the_cold_start_rate() {
     let mut rng = Rng::new(33);
     let n = 10_000;
-    let (mut warm_ok, mut cold_ok) = (0, 0);
+    let (mut warm_ok, mut cold_ok, mut zero_ok) = (0, 0, 0);
     let cold_seed = ThreeRpr::passive(&ik(&PlanarPose::new(1.5, 1.2, 0.3)));
     for _ in 0..n {
         let (target, q_c) = random_pose(&mut rng);
@@ -351,12 +351,16 @@ fn fk_from_perturbed_seeds_on_10000_poses_and_the_cold_start_rate() {
         if same(&fk_from(&q_a, &cold_seed)) {
             cold_ok += 1;
         }
+        if same(&fk_from(&q_a, &SVector::zeros())) {
+            zero_ok += 1;
+        }
     }
     let warm_rate = warm_ok as f64 / n as f64;
     let cold_rate = cold_ok as f64 / n as f64;
+    let zero_rate = zero_ok as f64 / n as f64;
     println!(
         "FK success on {n} poses with cond(B_p) ≤ {MAX_CONDITION}: seeds perturbed by 0.05: {warm_rate:.4}; \
-         cold start from the nominal pose's joints: {cold_rate:.4}"
+         cold start from the nominal pose's joints: {cold_rate:.4}; from all passive joints at zero: {zero_rate:.4}"
     );
     assert!(
         warm_rate >= 0.999,
@@ -456,4 +460,70 @@ fn selections_are_index_maps() {
     );
     assert_eq!(ThreeRpr::N_JOINTS, 9);
     assert_eq!(ThreeRpr::CLOSURE_ROWS, 6);
+}
+
+#[test]
+fn damped_fk_reaches_the_same_pose() {
+    let params = general_params();
+    let q_c = ik(&PlanarPose::new(1.5, 1.2, 0.3));
+    let seed = ThreeRpr::passive(&q_c) + SVector::repeat(0.1);
+    let damped = FkOptions {
+        damping: 1e-2,
+        max_iterations: 200,
+        ..FkOptions::default()
+    };
+    let fk =
+        ThreeRpr::forward_kinematics(&ThreeRpr::active(&q_c), &seed, &params, &damped).unwrap();
+    assert_eq!(fk.status, FkStatus::Converged, "{fk:?}");
+    assert!(same_pose(&fk.pose, &PlanarPose::new(1.5, 1.2, 0.3), 1e-10));
+    let plain = fk_from(&ThreeRpr::active(&q_c), &seed);
+    assert!(
+        fk.iterations > plain.iterations,
+        "damping slows the steps: {} vs {}",
+        fk.iterations,
+        plain.iterations
+    );
+}
+
+#[test]
+fn jacobian_partials_against_finite_differences() {
+    let params = general_params();
+    let mut rng = Rng::new(34);
+    let h = 1e-6;
+    for _ in 0..200 {
+        let (_, q_c) = random_pose(&mut rng);
+        let (q_a, q_p) = (ThreeRpr::active(&q_c), ThreeRpr::passive(&q_c));
+        for i in 0..3 {
+            let dj = ThreeRpr::jacobian_partial(&q_c, i, &params, 1e-8).unwrap();
+            let mut e = V3::zeros();
+            e[i] = h;
+            let fd = (jacobian_at(&(q_a + e), &q_p) - jacobian_at(&(q_a - e), &q_p)) / (2.0 * h);
+            assert!(
+                rel((dj - fd).amax(), dj.amax()) <= 1e-5,
+                "∂J_c/∂q_a{i}:{dj}{fd}"
+            );
+        }
+    }
+}
+
+#[test]
+fn differential_refuses_non_finite_input() {
+    let params = general_params();
+    let mut q_c = ik(&PlanarPose::new(1.5, 1.2, 0.3));
+    let rates = V3::new(0.0, f64::NAN, 0.0);
+    assert_eq!(
+        ThreeRpr::differential(&q_c, Some(&rates), &params, 1e-8).unwrap_err(),
+        KinematicsError::NonFinite {
+            input: kinematics::Input::JointRates,
+            index: 1
+        }
+    );
+    q_c[7] = f64::NEG_INFINITY;
+    assert_eq!(
+        ThreeRpr::differential(&q_c, None, &params, 1e-8).unwrap_err(),
+        KinematicsError::NonFinite {
+            input: kinematics::Input::JointValues,
+            index: 7
+        }
+    );
 }

@@ -5,7 +5,7 @@
 use core::panic::PanicInfo;
 
 use kinematics::__private::nalgebra::{Vector3, Vector6};
-use kinematics::Leg;
+use kinematics::{FkOptions, IkOptions, Leg, Mechanism, PlanarPose};
 
 kinematics::leg! {
     /// The paper's R-P-R leg.
@@ -75,6 +75,45 @@ pub extern "C" fn ups_check(d: f32) -> f32 {
         + j.sum()
         + partials[5].sum()
         + all.jacobian_dot.sum()
+}
+
+kinematics::mechanism! {
+    /// A 3-RPR robot of three R-P-R legs.
+    planar mechanism ThreeRpr {
+        legs: Rpr, Rpr, Rpr;
+        task: x, y, phi;
+    }
+}
+
+/// The closed-loop entry points in `f32`: IK, FK, `J_c`, `J̇_c`, the
+/// singularity report.
+#[unsafe(no_mangle)]
+pub extern "C" fn three_rpr_check(x: f32, y: f32, phi: f32) -> f32 {
+    let leg = |bx, by| RprParams {
+        bx,
+        by,
+        a: 0.0,
+        b: 0.0,
+        c: 0.5,
+    };
+    let params = ThreeRprParams(leg(0.0, 0.0), leg(4.0, 0.0), leg(1.5, 3.0));
+    let target = PlanarPose::new(x, y, phi);
+    let seed = kinematics::__private::nalgebra::SVector::<f32, 9>::repeat(0.5);
+    let Ok(ik) = ThreeRpr::inverse_kinematics(&target, &seed, &params, &IkOptions::default())
+    else {
+        return f32::NAN;
+    };
+    let passive = ThreeRpr::passive(&ik.q_c);
+    let Ok(fk) = ThreeRpr::forward_kinematics(&ik.q_a, &passive, &params, &FkOptions::default())
+    else {
+        return f32::NAN;
+    };
+    let rates = Vector3::new(0.1, 0.2, 0.3);
+    let Ok(d) = ThreeRpr::differential(&fk.q_c, Some(&rates), &params, 1e-3) else {
+        return f32::NAN;
+    };
+    let margins = ThreeRpr::singularities(&fk.q_c, &params);
+    fk.pose.x + d.jacobian.sum() + d.jacobian_dot.sum() + margins.type_two.sigma_min
 }
 
 #[panic_handler]

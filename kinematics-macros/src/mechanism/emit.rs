@@ -2,7 +2,7 @@
 //! the `Mechanism` impl.
 
 use proc_macro2::{Literal, TokenStream};
-use quote::{format_ident, quote};
+use quote::{format_ident, quote, quote_spanned};
 use syn::Index;
 
 use super::parse::MechanismDecl;
@@ -43,6 +43,20 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
         "{name}: fewer closure equations than passive joints, so the passive joints are not determined"
     );
     let msg_space = format!("{name}: every leg of a {space_name} mechanism must be {space_name}");
+    // Compile-time checks, each pointing at the part of the declaration
+    // it is about.
+    let (task_span, legs_span) = (decl.task_kw.span(), decl.legs_kw.span());
+    let mut checks = quote_spanned! {task_span=>
+        const _: () = assert!(#name::N_ACTIVE == #name::TASK_ROWS, #msg_dof);
+    };
+    checks.extend(quote_spanned! {legs_span=>
+        const _: () = assert!(#name::CLOSURE_ROWS >= #name::N_PASSIVE, #msg_rows);
+    });
+    for leg in legs {
+        checks.extend(quote_spanned! {syn::spanned::Spanned::span(leg)=>
+            const _: () = assert!(#leg::TASK_ROWS == #m, #msg_space);
+        });
+    }
     let params_doc =
         format!(" Run-time geometry of [`{name}`]: each leg's parameters, in leg order.");
     quote! {
@@ -72,11 +86,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             const ACTIVE_FLAGS: [bool; #name::N_JOINTS] = #pv::concat_flags::<{ #name::N_JOINTS }>(&[#(&#legs::ACTIVE),*]);
         }
 
-        const _: () = {
-            assert!(#name::N_ACTIVE == #name::TASK_ROWS, #msg_dof);
-            assert!(#name::CLOSURE_ROWS >= #name::N_PASSIVE, #msg_rows);
-            #(assert!(#legs::TASK_ROWS == #m, #msg_space);)*
-        };
+        #checks
 
         impl #krate::Mechanism<#sizes> for #name {
             type Params<T: #na::RealField + Copy> = #params<T>;

@@ -10,7 +10,11 @@ pub(crate) struct MechanismDecl {
     pub(crate) vis: Visibility,
     pub(crate) space: Space,
     pub(crate) name: Ident,
+    /// The `legs` keyword, where leg-level compile-time checks point.
+    pub(crate) legs_kw: Ident,
     pub(crate) legs: Vec<Path>,
+    /// The `task` keyword, where the degree-of-freedom check points.
+    pub(crate) task_kw: Ident,
     pub(crate) task: Vec<Ident>,
     pub(crate) krate: Path,
 }
@@ -42,7 +46,7 @@ impl Parse for MechanismDecl {
         let name: Ident = input.parse()?;
         let content;
         braced!(content in input);
-        expect_word(&content, "legs", "expected `legs: LegA, LegB, …;`")?;
+        let legs_kw = expect_word(&content, "legs", "expected `legs: LegA, LegB, …;`")?;
         content.parse::<Token![:]>()?;
         let mut legs = Vec::new();
         while !content.peek(Token![;]) {
@@ -52,7 +56,7 @@ impl Parse for MechanismDecl {
             }
         }
         content.parse::<Token![;]>()?;
-        expect_word(
+        let task_kw = expect_word(
             &content,
             "task",
             "expected `task: x, y, phi;` (the rows the legs close on)",
@@ -98,7 +102,9 @@ impl Parse for MechanismDecl {
             vis,
             space,
             name,
+            legs_kw,
             legs,
+            task_kw,
             task,
             krate,
         })
