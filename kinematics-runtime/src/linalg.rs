@@ -122,7 +122,7 @@ pub struct Svd<T, const R: usize, const C: usize> {
 const MAX_SWEEPS: usize = 60;
 
 impl<T: RealField + Copy, const R: usize, const C: usize> Svd<T, R, C> {
-    /// Decomposes `a`. Bounded: after [`MAX_SWEEPS`] sweeps it stops and
+    /// Decomposes `a`. Bounded: after 60 sweeps it stops and
     /// says so in `converged`. Non-finite input gives non-finite output.
     pub fn new(a: SMatrix<T, R, C>) -> Self {
         let mut u = a;
