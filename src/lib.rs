@@ -62,6 +62,39 @@
 //! counts, and `Rpr::SOURCE` holds the whole generated code, formatted
 //! (`cargo run --example inspect` prints it for the paper's leg).
 //!
+//! # Mechanisms
+//!
+//! `mechanism!` puts legs on one platform:
+//!
+//! ```text
+//! pub planar mechanism ThreeRpr {   // `planar` or `spatial`, as its legs
+//!     legs: Rpr, Rpr, Rpr;          // any leg types, in `q_c` order
+//!     task: x, y, phi;              // the rows the legs close on: planar x, y, phi;
+//! }                                 // spatial x, y, z, rx, ry, rz
+//! ```
+//!
+//! It generates the unit struct `ThreeRpr`, a `ThreeRprParams<T>` tuple of
+//! each leg's parameters, the sizes as constants (`N_JOINTS`, `N_ACTIVE`,
+//! `N_PASSIVE`, `TASK_ROWS`, `CLOSURE_ROWS`, all computed by the compiler
+//! from the legs' own constants, so no heap is ever needed), and an impl of
+//! [`Mechanism`], whose provided methods are the closed-loop kinematics:
+//!
+//! | method | what |
+//! |---|---|
+//! | `forward_kinematics(q_a, q_p, params, options)` | `F_c`: Newton on the closure from a passive guess, typed [`FkStatus`] |
+//! | `forward_kinematics_warm(q_a, previous_q_c, dqp_dqa, …)` | the same from the predictor `q_p + (∂q_p/∂q_a) Δq_a` |
+//! | `differential(q_c, q_a_dot, params, threshold)` | `∂q_p/∂q_a`, `J_c`, `J̇_c` from one QR of `B_p` |
+//! | `jacobian_partial(q_c, i, …)` | `∂J_c/∂q_a,i` |
+//! | `inverse_kinematics(target, seed, params, options)` | each leg solved for the pose, typed [`IkStatus`] |
+//! | `singularities(q_c, params)` | `σ_min` and condition of `B_p` (Type II) and of the worst leg Jacobian (Type I) |
+//! | `closure(q_c, q_c_dot, params)` | the residual `r`, `B`, `Ḃ` themselves |
+//!
+//! The active and passive joints are index maps ([`Mechanism::ACTIVE`],
+//! [`Mechanism::PASSIVE`]); `selection_active`/`selection_passive` build
+//! `S_a`/`S_p` as matrices for inspection. A mechanism whose actuators do not
+//! match its task rows, or whose closure leaves passive joints undetermined,
+//! is a compile error.
+//!
 //! # Examples
 //!
 //! The R-P-R leg of a 3-RPR robot, at the paper's Table 1:
@@ -114,6 +147,40 @@
 //! assert!((pose.position - nalgebra::Vector3::new(0.8, 0.0, 0.8)).norm() < 1e-6);
 //! let j = Ups::jacobian(&q, &params);
 //! assert_eq!(j.column(2).as_slice(), &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]); // ∂p/∂d = z
+//! ```
+//!
+//! A five-bar: two arms closing on the position of their common joint.
+//!
+//! ```
+//! use kinematics::{FkOptions, FkStatus, IkOptions, Mechanism, PlanarPose};
+//!
+//! kinematics::leg! {
+//!     planar leg Arm {
+//!         param shoulder;
+//!         translate(shoulder, 0.0);
+//!         revolute a about z, active;
+//!         translate(1.0, 0.0);
+//!         revolute b about z;
+//!         translate(1.0, 0.0);
+//!     }
+//! }
+//!
+//! kinematics::mechanism! {
+//!     planar mechanism FiveBar {
+//!         legs: Arm, Arm;
+//!         task: x, y;
+//!     }
+//! }
+//!
+//! let params = FiveBarParams(ArmParams { shoulder: -0.5 }, ArmParams { shoulder: 0.5 });
+//! let target = PlanarPose::new(0.0f64, 1.5, 0.0);
+//! let seed = nalgebra::Vector4::new(1.5, -1.0, 1.6, 1.0);
+//! let ik = FiveBar::inverse_kinematics(&target, &seed, &params, &IkOptions::default()).unwrap();
+//! let fk = FiveBar::forward_kinematics(&ik.q_a, &FiveBar::passive(&ik.q_c), &params, &FkOptions::default()).unwrap();
+//! assert_eq!(fk.status, FkStatus::Converged);
+//! assert!((fk.pose.y - 1.5).abs() < 1e-10);
+//! let d = FiveBar::differential(&fk.q_c, None, &params, 1e-8).unwrap();
+//! assert_eq!(d.jacobian.shape(), (2, 2)); // J_c: (ẋ, ẏ) from the two shoulders
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 

@@ -277,3 +277,70 @@ impl<T: RealField + Copy> Conditioning<T> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix3, Matrix4x3, SMatrix};
+
+    fn pseudo_random<const R: usize, const C: usize>(seed: u64) -> SMatrix<f64, R, C> {
+        let mut s = seed;
+        SMatrix::from_fn(|_, _| {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        })
+    }
+
+    #[test]
+    fn qr_solves_square_and_least_squares_systems() {
+        for seed in 0..50 {
+            let a: Matrix3<f64> = pseudo_random(seed);
+            let x: SMatrix<f64, 3, 2> = pseudo_random(seed + 100);
+            let solved = Qr::new(a).solve(&(a * x));
+            assert!((solved - x).amax() < 1e-9 * a.try_inverse().map_or(1.0, |i| i.amax().max(1.0)));
+
+            // Tall: the least-squares solution satisfies the normal equations.
+            let tall: Matrix4x3<f64> = pseudo_random(seed + 200);
+            let b: SMatrix<f64, 4, 1> = pseudo_random(seed + 300);
+            let ls = Qr::new(tall).solve(&b);
+            let normal = tall.transpose() * (tall * ls - b);
+            assert!(normal.amax() < 1e-10, "{normal}");
+        }
+    }
+
+    #[test]
+    fn jacobi_svd_matches_nalgebra() {
+        for seed in 0..50 {
+            let a: SMatrix<f64, 6, 4> = pseudo_random(seed);
+            let ours = Svd::new(a);
+            assert!(ours.converged);
+            let mut theirs: Vec<f64> = a.svd(false, false).singular_values.iter().copied().collect();
+            theirs.sort_by(|x, y| y.total_cmp(x));
+            for (o, t) in ours.singular_values.iter().zip(&theirs) {
+                assert!((o - t).abs() < 1e-12, "{o} vs {t}");
+            }
+            let rebuilt = ours.u * SMatrix::from_diagonal(&ours.singular_values) * ours.v.transpose();
+            assert!((rebuilt - a).amax() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn rank_deficiency_shows_as_a_zero_singular_value() {
+        let mut a: Matrix3<f64> = pseudo_random(7);
+        let c = a.column(0) * 2.0 - a.column(1);
+        a.set_column(2, &c);
+        let c = conditioning(&a);
+        assert!(c.sigma_min < 1e-14, "{c:?}");
+        assert!(c.condition_number() > 1e14);
+        let wide = conditioning(&a.fixed_rows::<2>(0).into_owned());
+        assert!(wide.sigma_min > 0.0 && wide.sigma_max >= wide.sigma_min);
+    }
+
+    #[test]
+    fn non_finite_input_stops_within_the_sweep_bound() {
+        let mut a: Matrix3<f64> = pseudo_random(3);
+        a[(1, 1)] = f64::NAN;
+        let s = Svd::new(a);
+        assert!(s.singular_values.iter().any(|v| !v.is_finite()) || !s.converged);
+    }
+}
