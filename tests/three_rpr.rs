@@ -527,3 +527,29 @@ fn differential_refuses_non_finite_input() {
         }
     );
 }
+
+#[test]
+fn f32_closed_loop_agrees_with_f64() {
+    let p64 = general_params();
+    let leg = |p: &RprParams<f64>| RprParams {
+        bx: p.bx as f32,
+        by: p.by as f32,
+        px: p.px as f32,
+        py: p.py as f32,
+    };
+    let p32 = ThreeRprParams(leg(&p64.0), leg(&p64.1), leg(&p64.2));
+    let mut rng = Rng::new(35);
+    for _ in 0..200 {
+        let (target, q_c) = random_pose(&mut rng);
+        let q_a: Vector3<f32> = ThreeRpr::active(&q_c).cast();
+        let q_p: SVector<f32, 6> = (ThreeRpr::passive(&q_c) + SVector::repeat(0.02)).cast();
+        let fk = ThreeRpr::forward_kinematics(&q_a, &q_p, &p32, &FkOptions::default()).unwrap();
+        assert_eq!(fk.status, FkStatus::Converged, "{fk:?}");
+        let pose = PlanarPose::new(fk.pose.x as f64, fk.pose.y as f64, fk.pose.phi as f64);
+        assert!(same_pose(&pose, &target, 1e-4), "{pose:?} vs {target:?}");
+        let d32 = ThreeRpr::differential(&fk.q_c, None, &p32, 1e-3).unwrap();
+        let d64 = ThreeRpr::differential(&q_c, None, &p64, 1e-8).unwrap();
+        let diff = (d32.jacobian.cast::<f64>() - d64.jacobian).amax();
+        assert!(diff < 1e-3 * d64.jacobian.amax(), "f32 J_c off by {diff}");
+    }
+}

@@ -286,7 +286,9 @@ mod tests {
     fn pseudo_random<const R: usize, const C: usize>(seed: u64) -> SMatrix<f64, R, C> {
         let mut s = seed;
         SMatrix::from_fn(|_, _| {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
         })
     }
@@ -297,7 +299,9 @@ mod tests {
             let a: Matrix3<f64> = pseudo_random(seed);
             let x: SMatrix<f64, 3, 2> = pseudo_random(seed + 100);
             let solved = Qr::new(a).solve(&(a * x));
-            assert!((solved - x).amax() < 1e-9 * a.try_inverse().map_or(1.0, |i| i.amax().max(1.0)));
+            assert!(
+                (solved - x).amax() < 1e-9 * a.try_inverse().map_or(1.0, |i| i.amax().max(1.0))
+            );
 
             // Tall: the least-squares solution satisfies the normal equations.
             let tall: Matrix4x3<f64> = pseudo_random(seed + 200);
@@ -314,12 +318,18 @@ mod tests {
             let a: SMatrix<f64, 6, 4> = pseudo_random(seed);
             let ours = Svd::new(a);
             assert!(ours.converged);
-            let mut theirs: Vec<f64> = a.svd(false, false).singular_values.iter().copied().collect();
+            let mut theirs: Vec<f64> = a
+                .svd(false, false)
+                .singular_values
+                .iter()
+                .copied()
+                .collect();
             theirs.sort_by(|x, y| y.total_cmp(x));
             for (o, t) in ours.singular_values.iter().zip(&theirs) {
                 assert!((o - t).abs() < 1e-12, "{o} vs {t}");
             }
-            let rebuilt = ours.u * SMatrix::from_diagonal(&ours.singular_values) * ours.v.transpose();
+            let rebuilt =
+                ours.u * SMatrix::from_diagonal(&ours.singular_values) * ours.v.transpose();
             assert!((rebuilt - a).amax() < 1e-12);
         }
     }

@@ -26,12 +26,12 @@ pub struct FkOptions<T> {
 }
 
 impl<T: RealField + Copy> Default for FkOptions<T> {
-    /// 50 iterations, `‖r‖ ≤ 1000 ε`, no damping, `σ_min < √ε` singular.
+    /// 50 iterations, `‖r‖ ≤ 100 ε`, no damping, `σ_min < √ε` singular.
     fn default() -> Self {
         let eps = T::default_epsilon();
         FkOptions {
             max_iterations: 50,
-            tolerance: eps * nalgebra::convert::<f64, T>(1000.0),
+            tolerance: eps * nalgebra::convert::<f64, T>(100.0),
             damping: T::zero(),
             singular_threshold: eps.sqrt(),
         }
@@ -149,12 +149,12 @@ pub struct IkOptions<T> {
 }
 
 impl<T: RealField + Copy> Default for IkOptions<T> {
-    /// 50 iterations, `‖e‖ ≤ 1000 ε`, `λ = √ε`, `σ_min < √ε` singular.
+    /// 50 iterations, `‖e‖ ≤ 100 ε`, `λ = √ε`, `σ_min < √ε` singular.
     fn default() -> Self {
         let eps = T::default_epsilon();
         IkOptions {
             max_iterations: 50,
-            tolerance: eps * nalgebra::convert::<f64, T>(1000.0),
+            tolerance: eps * nalgebra::convert::<f64, T>(100.0),
             damping: eps.sqrt(),
             singular_threshold: eps.sqrt(),
         }
