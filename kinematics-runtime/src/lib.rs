@@ -14,6 +14,7 @@
 )]
 
 mod closure;
+pub mod control;
 mod error;
 mod leg;
 pub mod linalg;
@@ -22,6 +23,7 @@ mod pose;
 mod solve;
 
 pub use closure::Closure;
+pub use control::Control;
 pub use error::{Input, KinematicsError};
 pub use leg::{
     Joint, JointKind, Leg, LegKinematics, Planar, PoseOf, SpaceKind, Spatial, TaskSpace,

@@ -1,0 +1,336 @@
+//! The control blocks: N2 ∘ N1, the damping bound, the corrected (3, 2)
+//! block of N2 against the paper's, the clamp, the control step, and the
+//! torque mapping's virtual-work identity.
+
+mod common;
+
+use common::Rng;
+use kinematics::control::{
+    ControlOptions, Damping, JointState, OperationalError, Reference, TaskWeights, clamp,
+    damped_inverse, inverse_block,
+};
+use kinematics::{Control, FkOptions, IkOptions, IkStatus, KinematicsError, Mechanism, PlanarPose};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+
+kinematics::leg! {
+    /// The general 3-RPR leg.
+    pub planar leg Rpr {
+        param bx, by, px, py;
+        translate(bx, by);
+        revolute theta about z;
+        prismatic rho along x, active;
+        revolute psi about z;
+        translate(-px, -py);
+    }
+}
+
+kinematics::mechanism! {
+    /// A well-conditioned 3-RPR.
+    pub planar mechanism ThreeRpr {
+        legs: Rpr, Rpr, Rpr;
+        task: x, y, phi;
+    }
+}
+
+type V3 = Vector3<f64>;
+
+fn params() -> ThreeRprParams<f64> {
+    ThreeRprParams(
+        RprParams {
+            bx: 0.0,
+            by: 0.0,
+            px: 0.0,
+            py: 0.0,
+        },
+        RprParams {
+            bx: 4.0,
+            by: 0.0,
+            px: 1.0,
+            py: 0.0,
+        },
+        RprParams {
+            bx: 1.5,
+            by: 3.0,
+            px: 0.4,
+            py: 0.8,
+        },
+    )
+}
+
+fn q_c_at(pose: &PlanarPose<f64>) -> SVector<f64, 9> {
+    let seed =
+        SVector::<f64, 9>::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7]);
+    let ik = ThreeRpr::inverse_kinematics(pose, &seed, &params(), &IkOptions::default()).unwrap();
+    assert_eq!(ik.status, IkStatus::Converged);
+    ik.q_c
+}
+
+fn random_v3(rng: &mut Rng, scale: f64) -> V3 {
+    V3::new(
+        rng.uniform(-scale, scale),
+        rng.uniform(-scale, scale),
+        rng.uniform(-scale, scale),
+    )
+}
+
+#[test]
+fn n2_after_n1_returns_the_joint_errors() {
+    let mut rng = Rng::new(51);
+    let weights = ThreeRpr::task_weights(0.5);
+    for _ in 0..500 {
+        let pose = PlanarPose::new(
+            rng.uniform(1.3, 1.7),
+            rng.uniform(1.0, 1.4),
+            rng.uniform(0.2, 0.5),
+        );
+        let q_c = q_c_at(&pose);
+        let d =
+            ThreeRpr::differential(&q_c, Some(&random_v3(&mut rng, 1.0)), &params(), 1e-8).unwrap();
+        let (dq, dq_dot, dq_ddot) = (
+            random_v3(&mut rng, 0.1),
+            random_v3(&mut rng, 0.1),
+            random_v3(&mut rng, 0.1),
+        );
+        // The linear part of N1 (eqs. 8-9) on the joint errors...
+        let error = OperationalError {
+            dx: d.jacobian * dq,
+            dx_dot: d.jacobian * dq_dot,
+            dx_ddot: d.jacobian * dq_ddot + d.jacobian_dot * dq_dot,
+        };
+        // ...and N2 with λ = 0 gives them back.
+        let (c, _) = inverse_block(
+            &error,
+            &d.jacobian,
+            &d.jacobian_dot,
+            Damping::PseudoInverse { tolerance: 1e-12 },
+            &weights,
+        )
+        .unwrap();
+        assert!((c.dq - dq).amax() < 1e-10, "{}", c.dq - dq);
+        assert!((c.dq_dot - dq_dot).amax() < 1e-10);
+        assert!((c.dq_ddot - dq_ddot).amax() < 1e-10);
+    }
+}
+
+#[test]
+fn damping_bounds_the_joint_rates() {
+    let mut rng = Rng::new(52);
+    for lambda in [1e-3, 1e-2, 0.1, 1.0] {
+        for _ in 0..200 {
+            // Include nearly singular matrices, where the bound matters.
+            let mut j = SMatrix::<f64, 3, 3>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+            let c = j.column(0) * 0.7 + j.column(1) * 1e-9;
+            j.set_column(2, &c);
+            let dx = random_v3(&mut rng, 1.0);
+            let inv = damped_inverse(&j, Damping::Fixed { lambda }).unwrap();
+            let dq = inv.inverse * dx;
+            assert!(
+                dq.norm() <= dx.norm() / (2.0 * lambda) * (1.0 + 1e-12),
+                "λ = {lambda}: ‖Δq̇‖ = {}",
+                dq.norm()
+            );
+            // Eq. (19) itself: J_cᵀ (J_c J_cᵀ + λ² I)⁻¹.
+            let direct = j.transpose()
+                * (j * j.transpose() + Matrix3::identity() * lambda * lambda)
+                    .try_inverse()
+                    .unwrap();
+            assert!((inv.inverse - direct).amax() < 1e-8 * direct.amax().max(1.0));
+        }
+    }
+}
+
+#[test]
+fn pseudo_inverse_handles_rank_deficiency() {
+    // Rank 2: the pseudo-inverse is finite and satisfies the Penrose conditions.
+    let j = Matrix3::new(1.0, 2.0, 3.0, 2.0, 4.0, 6.0, 0.0, 1.0, 1.0);
+    let p = damped_inverse(&j, Damping::PseudoInverse { tolerance: 1e-10 })
+        .unwrap()
+        .inverse;
+    assert!((j * p * j - j).amax() < 1e-12);
+    assert!((p * j * p - p).amax() < 1e-12);
+    assert!(((j * p).transpose() - j * p).amax() < 1e-12);
+    assert!(((p * j).transpose() - p * j).amax() < 1e-12);
+    let mut bad = j;
+    bad[(0, 0)] = f64::NAN;
+    assert!(matches!(
+        damped_inverse(&bad, Damping::Fixed { lambda: 0.1 }),
+        Err(KinematicsError::NonFinite { .. })
+    ));
+}
+
+#[test]
+fn adaptive_damping_switches_on_near_singularities() {
+    let far = Matrix3::identity();
+    let a = damped_inverse(
+        &far,
+        Damping::Adaptive {
+            lambda_max: 0.1,
+            epsilon: 0.05,
+        },
+    )
+    .unwrap();
+    assert_eq!(a.lambda, 0.0);
+    let near = Matrix3::from_diagonal(&V3::new(1.0, 1.0, 0.01));
+    let a = damped_inverse(
+        &near,
+        Damping::Adaptive {
+            lambda_max: 0.1,
+            epsilon: 0.05,
+        },
+    )
+    .unwrap();
+    assert!(
+        (a.lambda - 0.1 * (1.0f64 - 0.04).sqrt()).abs() < 1e-12,
+        "λ = {}",
+        a.lambda
+    );
+    assert!((a.sigma_min - 0.01).abs() < 1e-12);
+}
+
+/// Differentiating `Δẋ = J_c Δq̇_a` along a joint motion gives
+/// `Δẍ = J̇_c Δq̇_a + J_c Δq̈_a` (eq. 9): N2 must recover `Δq̈_a` from it. The
+/// paper's (3, 2) block `−J* J_c J*` does not.
+#[test]
+fn the_papers_3_2_block_is_wrong_and_the_corrected_one_is_right() {
+    let params = params();
+    let q_c0 = q_c_at(&PlanarPose::new(1.5, 1.2, 0.3));
+    let q_a0 = ThreeRpr::active(&q_c0);
+    let (v, a, b) = (
+        V3::new(0.3, -0.2, 0.25),
+        V3::new(0.5, 0.4, -0.3),
+        V3::new(-0.2, 0.1, 0.3),
+    );
+    // q_a(t) = q_a0 + v t; Δq̇_a(t) = a + b t, so Δq̈_a = b.
+    let at = |t: f64| {
+        let fk = ThreeRpr::forward_kinematics(
+            &(q_a0 + v * t),
+            &ThreeRpr::passive(&q_c0),
+            &params,
+            &FkOptions::default(),
+        )
+        .unwrap();
+        ThreeRpr::differential(&fk.q_c, Some(&v), &params, 1e-8).unwrap()
+    };
+    let h = 1e-5;
+    let dx_dot = |t: f64| at(t).jacobian * (a + b * t);
+    let dx_ddot = (dx_dot(h) - dx_dot(-h)) / (2.0 * h);
+    let d = at(0.0);
+    let error = OperationalError {
+        dx: V3::zeros(),
+        dx_dot: d.jacobian * a,
+        dx_ddot,
+    };
+    let weights = TaskWeights::unit();
+    let (c, j_star) = inverse_block(
+        &error,
+        &d.jacobian,
+        &d.jacobian_dot,
+        Damping::PseudoInverse { tolerance: 1e-12 },
+        &weights,
+    )
+    .unwrap();
+    assert!(
+        (c.dq_ddot - b).amax() < 1e-6,
+        "corrected N2: {} vs {b}",
+        c.dq_ddot
+    );
+    let paper = j_star.inverse * error.dx_ddot
+        - j_star.inverse * d.jacobian * j_star.inverse * error.dx_dot;
+    assert!(
+        (paper - b).amax() > 1e-2,
+        "the paper's block should miss Δq̈_a: {paper} vs {b}"
+    );
+}
+
+#[test]
+fn clamp_keeps_small_errors_and_shortens_large_ones() {
+    let w = TaskWeights::<f64, 3>::for_task(kinematics::SpaceKind::Planar, &[0, 1, 2], 0.5);
+    let small = V3::new(0.01, 0.02, 0.01);
+    assert_eq!(clamp(&small, 0.1, &w), small);
+    let large = V3::new(1.0, -2.0, 4.0);
+    let c = clamp(&large, 0.1, &w);
+    assert!((w.apply(&c).norm() - 0.1).abs() < 1e-15);
+    assert!(
+        (c.normalize() - large.normalize()).amax() < 1e-15,
+        "direction kept"
+    );
+}
+
+#[test]
+fn torque_mapping_satisfies_virtual_work() {
+    let mut rng = Rng::new(53);
+    let params = params();
+    for _ in 0..500 {
+        let pose = PlanarPose::new(
+            rng.uniform(1.3, 1.7),
+            rng.uniform(1.0, 1.4),
+            rng.uniform(0.2, 0.5),
+        );
+        let q_c = q_c_at(&pose);
+        let d = ThreeRpr::differential(&q_c, None, &params, 1e-8).unwrap();
+        let tau_a = random_v3(&mut rng, 10.0);
+        let tau_p = SVector::<f64, 6>::from_fn(|_, _| rng.uniform(-10.0, 10.0));
+        let q_a_dot = random_v3(&mut rng, 1.0);
+        let q_p_dot = d.dqp_dqa * q_a_dot;
+        let tau_c = ThreeRpr::torques(&d, &tau_a, &tau_p);
+        let lhs = tau_c.dot(&q_a_dot);
+        let rhs = tau_a.dot(&q_a_dot) + tau_p.dot(&q_p_dot);
+        assert!(
+            (lhs - rhs).abs() < 1e-10 * rhs.abs().max(1.0),
+            "{lhs} vs {rhs}"
+        );
+        // Eq. (47) as written: τ_a − B_aᵀ (B_p⁻¹)ᵀ τ_p.
+        let c = ThreeRpr::closure(&q_c, None, &params);
+        let b_p = c.b * ThreeRpr::selection_passive::<f64>().transpose();
+        let b_a = c.b * ThreeRpr::selection_active::<f64>().transpose();
+        let eq47 = tau_a - b_a.transpose() * b_p.try_inverse().unwrap().transpose() * tau_p;
+        assert!((eq47 - tau_c).amax() < 1e-9 * tau_c.amax().max(1.0));
+    }
+}
+
+#[test]
+fn control_step_moves_toward_the_reference() {
+    let params = params();
+    let q_c = q_c_at(&PlanarPose::new(1.5, 1.2, 0.3));
+    let options = ControlOptions {
+        d_max: 0.05,
+        damping: Damping::Fixed { lambda: 1e-3 },
+        weights: ThreeRpr::task_weights(0.5),
+        fk: FkOptions::default(),
+    };
+    let reference = Reference {
+        pose: PlanarPose::new(1.6, 1.25, 0.35),
+        velocity: V3::zeros(),
+        acceleration: V3::zeros(),
+    };
+    let state = JointState {
+        q: ThreeRpr::active(&q_c),
+        q_dot: V3::zeros(),
+        q_ddot: V3::zeros(),
+    };
+    let step = ThreeRpr::control_step(&reference, &state, &q_c, &params, &options).unwrap();
+    assert!(step.unclamped_norm > 0.05);
+    assert!(
+        (options.weights.apply(&step.error.dx).norm() - 0.05).abs() < 1e-12,
+        "the clamp is active"
+    );
+    // Applying Δq_a moves the platform along the clamped error, to first order.
+    let fk = ThreeRpr::forward_kinematics(
+        &(state.q + step.correction.dq),
+        &ThreeRpr::passive(&q_c),
+        &params,
+        &FkOptions::default(),
+    )
+    .unwrap();
+    let moved = V3::new(fk.pose.x - 1.5, fk.pose.y - 1.2, fk.pose.phi - 0.3);
+    assert!(
+        (moved - step.error.dx).norm() < 0.1 * step.error.dx.norm(),
+        "{moved} vs {}",
+        step.error.dx
+    );
+    let bad = Reference {
+        pose: PlanarPose::new(f64::NAN, 0.0, 0.0),
+        ..reference
+    };
+    assert!(ThreeRpr::control_step(&bad, &state, &q_c, &params, &options).is_err());
+}
