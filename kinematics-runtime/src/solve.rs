@@ -6,10 +6,10 @@ use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::closure::{columns, slice};
 use crate::error::{Input, KinematicsError, check_finite};
-use crate::leg::{Leg, PoseOf};
+use crate::leg::{JointKind, Leg, PoseOf};
 use crate::linalg::{Conditioning, Qr, conditioning};
 use crate::mechanism::{LegConditioning, Mechanism};
-use crate::pose::TaskPose;
+use crate::pose::{TaskPose, wrap_angle};
 
 /// How forward kinematics iterates.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -143,19 +143,24 @@ pub struct IkOptions<T> {
     pub tolerance: T,
     /// Damping `λ` of the step `Jᵀ (J Jᵀ + λ² I)⁻¹ e`.
     pub damping: T,
+    /// The largest change of any joint in one step (radians or lengths): a
+    /// step through a near-singular Jacobian is shortened to this.
+    pub max_step: T,
     /// Singular when the smallest singular value of a leg Jacobian (on the
     /// task rows) is under this: a Type I singularity.
     pub singular_threshold: T,
 }
 
 impl<T: RealField + Copy> Default for IkOptions<T> {
-    /// 50 iterations, `‖e‖ ≤ 100 ε`, `λ = √ε`, `σ_min < √ε` singular.
+    /// 50 iterations, `‖e‖ ≤ 100 ε`, `λ = √ε`, steps of at most 0.5,
+    /// `σ_min < √ε` singular.
     fn default() -> Self {
         let eps = T::default_epsilon();
         IkOptions {
             max_iterations: 50,
             tolerance: eps * nalgebra::convert::<f64, T>(100.0),
             damping: eps.sqrt(),
+            max_step: nalgebra::convert::<f64, T>(0.5),
             singular_threshold: eps.sqrt(),
         }
     }
@@ -338,13 +343,24 @@ where
             break (false, residual, jac);
         }
         let jjt = jac * jac.transpose() + SMatrix::<T, K, K>::identity() * lambda2;
-        let step = jac.transpose() * Qr::new(jjt).solve(&e);
+        let mut step = jac.transpose() * Qr::new(jjt).solve(&e);
         if step.iter().any(|v| !v.is_finite()) {
             break (false, residual, jac);
+        }
+        let largest = step.amax();
+        if largest > options.max_step {
+            step *= options.max_step / largest;
         }
         q += step;
         iterations += 1;
     };
+    // Revolute joints end within π of where they started, not wound up.
+    let start = slice::<T, N, NC>(q_c, offset);
+    for (i, joint) in L::JOINTS.iter().enumerate() {
+        if joint.kind == JointKind::Revolute {
+            q[i] = start[i] + wrap_angle(q[i] - start[i]);
+        }
+    }
     q_c.fixed_rows_mut::<N>(offset).copy_from(&q);
     LegIk {
         converged,

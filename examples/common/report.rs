@@ -1,0 +1,86 @@
+// The report every mechanism example prints: IK for a target pose, FK back
+// from a perturbed guess, J_c, J̇_c and the singularity margins.
+
+use core::fmt::Debug;
+
+use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Mechanism};
+use nalgebra::{SMatrix, SVector};
+
+/// Prints the report, or the reason it stops.
+pub(crate) fn print_report<
+    M,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    title: &str,
+    target: &M::Pose<f64>,
+    seed: &SVector<f64, NC>,
+    params: &M::Params<f64>,
+    q_a_dot: &SVector<f64, NA>,
+) where
+    M: Mechanism<K, NC, NA, NP, R>,
+    M::Pose<f64>: Debug,
+{
+    println!(
+        "{title}: {} legs, {NC} joints ({NA} active, {NP} passive), {K} task rows",
+        M::N_LEGS
+    );
+    println!("  target pose: {target:?}");
+    let ik = match M::inverse_kinematics(target, seed, params, &IkOptions::default()) {
+        Ok(ik) if ik.status == IkStatus::Converged => ik,
+        Ok(ik) => return println!("  IK: {:?} ({:?})", ik.status, ik.legs),
+        Err(e) => return println!("  IK: {e}"),
+    };
+    println!(
+        "  IK: converged in ≤ {} iterations per leg; q_a = {:.4?}",
+        ik.legs.iterations,
+        ik.q_a.as_slice()
+    );
+    let guess = M::passive(&ik.q_c) + SVector::<f64, NP>::repeat(0.02);
+    let fk = match M::forward_kinematics(&ik.q_a, &guess, params, &FkOptions::default()) {
+        Ok(fk) if fk.status == FkStatus::Converged => fk,
+        Ok(fk) => return println!("  FK: {:?} after {} iterations", fk.status, fk.iterations),
+        Err(e) => return println!("  FK: {e}"),
+    };
+    let back = M::task_error(target, &fk.pose);
+    println!(
+        "  FK back from passive joints 0.02 off: {} iterations, residual {:.1e}, pose error {:.1e}",
+        fk.iterations,
+        fk.residual,
+        back.amax()
+    );
+    let d = match M::differential(
+        &fk.q_c,
+        Some(q_a_dot),
+        params,
+        FkOptions::<f64>::default().singular_threshold,
+    ) {
+        Ok(d) => d,
+        Err(e) => return println!("  J_c: {e}"),
+    };
+    print_matrix("J_c", &d.jacobian);
+    print_matrix(
+        &format!("J̇_c for q̇_a = {:.2?}", q_a_dot.as_slice()),
+        &d.jacobian_dot,
+    );
+    let s = M::singularities(&fk.q_c, params);
+    println!(
+        "  Type II: σ_min(B_p) = {:.4}, cond = {:.1}; Type I: worst leg {} with σ_min = {:.4}, cond = {:.1}",
+        s.type_two.sigma_min,
+        s.type_two.condition_number(),
+        s.type_one.leg,
+        s.type_one.conditioning.sigma_min,
+        s.type_one.conditioning.condition_number()
+    );
+}
+
+fn print_matrix<const R: usize, const C: usize>(name: &str, m: &SMatrix<f64, R, C>) {
+    println!("  {name} =");
+    for r in 0..R {
+        let row: Vec<String> = (0..C).map(|c| format!("{:9.4}", m[(r, c)])).collect();
+        println!("    [{}]", row.join(" "));
+    }
+}

@@ -1,0 +1,19 @@
+//! A Delta robot, task = position of the travelling plate.
+//!
+//! `cargo run --example delta`
+
+mod mechanism;
+#[path = "../common/report.rs"]
+mod report;
+
+use mechanism::*;
+
+fn main() {
+    report::print_report::<Delta, 3, 9, 3, 6, 6>(
+        "Delta",
+        &pose([0.6, 0.4, 0.5]),
+        &seed(),
+        &params(),
+        &nalgebra::Vector3::new(0.5, -0.2, 0.3),
+    );
+}

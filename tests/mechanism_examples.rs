@@ -1,0 +1,144 @@
+//! The mechanisms of the examples (3-RRR, five-bar, Delta, Stewart-Gough),
+//! each through the same checks: IK → FK round trip, `J_c` against finite
+//! differences of the FK solve, `J̇_c` against finite differences of `J_c`,
+//! finite singularity margins.
+
+mod common;
+#[path = "../examples/delta/mechanism.rs"]
+mod delta;
+#[path = "../examples/five_bar/mechanism.rs"]
+mod five_bar;
+#[path = "../examples/stewart/mechanism.rs"]
+mod stewart;
+#[path = "../examples/three_rrr/mechanism.rs"]
+mod three_rrr;
+
+use common::Rng;
+use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Mechanism};
+use nalgebra::{SMatrix, SVector};
+
+/// The worst relative errors seen, for the failure message.
+#[derive(Debug, Default)]
+struct Worst {
+    round_trip: f64,
+    jacobian: f64,
+    jacobian_dot: f64,
+}
+
+fn check<
+    M,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+    const U: usize,
+>(
+    seed_rng: u64,
+    poses: usize,
+    pose: impl Fn([f64; U]) -> M::Pose<f64>,
+    seed: &SVector<f64, NC>,
+    params: &M::Params<f64>,
+) -> Worst
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    M::Pose<f64>: core::fmt::Debug,
+{
+    let fk_opts = FkOptions::default();
+    let h = 1e-6;
+    // Solve the nominal pose from the given seed; every other pose from it.
+    let nominal =
+        M::inverse_kinematics(&pose([0.5; U]), seed, params, &IkOptions::default()).unwrap();
+    assert_eq!(
+        nominal.status,
+        IkStatus::Converged,
+        "{}: nominal IK {:?}",
+        M::NAME,
+        nominal.legs
+    );
+    let mut rng = Rng::new(seed_rng);
+    let mut worst = Worst::default();
+    for _ in 0..poses {
+        let target = pose(core::array::from_fn(|_| rng.uniform(0.0, 1.0)));
+        let ik =
+            M::inverse_kinematics(&target, &nominal.q_c, params, &IkOptions::default()).unwrap();
+        assert_eq!(
+            ik.status,
+            IkStatus::Converged,
+            "{}: IK at {target:?}: {:?}",
+            M::NAME,
+            ik.legs
+        );
+        let guess = M::passive(&ik.q_c) + SVector::<f64, NP>::repeat(0.02);
+        let fk = M::forward_kinematics(&ik.q_a, &guess, params, &fk_opts).unwrap();
+        assert_eq!(
+            fk.status,
+            FkStatus::Converged,
+            "{}: FK at {target:?}: {fk:?}",
+            M::NAME
+        );
+        worst.round_trip = worst
+            .round_trip
+            .max(M::task_error(&target, &fk.pose).amax());
+
+        let q_a_dot = SVector::<f64, NA>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        let d = M::differential(&fk.q_c, Some(&q_a_dot), params, 1e-8).unwrap();
+        let solve = |q_a: &SVector<f64, NA>| {
+            let fk = M::forward_kinematics(q_a, &M::passive(&fk.q_c), params, &fk_opts).unwrap();
+            assert_eq!(fk.status, FkStatus::Converged);
+            fk
+        };
+        let mut fd = SMatrix::<f64, K, NA>::zeros();
+        for i in 0..NA {
+            let mut e = SVector::<f64, NA>::zeros();
+            e[i] = h;
+            let (plus, minus) = (solve(&(ik.q_a + e)), solve(&(ik.q_a - e)));
+            fd.set_column(i, &(M::task_error(&plus.pose, &minus.pose) / (2.0 * h)));
+        }
+        let scale = d.jacobian.amax().max(1.0);
+        worst.jacobian = worst.jacobian.max((d.jacobian - fd).amax() / scale);
+
+        let jacobian_at = |q_a: &SVector<f64, NA>| {
+            M::differential(&solve(q_a).q_c, None, params, 1e-8)
+                .unwrap()
+                .jacobian
+        };
+        let step = q_a_dot * h;
+        let fd_dot = (jacobian_at(&(ik.q_a + step)) - jacobian_at(&(ik.q_a - step))) / (2.0 * h);
+        worst.jacobian_dot = worst
+            .jacobian_dot
+            .max((d.jacobian_dot - fd_dot).amax() / d.jacobian_dot.amax().max(1.0));
+
+        let s = M::singularities(&fk.q_c, params);
+        assert!(s.type_two.sigma_min.is_finite() && s.type_two.sigma_min > 0.0);
+        assert!(s.type_one.conditioning.sigma_min.is_finite());
+    }
+    assert!(worst.round_trip <= 1e-10, "{}: {worst:?}", M::NAME);
+    assert!(worst.jacobian <= 1e-6, "{}: {worst:?}", M::NAME);
+    assert!(worst.jacobian_dot <= 1e-5, "{}: {worst:?}", M::NAME);
+    worst
+}
+
+#[test]
+fn three_rrr() {
+    use three_rrr::*;
+    check::<ThreeRrr, 3, 9, 3, 6, 6, 3>(61, 500, pose, &seed(), &params());
+}
+
+#[test]
+fn five_bar() {
+    use five_bar::*;
+    check::<FiveBar, 2, 4, 2, 2, 2, 2>(62, 500, pose, &seed(), &params());
+}
+
+#[test]
+fn delta() {
+    use delta::*;
+    check::<Delta, 3, 9, 3, 6, 6, 3>(63, 500, pose, &seed(), &params());
+}
+
+#[test]
+fn stewart() {
+    use stewart::*;
+    check::<Stewart, 6, 36, 6, 30, 30, 6>(64, 200, pose, &seed(), &params());
+}
