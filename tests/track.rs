@@ -1,0 +1,124 @@
+//! Short runs of the tracking loop, so that it cannot silently diverge.
+//!
+//! With the reference velocity fed forward and a proportional gain `K` on
+//! the joint error, the loop's error settles at the lag of one Euler step of
+//! the plant: about `‖ẍ_ref‖ dt / K`. For the 3-RPR circle (radius 0.2 m,
+//! period 4 s) that is 0.49 m/s² · 2 ms / 20 s⁻¹ ≈ 5e-5 m, for the Stewart
+//! circle (0.08 m, 4 s, bobbing 3 cm twice a turn) ≈ 3e-5 m; the bounds are
+//! twice those. Out of the actuators' reach the error is large but bounded,
+//! and it falls back once the reference is reachable again.
+
+#[path = "../examples/three_rpr/legs.rs"]
+#[allow(dead_code)]
+mod legs;
+#[path = "../examples/track/scenarios.rs"]
+#[allow(dead_code)]
+mod scenarios;
+#[path = "../examples/track/sim.rs"]
+mod sim;
+#[path = "../examples/stewart/mechanism.rs"]
+#[allow(dead_code)]
+mod stewart;
+
+use kinematics::control::{ControlOptions, Damping};
+use kinematics::{Control, FkOptions};
+use nalgebra::SVector;
+
+fn settled(samples: &[sim::Sample], after: f64) -> f64 {
+    samples
+        .iter()
+        .filter(|s| s.t >= after)
+        .map(|s| s.error)
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn three_rpr_tracks_its_circle() {
+    let setup = sim::Loop {
+        dt: scenarios::DT,
+        gain: scenarios::GAIN,
+        lower: SVector::repeat(0.5),
+        upper: SVector::repeat(3.5),
+        options: ControlOptions {
+            d_max: scenarios::D_MAX,
+            damping: Damping::Fixed { lambda: 1e-4 },
+            weights: legs::ThreeRpr::task_weights(scenarios::LENGTH),
+            fk: FkOptions::default(),
+        },
+    };
+    let (samples, stopped) = scenarios::run_three_rpr(
+        scenarios::planar_circle(1.5, 1.2, 0.2, 0.1, 4.0),
+        &setup,
+        2.0,
+    );
+    assert!(stopped.is_none(), "{stopped:?}");
+    assert_eq!(samples.len(), 1000);
+    let worst = settled(&samples, 0.5);
+    let last = samples.last().map_or(f64::NAN, |s| s.error);
+    assert!(worst <= 1e-4, "worst settled error {worst:e}");
+    assert!(last <= 1e-4, "final error {last:e}");
+    for s in samples.iter().filter(|s| s.t >= 0.5) {
+        let (r, a) = (s.reference_xy, s.achieved_xy);
+        assert!(
+            (r.0 - a.0).hypot(r.1 - a.1) <= 1e-4,
+            "at t = {}: {r:?} vs {a:?}",
+            s.t
+        );
+        assert!(
+            s.sigma_type_two > 0.05 && s.sigma_type_one > 0.1,
+            "the circle stays clear of singularities"
+        );
+        assert_eq!(s.lambda, 1e-4);
+    }
+}
+
+#[test]
+fn stewart_tracks_its_circle() {
+    let (samples, stopped) = scenarios::run_stewart(1.0);
+    assert!(stopped.is_none(), "{stopped:?}");
+    let worst = settled(&samples, 0.5);
+    assert!(worst <= 6e-5, "worst settled error {worst:e}");
+}
+
+#[test]
+fn out_of_reach_the_loop_stays_bounded_and_recovers() {
+    let setup = sim::Loop {
+        dt: scenarios::DT,
+        gain: scenarios::GAIN,
+        lower: SVector::repeat(1.2),
+        upper: SVector::repeat(2.4),
+        options: ControlOptions {
+            d_max: scenarios::D_MAX,
+            damping: Damping::Adaptive {
+                lambda_max: 0.05,
+                epsilon: 0.1,
+            },
+            weights: legs::ThreeRpr::task_weights(scenarios::LENGTH),
+            fk: FkOptions::default(),
+        },
+    };
+    let (samples, stopped) = scenarios::run_three_rpr(
+        scenarios::planar_circle(1.5, 1.3, 0.6, 0.2, 6.0),
+        &setup,
+        6.0,
+    );
+    assert!(stopped.is_none(), "{stopped:?}");
+    assert!(
+        samples
+            .iter()
+            .all(|s| s.error.is_finite() && s.q_a.iter().all(|q| q.is_finite()))
+    );
+    assert!(
+        samples.iter().any(|s| s.clamped),
+        "the reference leaves the reach, so the clamp must act"
+    );
+    let worst = samples.iter().map(|s| s.error).fold(0.0, f64::max);
+    assert!(worst < 1.5, "error {worst} beyond the circle's size");
+    // Back in reach at the end of the turn, the loop tracks again.
+    let back = samples
+        .iter()
+        .filter(|s| s.t > 5.5)
+        .map(|s| s.error)
+        .fold(f64::INFINITY, f64::min);
+    assert!(back < 1e-3, "no recovery: {back}");
+}
