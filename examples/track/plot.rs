@@ -113,11 +113,7 @@ pub(crate) fn write(path: &str, title: &str, all: &[Sample], d_max: f64) -> Resu
         .draw()?;
 
     // Actuator positions.
-    let (q0, q1) = range(
-        samples
-            .iter()
-            .flat_map(|s| s.q_a.iter().copied()),
-    );
+    let (q0, q1) = range(samples.iter().flat_map(|s| s.q_a.iter().copied()));
     let mut chart = ChartBuilder::on(&panels[2])
         .caption("actuator positions q_a", ("sans-serif", 18))
         .margin(10)
