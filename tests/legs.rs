@@ -443,3 +443,38 @@ fn leg_metadata() {
     );
     assert!(PaperRpr::SOURCE.contains("pub fn jacobian_dot"));
 }
+
+#[test]
+fn ups_leg_inverse_in_closed_form() {
+    let p = ups_params();
+    let mut rng = Rng::new(21);
+    for _ in 0..CONFIGS {
+        // Targets the leg can reach with its universal joint within ±π/2.
+        let q = SVector::<f64, 6>::from_fn(|i, _| match i {
+            2 => rng.uniform(0.3, 2.0),
+            1 | 4 => rng.uniform(-1.4, 1.4),
+            _ => rng.uniform(-PI, PI),
+        });
+        let target = Ups::pose(&q, &p);
+        let solved = Ups::inverse_closed_form(&target, &p).expect("a closed-form solution");
+        let back = Ups::pose(&solved, &p);
+        assert!((back.position - target.position).amax() < 1e-12, "{q}");
+        assert!((back.rotation.matrix() - target.rotation.matrix()).amax() < 1e-12);
+        assert!(
+            (solved - q).amax() < 1e-9,
+            "the branch with d > 0 and |u2|, |s2| < π/2: {solved} vs {q}"
+        );
+    }
+    // Domain guards: the leg along +x puts asin at exactly 1.
+    let along_x = SVector::<f64, 6>::new(0.0, FRAC_PI_2, 1.0, 0.0, -FRAC_PI_2, 0.0);
+    let target = Ups::pose(&along_x, &p);
+    let solved = Ups::inverse_closed_form(&target, &p).expect("finite at the boundary");
+    assert!(solved.iter().all(|v| v.is_finite()));
+    assert!((Ups::pose(&solved, &p).position - target.position).amax() < 1e-12);
+    // The platform point on the base point: no direction, no answer.
+    let degenerate = SVector::<f64, 6>::new(0.3, 0.2, 0.0, 0.1, 0.0, 0.0);
+    assert!(Ups::inverse_closed_form(&Ups::pose(&degenerate, &p), &p).is_none());
+    // Legs that are not U-P-S have no closed form.
+    let ur5 = Ur5::pose(&SVector::<f64, 6>::repeat(0.1), &());
+    assert!(<Ur5 as Leg<6, 6>>::closed_form_inverse(&ur5, &()).is_none());
+}

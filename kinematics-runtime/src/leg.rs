@@ -131,4 +131,16 @@ pub trait Leg<const M: usize, const N: usize> {
         q_dot: &SVector<T, N>,
         params: &Self::Params<T>,
     ) -> LegKinematics<T, PoseOf<Self, T, M, N>, M, N>;
+
+    /// The joints that put the leg's end frame at `target` in closed form,
+    /// when the generator recognised a chain it can invert (a U-P-S leg);
+    /// `None` otherwise, or at a singular target. Inverse kinematics uses it
+    /// before iterating.
+    fn closed_form_inverse<T: RealField + Copy>(
+        target: &PoseOf<Self, T, M, N>,
+        params: &Self::Params<T>,
+    ) -> Option<SVector<T, N>> {
+        let _ = (target, params);
+        None
+    }
 }

@@ -324,7 +324,13 @@ where
     T: RealField + Copy,
     PoseOf<L, T, M, N>: TaskPose<T, M>,
 {
-    let mut q = slice::<T, N, NC>(q_c, offset);
+    let start = slice::<T, N, NC>(q_c, offset);
+    // A closed form, where the leg has one, replaces the seed (and is then
+    // checked, and polished if need be, by the iteration).
+    let mut q = match L::closed_form_inverse(target, params) {
+        Some(q) if q.iter().all(|v| v.is_finite()) => q,
+        _ => start,
+    };
     let mut iterations = 0;
     let lambda2 = options.damping * options.damping;
     let (converged, residual, jac) = loop {
@@ -355,7 +361,6 @@ where
         iterations += 1;
     };
     // Revolute joints end within π of where they started, not wound up.
-    let start = slice::<T, N, NC>(q_c, offset);
     for (i, joint) in L::JOINTS.iter().enumerate() {
         if joint.kind == JointKind::Revolute {
             q[i] = start[i] + wrap_angle(q[i] - start[i]);

@@ -6,6 +6,7 @@
 //! absolute through the facade crate, so the user needs nothing in scope.
 
 mod body;
+mod closed_form;
 mod docs;
 mod schedule;
 
@@ -157,6 +158,35 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             quote!(#krate::LegKinematics<T, #pose_ty, #m, #n>),
         ),
     ];
+    // A closed-form inverse, for the chains that have one.
+    let (closed_form, closed_form_fwd) = match closed_form::ups_inverse(model, &na) {
+        Some(body) => (
+            quote! {
+                /// Inverse kinematics in closed form (a U-P-S chain): the
+                /// joints that put the end frame at `target`, or `None` when
+                /// the platform point is on the base point.
+                #[inline]
+                #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
+                pub fn inverse_closed_form<T: #na::RealField + Copy>(
+                    target: &#pose_ty,
+                    params: &#params_ty,
+                ) -> ::core::option::Option<#na::SVector<T, #n>> {
+                    let _ = params;
+                    #body
+                }
+            },
+            quote! {
+                #[inline]
+                fn closed_form_inverse<T: #na::RealField + Copy>(
+                    target: &#pose_ty,
+                    params: &Self::Params<T>,
+                ) -> ::core::option::Option<#na::SVector<T, #n>> {
+                    Self::inverse_closed_form(target, params)
+                }
+            },
+        ),
+        None => (TokenStream::new(), TokenStream::new()),
+    };
     quote! {
         #(#user_docs)*
         #(#[doc = #leg_doc])*
@@ -176,6 +206,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             pub const ACTIVE: [bool; #n] = [#(#active_flags),*];
 
             #(#fns)*
+            #closed_form
         }
 
         impl #krate::Leg<#m, #n> for #name {
@@ -185,6 +216,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             const JOINTS: [#krate::Joint; #n] = [#(#joint_consts),*];
             const N_ACTIVE: usize = Self::N_ACTIVE;
             #(#fwd)*
+            #closed_form_fwd
         }
     }
 }
