@@ -20,10 +20,6 @@ mod sim;
 #[allow(dead_code)]
 mod stewart;
 
-use kinematics::control::{ControlOptions, Damping};
-use kinematics::{Control, FkOptions};
-use nalgebra::SVector;
-
 fn settled(samples: &[sim::Sample], after: f64) -> f64 {
     samples
         .iter()
@@ -34,18 +30,7 @@ fn settled(samples: &[sim::Sample], after: f64) -> f64 {
 
 #[test]
 fn three_rpr_tracks_its_circle() {
-    let setup = sim::Loop {
-        dt: scenarios::DT,
-        gain: scenarios::GAIN,
-        lower: SVector::repeat(0.5),
-        upper: SVector::repeat(3.5),
-        options: ControlOptions {
-            d_max: scenarios::D_MAX,
-            damping: Damping::Fixed { lambda: 1e-4 },
-            weights: legs::ThreeRpr::task_weights(scenarios::LENGTH),
-            fk: FkOptions::default(),
-        },
-    };
+    let setup = scenarios::circle_setup();
     let (samples, stopped) = scenarios::run_three_rpr(
         scenarios::planar_circle(1.5, 1.2, 0.2, 0.1, 4.0),
         &setup,
@@ -68,6 +53,7 @@ fn three_rpr_tracks_its_circle() {
             s.sigma_type_two > 0.05 && s.sigma_type_one > 0.1,
             "the circle stays clear of singularities"
         );
+        assert!(s.sigma_jacobian > 0.1);
         assert_eq!(s.lambda, 1e-4);
     }
 }
@@ -82,24 +68,9 @@ fn stewart_tracks_its_circle() {
 
 #[test]
 fn out_of_reach_the_loop_stays_bounded_and_recovers() {
-    let setup = sim::Loop {
-        dt: scenarios::DT,
-        gain: scenarios::GAIN,
-        lower: SVector::repeat(1.2),
-        upper: SVector::repeat(2.4),
-        options: ControlOptions {
-            d_max: scenarios::D_MAX,
-            damping: Damping::Adaptive {
-                lambda_max: 0.05,
-                epsilon: 0.1,
-            },
-            weights: legs::ThreeRpr::task_weights(scenarios::LENGTH),
-            fk: FkOptions::default(),
-        },
-    };
     let (samples, stopped) = scenarios::run_three_rpr(
-        scenarios::planar_circle(1.5, 1.3, 0.6, 0.2, 6.0),
-        &setup,
+        scenarios::out_of_reach_reference(),
+        &scenarios::out_of_reach_setup(),
         6.0,
     );
     assert!(stopped.is_none(), "{stopped:?}");
@@ -111,6 +82,16 @@ fn out_of_reach_the_loop_stays_bounded_and_recovers() {
     assert!(
         samples.iter().any(|s| s.clamped),
         "the reference leaves the reach, so the clamp must act"
+    );
+    assert!(
+        samples.iter().any(|s| s.lambda > 0.0),
+        "and the damping must switch on"
+    );
+    assert!(
+        samples
+            .iter()
+            .filter(|s| s.sigma_jacobian >= 0.45)
+            .all(|s| s.lambda == 0.0)
     );
     let worst = samples.iter().map(|s| s.error).fold(0.0, f64::max);
     assert!(worst < 1.5, "error {worst} beyond the circle's size");

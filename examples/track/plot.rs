@@ -143,11 +143,14 @@ pub(crate) fn write(path: &str, title: &str, all: &[Sample], d_max: f64) -> Resu
         .draw()?;
 
     // Singularity margins and the damping.
-    let (_, s1) = range(
-        samples
-            .iter()
-            .flat_map(|s| [s.sigma_type_two, s.sigma_type_one, s.lambda]),
-    );
+    let (_, s1) = range(samples.iter().flat_map(|s| {
+        [
+            s.sigma_type_two,
+            s.sigma_type_one,
+            s.sigma_jacobian,
+            s.lambda,
+        ]
+    }));
     let mut chart = ChartBuilder::on(&panels[3])
         .caption(
             "singularity margins σ_min and damping λ",
@@ -171,6 +174,7 @@ pub(crate) fn write(path: &str, title: &str, all: &[Sample], d_max: f64) -> Resu
         ("Type I: min leg σ_min", GREEN, |s: &Sample| {
             s.sigma_type_one
         }),
+        ("σ_min(W J_c)", BLACK, |s: &Sample| s.sigma_jacobian),
         ("λ of J*", MAGENTA, |s: &Sample| s.lambda),
     ] {
         chart

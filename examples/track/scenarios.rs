@@ -93,7 +93,7 @@ pub(crate) fn planar_circle(
     }
 }
 
-fn three_rpr_loop(damping: Damping<f64>, lower: f64, upper: f64) -> Loop<3, 3> {
+pub(crate) fn three_rpr_loop(damping: Damping<f64>, lower: f64, upper: f64) -> Loop<3, 3> {
     Loop {
         dt: DT,
         gain: GAIN,
@@ -132,23 +132,36 @@ pub(crate) fn run_three_rpr(
     })
 }
 
+/// The in-reach run: travel 0.5-3.5, light fixed damping.
+pub(crate) fn circle_setup() -> Loop<3, 3> {
+    three_rpr_loop(Damping::Fixed { lambda: 1e-4 }, 0.5, 3.5)
+}
+
 fn three_rpr_circle() -> (Vec<Sample>, Option<String>) {
-    let setup = three_rpr_loop(Damping::Fixed { lambda: 1e-4 }, 0.5, 3.5);
-    run_three_rpr(planar_circle(1.5, 1.2, 0.2, 0.1, 4.0), &setup, 8.0)
+    run_three_rpr(planar_circle(1.5, 1.2, 0.2, 0.1, 4.0), &circle_setup(), 8.0)
 }
 
 /// Actuator travel 1.2-2.4: the circle's far side is out of reach; the
-/// clamp bounds each step and the adaptive damping keeps `J*` bounded.
-fn three_rpr_out_of_reach() -> (Vec<Sample>, Option<String>) {
-    let setup = three_rpr_loop(
+/// clamp bounds each step, and the damping of `J*` switches on where
+/// `σ_min(W J_c)` falls under 0.45.
+pub(crate) fn out_of_reach_setup() -> Loop<3, 3> {
+    three_rpr_loop(
         Damping::Adaptive {
-            lambda_max: 0.05,
-            epsilon: 0.1,
+            lambda_max: 0.1,
+            epsilon: 0.45,
         },
         1.2,
         2.4,
-    );
-    run_three_rpr(planar_circle(1.5, 1.3, 0.6, 0.2, 6.0), &setup, 12.0)
+    )
+}
+
+/// The circle of the out-of-reach run.
+pub(crate) fn out_of_reach_reference() -> impl Fn(f64) -> Reference<f64, PlanarPose<f64>, 3> {
+    planar_circle(1.5, 1.3, 0.6, 0.2, 6.0)
+}
+
+fn three_rpr_out_of_reach() -> (Vec<Sample>, Option<String>) {
+    run_three_rpr(out_of_reach_reference(), &out_of_reach_setup(), 12.0)
 }
 
 /// A circle of radius 8 cm in the horizontal plane, bobbing ±3 cm, the

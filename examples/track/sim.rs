@@ -22,8 +22,10 @@ pub(crate) struct Sample {
     /// `σ_min(B_p)` (Type II margin) and the smallest leg `σ_min` (Type I).
     pub(crate) sigma_type_two: f64,
     pub(crate) sigma_type_one: f64,
-    /// The damping `J*` used.
+    /// The damping `J*` used, and the smallest singular value of the
+    /// weighted `J_c` it inverted.
     pub(crate) lambda: f64,
+    pub(crate) sigma_jacobian: f64,
 }
 
 /// What the loop needs besides the mechanism.
@@ -85,6 +87,7 @@ where
             sigma_type_two: margins.type_two.sigma_min,
             sigma_type_one: margins.type_one.conditioning.sigma_min,
             lambda: step.inverse.lambda,
+            sigma_jacobian: step.inverse.sigma_min,
         });
         // Resolved-rate command with feedback: q̇ = q̇_a + Δq̇_a + K Δq_a,
         // integrated by the plant and held within the actuators' travel.

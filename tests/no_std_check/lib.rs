@@ -5,7 +5,8 @@
 use core::panic::PanicInfo;
 
 use kinematics::__private::nalgebra::{Vector3, Vector6};
-use kinematics::{FkOptions, IkOptions, Leg, Mechanism, PlanarPose};
+use kinematics::control::{ControlOptions, Damping, JointState, Reference};
+use kinematics::{Control, FkOptions, IkOptions, Leg, Mechanism, PlanarPose};
 
 kinematics::leg! {
     /// The paper's R-P-R leg.
@@ -113,7 +114,40 @@ pub extern "C" fn three_rpr_check(x: f32, y: f32, phi: f32) -> f32 {
         return f32::NAN;
     };
     let margins = ThreeRpr::singularities(&fk.q_c, &params);
-    fk.pose.x + d.jacobian.sum() + d.jacobian_dot.sum() + margins.type_two.sigma_min
+    // N1, the clamp, N2 and the torque mapping: one control step.
+    let options = ControlOptions {
+        d_max: 0.05,
+        damping: Damping::Adaptive {
+            lambda_max: 0.05,
+            epsilon: 0.1,
+        },
+        weights: ThreeRpr::task_weights(0.5),
+        fk: FkOptions::default(),
+    };
+    let reference = Reference {
+        pose: target,
+        velocity: rates,
+        acceleration: Vector3::zeros(),
+    };
+    let state = JointState {
+        q: ik.q_a,
+        q_dot: rates,
+        q_ddot: Vector3::zeros(),
+    };
+    let Ok(step) = ThreeRpr::control_step(&reference, &state, &fk.q_c, &params, &options) else {
+        return f32::NAN;
+    };
+    let tau = ThreeRpr::torques(
+        &d,
+        &rates,
+        &kinematics::__private::nalgebra::SVector::<f32, 6>::repeat(0.1),
+    );
+    fk.pose.x
+        + d.jacobian.sum()
+        + d.jacobian_dot.sum()
+        + margins.type_two.sigma_min
+        + step.correction.dq.sum()
+        + tau.sum()
 }
 
 #[panic_handler]
