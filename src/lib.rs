@@ -183,6 +183,7 @@
 //! assert_eq!(d.jacobian.shape(), (2, 2)); // J_c: (ẋ, ẏ) from the two shoulders
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
+#![forbid(unsafe_code)]
 
 pub use kinematics_macros::{leg, mechanism};
 pub use kinematics_runtime::*;

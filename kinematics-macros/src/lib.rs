@@ -8,6 +8,7 @@
 //!
 //! See the `kinematics` facade crate for the language and examples.
 
+#![forbid(unsafe_code)]
 #![cfg_attr(
     not(test),
     deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)

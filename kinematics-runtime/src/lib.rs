@@ -8,6 +8,7 @@
 //! (nalgebra with `libm`), allocation-free, sized at compile time, and
 //! bounded: every iteration has a cap and every failure a typed outcome.
 #![cfg_attr(not(feature = "std"), no_std)]
+#![forbid(unsafe_code)]
 #![cfg_attr(
     not(test),
     deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)

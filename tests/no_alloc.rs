@@ -1,0 +1,165 @@
+//! No runtime call allocates: a counting global allocator around 100,000
+//! control steps of the 3-RPR and every closed-loop entry point of the
+//! Stewart platform. The only test in this binary, so nothing else
+//! allocates while it counts.
+
+#[path = "../examples/three_rpr/legs.rs"]
+#[allow(dead_code)]
+mod legs;
+#[path = "../examples/stewart/mechanism.rs"]
+#[allow(dead_code)]
+mod stewart;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use kinematics::control::{ControlOptions, Damping, JointState, Reference};
+use kinematics::{Control, FkOptions, IkOptions, Mechanism, PlanarPose};
+use legs::{RprParams, ThreeRpr, ThreeRprParams};
+use nalgebra::{SVector, Vector3};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: forwards every call to the system allocator unchanged; it only
+// counts.
+#[allow(unsafe_code)]
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: the caller upholds `GlobalAlloc::alloc`'s contract.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: `ptr` came from `alloc` above with this layout.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: the caller upholds `GlobalAlloc::realloc`'s contract.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn no_runtime_call_allocates() {
+    let params = ThreeRprParams(
+        RprParams {
+            bx: 0.0,
+            by: 0.0,
+            px: 0.0,
+            py: 0.0,
+        },
+        RprParams {
+            bx: 4.0,
+            by: 0.0,
+            px: 1.0,
+            py: 0.0,
+        },
+        RprParams {
+            bx: 1.5,
+            by: 3.0,
+            px: 0.4,
+            py: 0.8,
+        },
+    );
+    let seed =
+        SVector::<f64, 9>::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7]);
+    let options = ControlOptions {
+        d_max: 0.05,
+        damping: Damping::Adaptive {
+            lambda_max: 0.05,
+            epsilon: 0.1,
+        },
+        weights: ThreeRpr::task_weights(0.5),
+        fk: FkOptions::default(),
+    };
+    let stewart_params = stewart::params();
+    let stewart_target = stewart::pose([0.6, 0.4, 0.5, 0.7, 0.3, 0.5]);
+
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let ik = ThreeRpr::inverse_kinematics(
+        &PlanarPose::new(1.5, 1.2, 0.3),
+        &seed,
+        &params,
+        &IkOptions::default(),
+    );
+    let Ok(ik) = ik else { panic!("IK failed") };
+    let mut q_c = ik.q_c;
+    let mut state = JointState {
+        q: ik.q_a,
+        q_dot: Vector3::zeros(),
+        q_ddot: Vector3::zeros(),
+    };
+    let dt = 0.002;
+    let mut worst = 0.0f64;
+    for k in 0..100_000 {
+        let t = k as f64 * dt;
+        let (s, c) = (t * 0.5).sin_cos();
+        let reference = Reference {
+            pose: PlanarPose::new(1.5 + 0.2 * c, 1.2 + 0.2 * s, 0.3),
+            velocity: Vector3::new(-0.1 * s, 0.1 * c, 0.0),
+            acceleration: Vector3::new(-0.05 * c, -0.05 * s, 0.0),
+        };
+        let Ok(step) = ThreeRpr::control_step(&reference, &state, &q_c, &params, &options) else {
+            panic!("control step {k} failed")
+        };
+        q_c = step.forward.fk.q_c;
+        let q_dot = state.q_dot + step.correction.dq_dot + step.correction.dq * 20.0;
+        state = JointState {
+            q: state.q + q_dot * dt,
+            q_dot,
+            q_ddot: step.correction.dq_ddot,
+        };
+        let tau = ThreeRpr::torques(
+            &step.forward.differential,
+            &Vector3::repeat(1.0),
+            &SVector::repeat(0.1),
+        );
+        worst = worst.max(step.unclamped_norm + tau.norm() * 0.0);
+    }
+    // Every closed-loop entry point of the Stewart platform, once each.
+    let Ok(sik) = stewart::Stewart::inverse_kinematics(
+        &stewart_target,
+        &stewart::seed(),
+        &stewart_params,
+        &IkOptions::default(),
+    ) else {
+        panic!("Stewart IK failed")
+    };
+    let guess = stewart::Stewart::passive(&sik.q_c);
+    let Ok(fk) = stewart::Stewart::forward_kinematics(
+        &sik.q_a,
+        &guess,
+        &stewart_params,
+        &FkOptions::default(),
+    ) else {
+        panic!("Stewart FK failed")
+    };
+    let Ok(d) = stewart::Stewart::differential(
+        &fk.q_c,
+        Some(&SVector::repeat(0.01)),
+        &stewart_params,
+        1e-8,
+    ) else {
+        panic!("Stewart J_c failed")
+    };
+    let margins = stewart::Stewart::singularities(&fk.q_c, &stewart_params);
+    let after = ALLOCATIONS.load(Ordering::Relaxed);
+
+    assert_eq!(
+        after - before,
+        0,
+        "runtime calls allocated {} times",
+        after - before
+    );
+    assert!(
+        worst.is_finite()
+            && d.jacobian.iter().all(|v| v.is_finite())
+            && margins.type_two.sigma_min > 0.0
+    );
+}
