@@ -1,28 +1,12 @@
-//! The `leg!` procedural macro: a declarative description of a serial leg
-//! in, specialised closed-form kinematics out.
+//! The `leg!` and `mechanism!` procedural macros: a declarative description
+//! of serial legs in, specialised closed-form kinematics out.
 //!
-//! This file is only the door. Behind it, one module per layer: `lang`
-//! reads the leg language, `model` checks it, `kin` builds the kinematics on
-//! the expression graph of `expr`, and `emit` writes Rust. The pipeline
-//! itself is `expand`.
-//!
-//! See the `kinematics` facade crate for the language and examples.
+//! This crate is only the door: the generator is the `kinematics-codegen`
+//! library, which works on `proc_macro2` tokens and can be tested and
+//! benchmarked on its own. See the `kinematics` facade crate for the
+//! language and examples.
 
 #![forbid(unsafe_code)]
-#![cfg_attr(
-    not(test),
-    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
-)]
-
-mod emit;
-mod expand;
-mod expr;
-mod kin;
-mod lang;
-mod mechanism;
-mod model;
-#[cfg(test)]
-mod tests;
 
 use proc_macro::TokenStream;
 
@@ -46,7 +30,7 @@ use proc_macro::TokenStream;
 /// The full language is documented on the `kinematics` crate.
 #[proc_macro]
 pub fn leg(input: TokenStream) -> TokenStream {
-    expand::leg(input.into()).into()
+    kinematics_codegen::leg(input.into()).into()
 }
 
 /// Assembles legs declared with `leg!` into a parallel manipulator.
@@ -64,5 +48,5 @@ pub fn leg(input: TokenStream) -> TokenStream {
 /// See the `kinematics` crate for what it generates.
 #[proc_macro]
 pub fn mechanism(input: TokenStream) -> TokenStream {
-    mechanism::expand(input.into()).into()
+    kinematics_codegen::mechanism(input.into()).into()
 }

@@ -10,6 +10,8 @@ mod closed_form;
 mod docs;
 mod schedule;
 
+pub(crate) use schedule::{OpCounts, Schedule, naive_counts};
+
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
@@ -18,13 +20,12 @@ use crate::expr::{ExprId, Graph};
 use crate::kin::LegExprs;
 use crate::model::{JointKind, Model, Space};
 use body::{Body, params_type};
-use schedule::Schedule;
 
 /// One generated function: what it returns and what it is made of.
-struct Function {
-    name: &'static str,
+pub(crate) struct Function {
+    pub(crate) name: &'static str,
     summary: &'static str,
-    roots: Vec<ExprId>,
+    pub(crate) roots: Vec<ExprId>,
     rates: bool,
     /// Formulas shown in the docs, or none for the big derivative tensors.
     formulas: Vec<(String, ExprId)>,
@@ -222,7 +223,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
 }
 
 /// The five functions of a leg, with their roots and doc formulas.
-fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Function> {
+pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Function> {
     let pose_labels: Vec<String> = match model.space {
         Space::Planar => vec!["x".into(), "y".into(), "φ".into()],
         Space::Spatial => {

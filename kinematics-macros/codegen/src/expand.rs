@@ -50,7 +50,6 @@ pub(crate) fn generate(model: &model::Model) -> syn::Result<(TokenStream, String
 }
 
 /// The formatted expansion of a declaration, for tests and inspection.
-#[cfg(test)]
 pub(crate) fn source(input: TokenStream) -> Result<String, String> {
     let all = |e: syn::Error| {
         e.into_iter()
@@ -61,4 +60,40 @@ pub(crate) fn source(input: TokenStream) -> Result<String, String> {
     let decl: LegDecl = syn::parse2(input).map_err(all)?;
     let model = model::check(decl).map_err(all)?;
     generate(&model).map(|(_, s)| s).map_err(all)
+}
+
+/// Generated and naive operation counts of each function of a leg.
+pub(crate) fn op_counts(
+    input: TokenStream,
+) -> Result<Vec<(&'static str, crate::Ops, crate::Ops)>, String> {
+    let all = |e: syn::Error| {
+        e.into_iter()
+            .map(|e| e.to_string())
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let decl: LegDecl = syn::parse2(input).map_err(all)?;
+    let model = model::check(decl).map_err(all)?;
+    let symbols = Symbols::new(model.joints.iter().map(|j| &j.name), &model.params);
+    let exprs = kin::build(&model, &symbols);
+    let ops = |c: emit::OpCounts| crate::Ops {
+        sin_cos: c.sin_cos,
+        mul: c.mul,
+        add: c.add,
+        neg: c.neg,
+    };
+    Ok(emit::functions(&model, &exprs, &symbols)
+        .into_iter()
+        .map(|f| {
+            let generated = emit::Schedule::plan(
+                &exprs.graph,
+                &f.roots,
+                model.joints.len(),
+                model.params.len(),
+            )
+            .counts;
+            let naive = emit::naive_counts(&exprs.graph, &f.roots);
+            (f.name, ops(generated), ops(naive))
+        })
+        .collect())
 }

@@ -52,7 +52,8 @@ pub(crate) enum Let {
     },
 }
 
-/// Operation counts of one function.
+/// Operation counts of one function. As counted by [`Schedule::plan`],
+/// shared subexpressions count once; [`naive_counts`] counts every use.
 #[derive(Clone, Copy, Default, Debug, PartialEq, Eq)]
 pub(crate) struct OpCounts {
     pub(crate) sin_cos: usize,
@@ -188,4 +189,39 @@ impl Schedule {
     pub(crate) fn name(&self, id: ExprId) -> Option<&Name> {
         self.names.get(id.index()).and_then(Option::as_ref)
     }
+}
+
+/// The counts of a naive expansion of `roots`: every use of a
+/// subexpression recomputed, every `sin` and `cos` a call of its own.
+pub(crate) fn naive_counts(g: &Graph, roots: &[ExprId]) -> OpCounts {
+    // Per node, the operations of its whole tree (saturating: trees of the
+    // larger legs are astronomically big when unshared).
+    let mut tree: Vec<OpCounts> = vec![OpCounts::default(); g.len()];
+    let live = g.reachable(roots);
+    for id in g.ids().filter(|id| live[id.index()]) {
+        let mut c = OpCounts::default();
+        for child in g.children(id) {
+            let t = tree[child.index()];
+            c.sin_cos = c.sin_cos.saturating_add(t.sin_cos);
+            c.mul = c.mul.saturating_add(t.mul);
+            c.add = c.add.saturating_add(t.add);
+            c.neg = c.neg.saturating_add(t.neg);
+        }
+        match g.node(id) {
+            Node::Sin(_) | Node::Cos(_) => c.sin_cos = c.sin_cos.saturating_add(1),
+            Node::Add(..) | Node::Sub(..) => c.add = c.add.saturating_add(1),
+            Node::Mul(..) => c.mul = c.mul.saturating_add(1),
+            Node::Neg(_) => c.neg = c.neg.saturating_add(1),
+            _ => {}
+        }
+        tree[id.index()] = c;
+    }
+    roots.iter().fold(OpCounts::default(), |mut acc, r| {
+        let t = tree[r.index()];
+        acc.sin_cos = acc.sin_cos.saturating_add(t.sin_cos);
+        acc.mul = acc.mul.saturating_add(t.mul);
+        acc.add = acc.add.saturating_add(t.add);
+        acc.neg = acc.neg.saturating_add(t.neg);
+        acc
+    })
 }
