@@ -138,3 +138,36 @@ fn semantic_errors_are_reported_together() {
         assert!(err.contains(needle), "missing `{needle}` in: {err}");
     }
 }
+
+/// Sharing across a function against a naive expansion of the same
+/// expressions (every use of a subexpression recomputed, every `sin` and
+/// `cos` its own call), counting a trigonometric call as one operation. The
+/// six-joint legs must come to a third or less; the small planar leg has
+/// little to share and is only required not to lose.
+#[test]
+fn sharing_cuts_the_operation_count() {
+    for (leg, tokens, ratio) in [
+        ("paper R-P-R", paper_rpr(), 1),
+        ("U-P-S", ups(), 3),
+        ("UR5", ur5(), 3),
+    ] {
+        let counts = crate::leg_op_counts(tokens).unwrap_or_default();
+        assert_eq!(counts.len(), 5);
+        for (function, generated, naive) in counts {
+            let (g, n) = (
+                generated.arithmetic() + generated.sin_cos,
+                naive.arithmetic() + naive.sin_cos,
+            );
+            println!(
+                "{leg:12} {function:18} generated {g:5} ({} sin_cos), naive {n:6} ({} sin/cos), ratio {:.1}",
+                generated.sin_cos,
+                naive.sin_cos,
+                n as f64 / g as f64
+            );
+            assert!(
+                ratio * g <= n,
+                "{leg} {function}: {generated:?} vs {naive:?}"
+            );
+        }
+    }
+}
