@@ -253,6 +253,25 @@ impl Graph {
         live
     }
 
+    /// Operations a function computing `roots` performs: arithmetic nodes,
+    /// plus one per distinct `sin`/`cos` argument.
+    pub(crate) fn live_operations(&self, roots: &[ExprId]) -> usize {
+        let live = self.reachable(roots);
+        let mut trig_args = vec![false; self.nodes.len()];
+        let mut ops = 0;
+        for id in self.ids().filter(|id| live[id.index()]) {
+            match self.node(id) {
+                Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(_) => ops += 1,
+                Node::Sin(u) | Node::Cos(u) if !trig_args[u.index()] => {
+                    trig_args[u.index()] = true;
+                    ops += 1;
+                }
+                _ => {}
+            }
+        }
+        ops
+    }
+
     /// The direct operands of a node.
     pub(crate) fn children(&self, id: ExprId) -> impl Iterator<Item = ExprId> + use<> {
         let (a, b) = match self.node(id) {

@@ -35,20 +35,40 @@ pub(crate) struct LegExprs {
 pub(crate) fn build(model: &Model, symbols: &Symbols) -> LegExprs {
     let mut graph = Graph::default();
     let mut labels = HashMap::new();
-    let (pose, jacobian) = match model.space {
+    let (pose, candidates) = match model.space {
         Space::Planar => {
             let mut l = planar::Labels {
                 names: &mut labels,
                 symbols,
             };
-            planar::walk(model, &mut graph, &mut l)
+            let (pose, jacobian) = planar::walk(model, &mut graph, &mut l);
+            (pose, vec![jacobian])
         }
-        Space::Spatial => spatial::walk(model, &mut graph),
+        Space::Spatial => {
+            let (pose, forms) = spatial::walk(model, &mut graph);
+            (pose, forms.to_vec())
+        }
     };
+    // Of equal Jacobians, keep the one whose fused pose + J + J̇ costs least;
+    // the nodes of the other stay in the graph but are never emitted.
+    let mut best: Option<(usize, Vec<ExprId>, Vec<ExprId>)> = None;
+    for jacobian in candidates {
+        let jacobian_dot = graph.derivatives(&jacobian, Var::AlongRates);
+        let fused: Vec<ExprId> = pose
+            .iter()
+            .chain(&jacobian)
+            .chain(&jacobian_dot)
+            .copied()
+            .collect();
+        let cost = graph.live_operations(&fused);
+        if best.as_ref().is_none_or(|(c, ..)| cost < *c) {
+            best = Some((cost, jacobian, jacobian_dot));
+        }
+    }
+    let (_, jacobian, jacobian_dot) = best.unwrap_or_default();
     let partials = (0..model.joints.len())
         .map(|k| graph.derivatives(&jacobian, Var::Joint(k)))
         .collect();
-    let jacobian_dot = graph.derivatives(&jacobian, Var::AlongRates);
     LegExprs {
         graph,
         pose,

@@ -87,7 +87,9 @@ fn rodrigues(g: &mut Graph, a: &Axis, angle: ExprId) -> Mat {
 
 /// Pose `[p; R row-major]` and the Jacobian (column-major, 6 rows: `∂p/∂q_k`
 /// over the world-frame angular velocity `R_{k−1} a_k` of revolute joints).
-pub(super) fn walk(model: &Model, g: &mut Graph) -> (Vec<ExprId>, Vec<ExprId>) {
+/// The axis of joint `k` is `R_{k−1} a_k`, with `R_{k−1}` the rotation the
+/// chain has reached just before it.
+pub(super) fn walk(model: &Model, g: &mut Graph) -> (Vec<ExprId>, [Vec<ExprId>; 2]) {
     let zero = g.zero();
     let one = g.one();
     let identity = [[one, zero, zero], [zero, one, zero], [zero, zero, one]];
@@ -96,7 +98,9 @@ pub(super) fn walk(model: &Model, g: &mut Graph) -> (Vec<ExprId>, Vec<ExprId>) {
         position: [zero; 3],
         pending: [zero; 3],
     };
-    let mut omegas = vec![[zero; 3]; model.joints.len()];
+    // Per joint: its world axis and, for a revolute joint, where it is.
+    let mut axes: Vec<([ExprId; 3], Option<[ExprId; 3]>)> =
+        vec![([zero; 3], None); model.joints.len()];
     for element in &model.chain {
         match element {
             Element::Translate(t) => {
@@ -114,10 +118,13 @@ pub(super) fn walk(model: &Model, g: &mut Graph) -> (Vec<ExprId>, Vec<ExprId>) {
                 match model.joints[*index].kind {
                     JointKind::Revolute => {
                         let unit = axis.map(|v| g.num(v));
-                        omegas[*index] = mat_vec(g, &f.rotation, &unit);
+                        f.flush(g);
+                        axes[*index] = (mat_vec(g, &f.rotation, &unit), Some(f.position));
                         f.rotate(g, axis, q);
                     }
                     JointKind::Prismatic => {
+                        let unit = axis.map(|v| g.num(v));
+                        axes[*index] = (mat_vec(g, &f.rotation, &unit), None);
                         for (slot, a) in f.pending.iter_mut().zip(axis) {
                             let ka = g.num(*a);
                             let v = g.mul(ka, q);
@@ -131,10 +138,34 @@ pub(super) fn walk(model: &Model, g: &mut Graph) -> (Vec<ExprId>, Vec<ExprId>) {
     f.flush(g);
     let mut pose = f.position.to_vec();
     pose.extend(f.rotation.iter().flatten());
-    let mut jacobian = Vec::with_capacity(6 * model.joints.len());
-    for (k, omega) in omegas.iter().enumerate() {
-        jacobian.extend(g.derivatives(&f.position, Var::Joint(k)));
-        jacobian.extend(omega);
+    // Two forms of the same Jacobian; the caller keeps the cheaper. The
+    // symbolic one differentiates `p`; the geometric one moves the end point
+    // by `ω_k × (p − o_k)` for a revolute joint, along the world axis for a
+    // prismatic one. Which is cheaper depends on the chain.
+    let mut symbolic = Vec::with_capacity(6 * model.joints.len());
+    for (k, (axis, origin)) in axes.iter().enumerate() {
+        symbolic.extend(g.derivatives(&f.position, Var::Joint(k)));
+        symbolic.extend(if origin.is_some() { *axis } else { [zero; 3] });
     }
-    (pose, jacobian)
+    let mut jacobian = Vec::with_capacity(6 * model.joints.len());
+    for (axis, origin) in &axes {
+        match origin {
+            Some(o) => {
+                let d = [0, 1, 2].map(|i| g.sub(f.position[i], o[i]));
+                let cross = |g: &mut Graph, i: usize, j: usize| {
+                    let a = g.mul(axis[i], d[j]);
+                    let b = g.mul(axis[j], d[i]);
+                    g.sub(a, b)
+                };
+                let v = [cross(g, 1, 2), cross(g, 2, 0), cross(g, 0, 1)];
+                jacobian.extend(v);
+                jacobian.extend(axis);
+            }
+            None => {
+                jacobian.extend(axis);
+                jacobian.extend([zero; 3]);
+            }
+        }
+    }
+    (pose, [symbolic, jacobian])
 }
