@@ -174,7 +174,11 @@ fn paper_architecture_closes_at_table_1_and_reports_the_singularity() {
         FkStatus::Singular,
         "B_p has rank 5 on this architecture: {fk:?}"
     );
-    assert!(fk.sigma_min < 1e-12, "σ_min = {}", fk.sigma_min);
+    assert!(
+        fk.sigma_min.is_some_and(|s| s < 1e-12),
+        "σ_min = {:?}",
+        fk.sigma_min
+    );
     let report = PaperThreeRpr::singularities(&fk.q_c, &paper_params());
     assert!(report.type_two.sigma_min < 1e-12);
     assert!(matches!(

@@ -121,7 +121,7 @@ fn paper() -> Value {
             "pose": pose_json(&fk.pose),
             "iterations": fk.iterations,
             "residual": r(fk.residual),
-            "sigma_min_b_p": r(fk.sigma_min),
+            "sigma_min_b_p": fk.sigma_min.map(r),
         },
         "diagnosis": {
             "rank_b_p": rank,

@@ -11,6 +11,14 @@ use crate::linalg::{Conditioning, Qr, conditioning};
 use crate::mechanism::{LegConditioning, Mechanism};
 use crate::pose::{TaskPose, wrap_angle};
 
+/// Forward kinematics computes `σ_min(B_p)` exactly (by SVD) only when the
+/// smallest `|R_kk|` of the QR of `B_p` is under this many times the
+/// singular threshold. `σ_min ≤ min |R_kk|` always, and for the closure
+/// matrices of real mechanisms the two stay within a small factor, so a
+/// singular `B_p` is never missed in practice while a regular one costs
+/// one QR instead of an SVD.
+pub const SVD_MARGIN: f64 = 1e4;
+
 /// How forward kinematics iterates.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FkOptions<T> {
@@ -63,8 +71,11 @@ pub struct ForwardKinematics<T, P, const NC: usize> {
     pub iterations: usize,
     /// `‖r(q_c)‖` at the answer.
     pub residual: T,
-    /// `σ_min(B_p)` at the answer.
-    pub sigma_min: T,
+    /// `σ_min(B_p)` at the answer, computed by SVD when the QR of `B_p`
+    /// puts it near the threshold (its smallest `|R_kk|`, an upper bound on
+    /// `σ_min`, under [`SVD_MARGIN`] times the threshold). `None`: `B_p` is
+    /// clearly regular, and the SVD was not paid for.
+    pub sigma_min: Option<T>,
 }
 
 pub(crate) fn forward_kinematics<
@@ -120,10 +131,19 @@ where
         }
         iterations += 1;
     };
-    let sigma_min = conditioning(&columns(&c.b, &M::PASSIVE)).sigma_min;
-    if sigma_min < options.singular_threshold {
-        status = FkStatus::Singular;
-    }
+    // Singular only if σ_min(B_p) < threshold; the QR diagonal bounds σ_min
+    // from above, so the SVD is needed only when that bound is small.
+    let b_p = columns(&c.b, &M::PASSIVE);
+    let margin = options.singular_threshold * nalgebra::convert::<f64, T>(SVD_MARGIN);
+    let sigma_min = if Qr::new(b_p).min_abs_diagonal() < margin {
+        let sigma = conditioning(&b_p).sigma_min;
+        if sigma < options.singular_threshold {
+            status = FkStatus::Singular;
+        }
+        Some(sigma)
+    } else {
+        None
+    };
     Ok(ForwardKinematics {
         status,
         pose: c.pose,
