@@ -33,6 +33,7 @@ pub use mechanism::{Differential, LegConditioning, Mechanism, SingularityReport}
 pub use pose::{PlanarPose, SpatialPose, TaskPose, log_so3, wrap_angle};
 pub use solve::{
     FkOptions, FkStatus, ForwardKinematics, IkOptions, IkStatus, InverseKinematics, LegIk, LegsIk,
+    SVD_MARGIN,
 };
 
 /// Paths used by generated code. Not part of the public API.
