@@ -84,12 +84,7 @@ fn bench_leg<L: Leg<M, N>, const M: usize, const N: usize>(
         b.iter(|| L::jacobian_dot(black_box(&q), black_box(&q_dot), black_box(params)))
     });
     g.bench_function("generated: pose + J", |b| {
-        b.iter(|| {
-            (
-                L::pose(black_box(&q), black_box(params)),
-                L::jacobian(black_box(&q), black_box(params)),
-            )
-        })
+        b.iter(|| L::pose_and_jacobian(black_box(&q), black_box(params)))
     });
     g.bench_function("trigonometry floor", |b| {
         b.iter(|| floor(black_box(&q), angles))

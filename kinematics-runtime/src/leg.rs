@@ -112,6 +112,12 @@ pub trait Leg<const M: usize, const N: usize> {
         params: &Self::Params<T>,
     ) -> SMatrix<T, M, N>;
 
+    /// Pose and `J_j` in one call that shares every subexpression.
+    fn pose_and_jacobian<T: RealField + Copy>(
+        q: &SVector<T, N>,
+        params: &Self::Params<T>,
+    ) -> (PoseOf<Self, T, M, N>, SMatrix<T, M, N>);
+
     /// The partial derivatives `∂J_j/∂q_k`, one matrix per joint `k`.
     fn jacobian_partials<T: RealField + Copy>(
         q: &SVector<T, N>,

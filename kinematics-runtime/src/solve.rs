@@ -354,9 +354,9 @@ where
     let mut iterations = 0;
     let lambda2 = options.damping * options.damping;
     let (converged, residual, jac) = loop {
-        let e_full = target.error(&L::pose(&q, params));
+        let (pose, full) = L::pose_and_jacobian(&q, params);
+        let e_full = target.error(&pose);
         let e = SVector::<T, K>::from_fn(|i, _| e_full[task[i]]);
-        let full = L::jacobian(&q, params);
         let jac = SMatrix::<T, K, N>::from_fn(|i, k| full[(task[i], k)]);
         let residual = e.norm();
         if !residual.is_finite() {

@@ -72,6 +72,11 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             "jacobian" | "jacobian_dot" => {
                 (mat_ty.clone(), matrix_value(&body, &f.roots, rows, &na))
             }
+            "pose_and_jacobian" => {
+                let pose = pose_value(model, &body, &exprs.pose, &na);
+                let jac = matrix_value(&body, &exprs.jacobian, rows, &na);
+                (quote!((#pose_ty, #mat_ty)), quote!((#pose, #jac)))
+            }
             "jacobian_partials" => {
                 let mats = f
                     .roots
@@ -151,6 +156,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     let fwd = [
         forward("pose", false, pose_ty.clone()),
         forward("jacobian", false, mat_ty.clone()),
+        forward("pose_and_jacobian", false, quote!((#pose_ty, #mat_ty))),
         forward("jacobian_partials", false, quote!([#mat_ty; #n])),
         forward("jacobian_dot", true, mat_ty.clone()),
         forward(
@@ -259,8 +265,9 @@ pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Funct
             (label, *id)
         })
         .collect();
-    let mut fused = e.pose.clone();
-    fused.extend(&e.jacobian);
+    let mut pose_jacobian = e.pose.clone();
+    pose_jacobian.extend(&e.jacobian);
+    let mut fused = pose_jacobian.clone();
     fused.extend(&e.jacobian_dot);
     vec![
         Function {
@@ -299,6 +306,13 @@ pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Funct
             summary: "The time derivative `J̇(q, q̇) = Σ_k ∂J/∂q_k q̇_k`, contracted symbolically: no `∂J/∂q_k` is formed.",
             roots: e.jacobian_dot.clone(),
             rates: true,
+            formulas: Vec::new(),
+        },
+        Function {
+            name: "pose_and_jacobian",
+            summary: "Pose and `J` in one call, sharing every subexpression (one `sin_cos` per angle, not two).",
+            roots: pose_jacobian,
+            rates: false,
             formulas: Vec::new(),
         },
         Function {

@@ -96,7 +96,8 @@ fn expansion_is_deterministic() {
 fn one_sin_cos_per_joint_angle() {
     let ur5 = expand(ur5());
     let functions: Vec<&str> = ur5.split("pub fn ").skip(1).collect();
-    assert_eq!(functions.len(), 5);
+    // pose, jacobian, pose_and_jacobian, jacobian_partials, jacobian_dot, kinematics.
+    assert_eq!(functions.len(), 6);
     for f in &functions {
         for q in 1..=6 {
             let calls = f.matches(&format!("q{q}.sin_cos()")).count();
@@ -152,7 +153,7 @@ fn sharing_cuts_the_operation_count() {
         ("UR5", ur5(), 3),
     ] {
         let counts = crate::leg_op_counts(tokens).unwrap_or_default();
-        assert_eq!(counts.len(), 5);
+        assert_eq!(counts.len(), 6);
         for (function, generated, naive) in counts {
             let (g, n) = (
                 generated.arithmetic() + generated.sin_cos,
