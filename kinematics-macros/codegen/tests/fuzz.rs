@@ -49,10 +49,9 @@ fn declaration() -> impl Strategy<Value = Vec<String>> {
             let act = if *active { " , active" } else { "" };
             push(&mut t, &format!("{kind} q{i}x {prep} {axis_name}{act} ;"));
             let c = format!("{value:.3}");
-            let c = if c.starts_with('-') {
-                format!("- {}", &c[1..])
-            } else {
-                c
+            let c = match c.strip_prefix('-') {
+                Some(magnitude) => format!("- {magnitude}"),
+                None => c,
             };
             let e = match offset {
                 0 => c,
