@@ -27,33 +27,24 @@ impl<T: RealField + Copy, const R: usize, const C: usize> Qr<T, R, C> {
     pub fn new(mut a: SMatrix<T, R, C>) -> Self {
         let mut diag = SVector::<T, C>::zeros();
         let mut beta = SVector::<T, C>::zeros();
+        // Column-major storage: every inner loop runs down one contiguous
+        // column, with no index arithmetic or bounds check per entry.
+        let data = a.as_mut_slice();
         for k in 0..C.min(R) {
-            let mut norm2 = T::zero();
-            for i in k..R {
-                norm2 += a[(i, k)] * a[(i, k)];
-            }
-            let norm = norm2.sqrt();
+            let (head, tail) = data.split_at_mut((k + 1) * R);
+            let v = &mut head[k * R + k..];
+            let norm = dot(v, v).sqrt();
             if norm == T::zero() {
                 continue;
             }
-            let alpha = if a[(k, k)] > T::zero() { -norm } else { norm };
+            let alpha = if v[0] > T::zero() { -norm } else { norm };
             // v = x − α e_k, stored in place; β = 2 / vᵀv.
-            a[(k, k)] -= alpha;
-            let mut vtv = T::zero();
-            for i in k..R {
-                vtv += a[(i, k)] * a[(i, k)];
-            }
-            let b = (T::one() + T::one()) / vtv;
-            for j in k + 1..C {
-                let mut dot = T::zero();
-                for i in k..R {
-                    dot += a[(i, k)] * a[(i, j)];
-                }
-                let f = b * dot;
-                for i in k..R {
-                    let v = a[(i, k)];
-                    a[(i, j)] -= f * v;
-                }
+            v[0] -= alpha;
+            let b = (T::one() + T::one()) / dot(v, v);
+            for column in tail.chunks_exact_mut(R) {
+                let x = &mut column[k..];
+                let f = b * dot(v, x);
+                axpy(-f, v, x);
             }
             diag[k] = alpha;
             beta[k] = b;
@@ -62,7 +53,7 @@ impl<T: RealField + Copy, const R: usize, const C: usize> Qr<T, R, C> {
     }
 
     /// The smallest `|R_kk|`: zero when the matrix is rank deficient, and a
-    /// cheap (not exact) indicator of how close it is.
+    /// cheap upper bound on the smallest singular value.
     pub fn min_abs_diagonal(&self) -> T {
         self.diag
             .iter()
@@ -73,20 +64,17 @@ impl<T: RealField + Copy, const R: usize, const C: usize> Qr<T, R, C> {
     /// invertible `A`).
     pub fn solve<const K: usize>(&self, b: &SMatrix<T, R, K>) -> SMatrix<T, C, K> {
         let mut y = *b;
-        // Apply Qᵀ: reflectors in order.
+        let qr = self.qr.as_slice();
+        // Apply Qᵀ, reflector by reflector, to every column of y.
         for k in 0..C.min(R) {
             if self.beta[k] == T::zero() {
                 continue;
             }
-            for col in 0..K {
-                let mut dot = T::zero();
-                for i in k..R {
-                    dot += self.qr[(i, k)] * y[(i, col)];
-                }
-                let f = self.beta[k] * dot;
-                for i in k..R {
-                    y[(i, col)] -= f * self.qr[(i, k)];
-                }
+            let v = &qr[k * R + k..(k + 1) * R];
+            for column in y.as_mut_slice().chunks_exact_mut(R) {
+                let x = &mut column[k..];
+                let f = self.beta[k] * dot(v, x);
+                axpy(-f, v, x);
             }
         }
         // Back-substitute with the upper triangle.
@@ -95,12 +83,36 @@ impl<T: RealField + Copy, const R: usize, const C: usize> Qr<T, R, C> {
             for k in (0..C.min(R)).rev() {
                 let mut s = y[(k, col)];
                 for j in k + 1..C {
-                    s -= self.qr[(k, j)] * x[(j, col)];
+                    s -= qr[j * R + k] * x[(j, col)];
                 }
                 x[(k, col)] = s / self.diag[k];
             }
         }
         x
+    }
+}
+
+/// `Σ aᵢ bᵢ` over the shorter of the two, in four independent partial sums
+/// so that the additions pipeline instead of waiting on each other.
+fn dot<T: RealField + Copy>(a: &[T], b: &[T]) -> T {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [T::zero(); 4];
+    let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (a4.remainder(), b4.remainder());
+    for (x, y) in a4.zip(b4) {
+        for i in 0..4 {
+            acc[i] += x[i] * y[i];
+        }
+    }
+    let tail = ra.iter().zip(rb).fold(T::zero(), |s, (x, y)| s + *x * *y);
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// `y += f x`.
+fn axpy<T: RealField + Copy>(f: T, x: &[T], y: &mut [T]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += f * *xi;
     }
 }
 
