@@ -1,0 +1,7 @@
+kinematics::leg! {
+    planar leg L {
+        revolute _q about z;
+    }
+}
+
+fn main() {}

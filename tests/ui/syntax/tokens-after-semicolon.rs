@@ -1,0 +1,7 @@
+kinematics::leg! {
+    planar leg L {
+        revolute q1 about z; active
+    }
+}
+
+fn main() {}
