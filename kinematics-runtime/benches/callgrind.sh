@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Instructions per call of each leg workload, by callgrind at two iteration
+# counts (start-up cancels in the difference). Stable under machine load.
+# Usage: kinematics-runtime/benches/callgrind.sh   (needs valgrind)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+bin=$(cargo bench -p kinematics-runtime --bench instructions --no-run --message-format=json 2>/dev/null \
+    | sed -n 's/.*"executable":"\([^"]*instructions[^"]*\)".*/\1/p' | tail -1)
+count() {
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$1" "$2" 2>&1 \
+        | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+}
+printf '%-24s %12s\n' workload instructions/call
+for leg in rpr ups ur5; do
+    for what in fused pose_and_jacobian partials floor k; do
+        a=$(count "$leg/$what" 1000)
+        b=$(count "$leg/$what" 3000)
+        printf '%-24s %12d\n' "$leg/$what" $(( (b - a) / 2000 ))
+    done
+done
