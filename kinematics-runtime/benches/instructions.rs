@@ -45,6 +45,15 @@ fn run<L: Leg<M, N, Params<f64> = ()>, const M: usize, const N: usize>(
         "floor" => (0..n).for_each(|_| {
             black_box(floor(black_box(&q), angles));
         }),
+        "chain" => (0..n).for_each(|_| {
+            let mut cols = [[0.0; 6]; N];
+            black_box(chains::chain_eval(
+                chain,
+                black_box(q.as_slice()),
+                &mut cols,
+            ));
+            black_box(cols);
+        }),
         "k" => {
             let k = k_chain(chain);
             (0..n).for_each(|_| {
@@ -63,7 +72,7 @@ fn main() {
         args.get(2).and_then(|n| n.parse::<usize>().ok()),
     ) else {
         eprintln!(
-            "usage: instructions LEG/WHAT ITERATIONS, LEG in rpr, ups, ur5; WHAT in fused, pose_and_jacobian, partials, floor, k"
+            "usage: instructions LEG/WHAT ITERATIONS, LEG in rpr, ups, ur5; WHAT in fused, pose_and_jacobian, partials, floor, chain, k"
         );
         std::process::exit(2);
     };
