@@ -197,3 +197,105 @@ fn three_rrr_with_a_straight_leg_is_type_one_singular() {
     );
     assert!(solved.q_c.iter().all(|v| v.is_finite()));
 }
+
+#[test]
+fn crossing_a_type_two_singularity_is_reported_as_an_assembly_mode_change() {
+    use legs::*;
+    let params = ThreeRprParams(
+        RprParams {
+            bx: 0.0,
+            by: 0.0,
+            px: 0.0,
+            py: 0.0,
+        },
+        RprParams {
+            bx: 4.0,
+            by: 0.0,
+            px: 1.0,
+            py: 0.0,
+        },
+        RprParams {
+            bx: 1.5,
+            by: 3.0,
+            px: 0.4,
+            py: 0.8,
+        },
+    );
+    let opts = FkOptions::default();
+    // Poses along the segment of the bisection test, and their joints by IK
+    // (which follows the poses across the singular curve near t ≈ 0.78).
+    let pose = |t: f64| PlanarPose::new(1.5 + 1.7 * t, 1.2, 0.3);
+    let mut seed =
+        SVector::<f64, 9>::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7]);
+    let mut joints = Vec::new();
+    for k in 0..=100 {
+        let t = k as f64 / 100.0;
+        seed = ThreeRpr::inverse_kinematics(&pose(t), &seed, &params, &IkOptions::default())
+            .unwrap()
+            .q_c;
+        joints.push((t, seed));
+    }
+    let fk_at = |q_c: &SVector<f64, 9>| {
+        ThreeRpr::forward_kinematics(
+            &ThreeRpr::active(q_c),
+            &ThreeRpr::passive(q_c),
+            &params,
+            &opts,
+        )
+        .unwrap()
+    };
+    let (first, last) = (fk_at(&joints[0].1), fk_at(&joints[100].1));
+    assert!(
+        first.branch != 0 && last.branch != 0 && first.branch != last.branch,
+        "the segment crosses a Type II singularity"
+    );
+
+    // Small steps: FK tracks the platform on its own mode, never jumping
+    // silently (its pose parts from the IK poses once those cross over).
+    let mut fk = first;
+    for (_, q_c) in &joints[1..] {
+        let Ok(d) = ThreeRpr::differential(&fk.q_c, None, &params, 1e-12) else {
+            break;
+        };
+        let next = ThreeRpr::forward_kinematics_tracking(
+            &ThreeRpr::active(q_c),
+            &fk,
+            &d.dqp_dqa,
+            &params,
+            &opts,
+        )
+        .unwrap();
+        assert!(next.pose.to_vector().iter().all(|v| v.is_finite()));
+        match next.status {
+            FkStatus::AssemblyModeChanged => assert_ne!(next.branch, fk.branch),
+            FkStatus::Converged => assert_eq!(
+                next.branch, fk.branch,
+                "a branch change must not pass silently"
+            ),
+            _ => {}
+        }
+        fk = next;
+    }
+
+    // A cycle whose joints were last seen on the far side (say, after a
+    // fast move between two cycles) while the previous answer was on the
+    // near mode: Newton lands on the far mode, and says so.
+    for (lo, hi) in [(60, 90), (70, 95), (75, 100)] {
+        let near = fk_at(&joints[lo].1);
+        let previous = kinematics::ForwardKinematics {
+            q_c: joints[hi].1,
+            ..near
+        };
+        let no_prediction = SMatrix::<f64, 6, 3>::zeros();
+        let next = ThreeRpr::forward_kinematics_tracking(
+            &ThreeRpr::active(&joints[hi].1),
+            &previous,
+            &no_prediction,
+            &params,
+            &opts,
+        )
+        .unwrap();
+        assert_eq!(next.status, FkStatus::AssemblyModeChanged, "{next:?}");
+        assert_ne!(next.branch, near.branch);
+    }
+}

@@ -52,6 +52,26 @@ impl<T: RealField + Copy, const R: usize, const C: usize> Qr<T, R, C> {
         Qr { qr: a, diag, beta }
     }
 
+    /// The sign of the determinant of a square factored matrix: `+1`, `−1`,
+    /// or `0` when a diagonal entry of `R` is zero. Each Householder
+    /// reflector has determinant `−1`; `R` contributes its diagonal's signs.
+    pub fn determinant_sign(&self) -> i8 {
+        let mut sign = 1i8;
+        for k in 0..C.min(R) {
+            // A zero column below the diagonal left R_kk = 0 and no reflector.
+            if self.diag[k] == T::zero() {
+                return 0;
+            }
+            if self.beta[k] != T::zero() {
+                sign = -sign;
+            }
+            if self.diag[k] < T::zero() {
+                sign = -sign;
+            }
+        }
+        sign
+    }
+
     /// The smallest `|R_kk|`: zero when the matrix is rank deficient, and a
     /// cheap upper bound on the smallest singular value.
     pub fn min_abs_diagonal(&self) -> T {
@@ -364,5 +384,29 @@ mod tests {
         a[(1, 1)] = f64::NAN;
         let s = Svd::new(a);
         assert!(s.singular_values.iter().any(|v| !v.is_finite()) || !s.converged);
+    }
+}
+
+#[cfg(test)]
+mod determinant_tests {
+    use super::*;
+    use nalgebra::SMatrix;
+
+    #[test]
+    fn determinant_sign_matches_the_determinant() {
+        let mut s = 11u64;
+        for _ in 0..200 {
+            let a = SMatrix::<f64, 5, 5>::from_fn(|_, _| {
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+            });
+            let expected = if a.determinant() > 0.0 { 1 } else { -1 };
+            assert_eq!(Qr::new(a).determinant_sign(), expected);
+        }
+        let mut singular = SMatrix::<f64, 3, 3>::identity();
+        singular.set_column(2, &nalgebra::Vector3::zeros());
+        assert_eq!(Qr::new(singular).determinant_sign(), 0);
     }
 }

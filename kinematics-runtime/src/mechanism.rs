@@ -181,6 +181,29 @@ pub trait Mechanism<
         Self::forward_kinematics(q_a, &guess, params, options)
     }
 
+    /// Warm-started forward kinematics that watches the assembly mode: when
+    /// the answer's branch signature (the sign of `det B_p`) differs from
+    /// `previous`'s, the status is `AssemblyModeChanged` instead of
+    /// `Converged`, so that a controller does not silently follow the
+    /// platform onto another mode.
+    fn forward_kinematics_tracking<T: RealField + Copy>(
+        q_a: &SVector<T, NA>,
+        previous: &ForwardKinematics<T, Self::Pose<T>, NC>,
+        dqp_dqa: &SMatrix<T, NP, NA>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
+        let mut fk = Self::forward_kinematics_warm(q_a, &previous.q_c, dqp_dqa, params, options)?;
+        if fk.status == crate::solve::FkStatus::Converged
+            && previous.branch != 0
+            && fk.branch != 0
+            && fk.branch != previous.branch
+        {
+            fk.status = crate::solve::FkStatus::AssemblyModeChanged;
+        }
+        Ok(fk)
+    }
+
     /// `∂q_p/∂q_a`, `J_c` (SPEC §4) and, given `q̇_a`, `J̇_c` (SPEC §5), at a
     /// closed configuration `q_c`. One QR factorisation of `B_p` serves both.
     /// Fails when `σ_min(B_p) < singular_threshold`: there `J_c` does not exist.

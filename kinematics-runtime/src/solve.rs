@@ -56,6 +56,10 @@ pub enum FkStatus {
     /// `σ_min(B_p)` is under the threshold (a Type II singularity): the pose
     /// returned closes the loop but is not determined by `q_a` alone.
     Singular,
+    /// Converged, but on another assembly mode than the previous cycle's:
+    /// the sign of `det B_p` flipped (only from
+    /// [`Mechanism::forward_kinematics_tracking`](crate::Mechanism::forward_kinematics_tracking)).
+    AssemblyModeChanged,
 }
 
 /// The answer of forward kinematics, with how it was reached.
@@ -71,6 +75,10 @@ pub struct ForwardKinematics<T, P, const NC: usize> {
     pub iterations: usize,
     /// `‖r(q_c)‖` at the answer.
     pub residual: T,
+    /// The branch signature: the sign of `det B_p` at the answer (`0` when
+    /// `B_p` is exactly singular or not square). Assembly modes are separated
+    /// by Type II singularities, where it changes sign.
+    pub branch: i8,
     /// `σ_min(B_p)` at the answer, computed by SVD when the QR of `B_p`
     /// puts it near the threshold (its smallest `|R_kk|`, an upper bound on
     /// `σ_min`, under [`SVD_MARGIN`] times the threshold). `None`: `B_p` is
@@ -135,7 +143,9 @@ where
     // from above, so the SVD is needed only when that bound is small.
     let b_p = columns(&c.b, &M::PASSIVE);
     let margin = options.singular_threshold * nalgebra::convert::<f64, T>(SVD_MARGIN);
-    let sigma_min = if Qr::new(b_p).min_abs_diagonal() < margin {
+    let qr = Qr::new(b_p);
+    let branch = if R == NP { qr.determinant_sign() } else { 0 };
+    let sigma_min = if qr.min_abs_diagonal() < margin {
         let sigma = conditioning(&b_p).sigma_min;
         if sigma < options.singular_threshold {
             status = FkStatus::Singular;
@@ -145,6 +155,7 @@ where
         None
     };
     Ok(ForwardKinematics {
+        branch,
         status,
         pose: c.pose,
         q_c,
