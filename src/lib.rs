@@ -83,6 +83,7 @@
 //! |---|---|
 //! | `forward_kinematics(q_a, q_p, params, options)` | `F_c`: Newton on the closure from a passive guess, typed [`FkStatus`] |
 //! | `forward_kinematics_warm(q_a, previous_q_c, dqp_dqa, …)` | the same from the predictor `q_p + (∂q_p/∂q_a) Δq_a` |
+//! | `forward_kinematics_tracking(q_a, previous, dqp_dqa, …)` | warm, and reports `AssemblyModeChanged` when the sign of `det B_p` (the branch signature) flips |
 //! | `differential(q_c, q_a_dot, params, threshold)` | `∂q_p/∂q_a`, `J_c`, `J̇_c` from one QR of `B_p` |
 //! | `jacobian_partial(q_c, i, …)` | `∂J_c/∂q_a,i` |
 //! | `inverse_kinematics(target, seed, params, options)` | each leg solved for the pose, typed [`IkStatus`] |
