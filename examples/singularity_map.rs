@@ -10,8 +10,7 @@
 mod legs;
 
 use kinematics::{IkOptions, IkStatus, Mechanism, PlanarPose};
-use legs::{RprParams, ThreeRpr, ThreeRprParams};
-use nalgebra::SVector;
+use legs::ThreeRpr;
 use plotters::prelude::*;
 
 const N: usize = 50;
@@ -24,28 +23,8 @@ const TRAVEL: (f64, f64) = (0.4, 3.6);
 type Cell = Option<(f64, f64)>;
 
 fn map() -> Vec<Vec<Cell>> {
-    let params = ThreeRprParams(
-        RprParams {
-            bx: 0.0,
-            by: 0.0,
-            px: 0.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 4.0,
-            by: 0.0,
-            px: 1.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 1.5,
-            by: 3.0,
-            px: 0.4,
-            py: 0.8,
-        },
-    );
-    let mut seed =
-        SVector::<f64, 9>::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7]);
+    let params = legs::general_params();
+    let mut seed = legs::general_seed();
     let mut rows = Vec::with_capacity(N);
     for j in 0..N {
         let y = Y.0 + (Y.1 - Y.0) * (j as f64 + 0.5) / N as f64;

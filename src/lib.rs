@@ -173,15 +173,18 @@
 //!     }
 //! }
 //!
+//! # fn main() -> Result<(), kinematics::KinematicsError<f64>> {
 //! let params = FiveBarParams(ArmParams { shoulder: -0.5 }, ArmParams { shoulder: 0.5 });
 //! let target = PlanarPose::new(0.0f64, 1.5, 0.0);
 //! let seed = nalgebra::Vector4::new(1.5, -1.0, 1.6, 1.0);
-//! let ik = FiveBar::inverse_kinematics(&target, &seed, &params, &IkOptions::default()).unwrap();
-//! let fk = FiveBar::forward_kinematics(&ik.q_a, &FiveBar::passive(&ik.q_c), &params, &FkOptions::default()).unwrap();
+//! let ik = FiveBar::inverse_kinematics(&target, &seed, &params, &IkOptions::default())?;
+//! let fk = FiveBar::forward_kinematics(&ik.q_a, &FiveBar::passive(&ik.q_c), &params, &FkOptions::default())?;
 //! assert_eq!(fk.status, FkStatus::Converged);
 //! assert!((fk.pose.y - 1.5).abs() < 1e-10);
-//! let d = FiveBar::differential(&fk.q_c, None, &params, 1e-8).unwrap();
+//! let d = FiveBar::differential(&fk.q_c, None, &params, 1e-8)?;
 //! assert_eq!(d.jacobian.shape(), (2, 2)); // J_c: (ẋ, ẏ) from the two shoulders
+//! # Ok(())
+//! # }
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]

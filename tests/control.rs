@@ -12,54 +12,16 @@ use kinematics::control::{
 use kinematics::{Control, FkOptions, IkOptions, IkStatus, KinematicsError, Mechanism, PlanarPose};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
-kinematics::leg! {
-    /// The general 3-RPR leg.
-    pub planar leg Rpr {
-        param bx, by, px, py;
-        translate(bx, by);
-        revolute theta about z;
-        prismatic rho along x, active;
-        revolute psi about z;
-        translate(-px, -py);
-    }
-}
+#[path = "../examples/three_rpr/legs.rs"]
+#[allow(dead_code)]
+mod legs;
 
-kinematics::mechanism! {
-    /// A well-conditioned 3-RPR.
-    pub planar mechanism ThreeRpr {
-        legs: Rpr, Rpr, Rpr;
-        task: x, y, phi;
-    }
-}
+use legs::{ThreeRpr, general_params as params, general_seed};
 
 type V3 = Vector3<f64>;
 
-fn params() -> ThreeRprParams<f64> {
-    ThreeRprParams(
-        RprParams {
-            bx: 0.0,
-            by: 0.0,
-            px: 0.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 4.0,
-            by: 0.0,
-            px: 1.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 1.5,
-            by: 3.0,
-            px: 0.4,
-            py: 0.8,
-        },
-    )
-}
-
 fn q_c_at(pose: &PlanarPose<f64>) -> SVector<f64, 9> {
-    let seed =
-        SVector::<f64, 9>::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7]);
+    let seed = general_seed();
     let ik = ThreeRpr::inverse_kinematics(pose, &seed, &params(), &IkOptions::default()).unwrap();
     assert_eq!(ik.status, IkStatus::Converged);
     ik.q_c

@@ -15,7 +15,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
 use kinematics::{Control, FkOptions, IkOptions, Mechanism, PlanarPose};
-use legs::{RprParams, ThreeRpr, ThreeRprParams};
+use legs::ThreeRpr;
 use nalgebra::{SVector, Vector3};
 
 struct Counting;
@@ -47,28 +47,8 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn no_runtime_call_allocates() {
-    let params = ThreeRprParams(
-        RprParams {
-            bx: 0.0,
-            by: 0.0,
-            px: 0.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 4.0,
-            by: 0.0,
-            px: 1.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 1.5,
-            by: 3.0,
-            px: 0.4,
-            py: 0.8,
-        },
-    );
-    let seed =
-        SVector::<f64, 9>::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7]);
+    let params = legs::general_params();
+    let seed = legs::general_seed();
     let options = ControlOptions {
         d_max: 0.05,
         damping: Damping::Adaptive {

@@ -85,28 +85,8 @@ fn stewart_platform_rotated_90_degrees_is_type_two_singular() {
 #[test]
 fn three_rpr_type_two_pose_by_bisection() {
     use legs::*;
-    let params = ThreeRprParams(
-        RprParams {
-            bx: 0.0,
-            by: 0.0,
-            px: 0.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 4.0,
-            by: 0.0,
-            px: 1.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 1.5,
-            by: 3.0,
-            px: 0.4,
-            py: 0.8,
-        },
-    );
-    let seed =
-        SVector::<f64, 9>::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7]);
+    let params = legs::general_params();
+    let seed = legs::general_seed();
     let at = |t: f64, seed: &SVector<f64, 9>| {
         // From the regular (1.5, 1.2) towards (3.2, 1.2), across a singular curve.
         let pose = PlanarPose::new(1.5 + 1.7 * t, 1.2, 0.3);
@@ -201,32 +181,12 @@ fn three_rrr_with_a_straight_leg_is_type_one_singular() {
 #[test]
 fn crossing_a_type_two_singularity_is_reported_as_an_assembly_mode_change() {
     use legs::*;
-    let params = ThreeRprParams(
-        RprParams {
-            bx: 0.0,
-            by: 0.0,
-            px: 0.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 4.0,
-            by: 0.0,
-            px: 1.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 1.5,
-            by: 3.0,
-            px: 0.4,
-            py: 0.8,
-        },
-    );
+    let params = legs::general_params();
     let opts = FkOptions::default();
     // Poses along the segment of the bisection test, and their joints by IK
     // (which follows the poses across the singular curve near t ≈ 0.78).
     let pose = |t: f64| PlanarPose::new(1.5 + 1.7 * t, 1.2, 0.3);
-    let mut seed =
-        SVector::<f64, 9>::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7]);
+    let mut seed = legs::general_seed();
     let mut joints = Vec::new();
     for k in 0..=100 {
         let t = k as f64 / 100.0;

@@ -10,48 +10,10 @@ use kinematics::{
 };
 use nalgebra::{SMatrix, SVector, Vector3};
 
-kinematics::leg! {
-    /// The paper's R-P-R leg: base, R, offset, actuated P, offset, R, offset.
-    pub planar leg PaperRpr {
-        param bx, by, x1, x2, x3;
-        translate(bx, by);
-        revolute theta about z;
-        translate(x1, 0.0);
-        prismatic rho along x, active;
-        translate(x2, 0.0);
-        revolute psi about z;
-        translate(x3, 0.0);
-    }
-}
+#[path = "../examples/three_rpr/legs.rs"]
+mod legs;
 
-kinematics::leg! {
-    /// The general 3-RPR leg: base point, R, actuated P, R, then back from
-    /// the platform attachment point to the platform origin.
-    pub planar leg Rpr {
-        param bx, by, px, py;
-        translate(bx, by);
-        revolute theta about z;
-        prismatic rho along x, active;
-        revolute psi about z;
-        translate(-px, -py);
-    }
-}
-
-kinematics::mechanism! {
-    /// The paper's 3-RPR (Table 1).
-    pub planar mechanism PaperThreeRpr {
-        legs: PaperRpr, PaperRpr, PaperRpr;
-        task: x, y, phi;
-    }
-}
-
-kinematics::mechanism! {
-    /// A well-conditioned 3-RPR.
-    pub planar mechanism ThreeRpr {
-        legs: Rpr, Rpr, Rpr;
-        task: x, y, phi;
-    }
-}
+use legs::*;
 
 type V3 = Vector3<f64>;
 
@@ -66,39 +28,14 @@ fn paper_params() -> PaperThreeRprParams<f64> {
     PaperThreeRprParams(leg(0.0, 0.0), leg(2.0, 0.0), leg(2.0, 2.0 * 3f64.sqrt()))
 }
 
-fn general_params() -> ThreeRprParams<f64> {
-    ThreeRprParams(
-        RprParams {
-            bx: 0.0,
-            by: 0.0,
-            px: 0.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 4.0,
-            by: 0.0,
-            px: 1.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 1.5,
-            by: 3.0,
-            px: 0.4,
-            py: 0.8,
-        },
-    )
-}
-
-/// A seed for leg IK that points each leg at the pose: good enough for
-/// damped Newton to land on the elbow-consistent branch.
-fn ik_seed() -> SVector<f64, 9> {
-    SVector::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7])
-}
-
 fn ik(pose: &PlanarPose<f64>) -> SVector<f64, 9> {
-    let ik =
-        ThreeRpr::inverse_kinematics(pose, &ik_seed(), &general_params(), &IkOptions::default())
-            .unwrap();
+    let ik = ThreeRpr::inverse_kinematics(
+        pose,
+        &general_seed(),
+        &general_params(),
+        &IkOptions::default(),
+    )
+    .unwrap();
     assert_eq!(ik.status, IkStatus::Converged, "{ik:?}");
     ik.q_c
 }

@@ -45,3 +45,34 @@ kinematics::mechanism! {
         task: x, y, phi;
     }
 }
+
+/// The well-conditioned 3-RPR's geometry: bases (0, 0), (4, 0), (1.5, 3);
+/// platform points (0, 0), (1, 0), (0.4, 0.8).
+pub(crate) fn general_params() -> ThreeRprParams<f64> {
+    ThreeRprParams(
+        RprParams {
+            bx: 0.0,
+            by: 0.0,
+            px: 0.0,
+            py: 0.0,
+        },
+        RprParams {
+            bx: 4.0,
+            by: 0.0,
+            px: 1.0,
+            py: 0.0,
+        },
+        RprParams {
+            bx: 1.5,
+            by: 3.0,
+            px: 0.4,
+            py: 0.8,
+        },
+    )
+}
+
+/// Joints near the pose (1.5, 1.2, 0.3): a seed that puts leg IK on the
+/// assembly mode every example and test works in.
+pub(crate) fn general_seed() -> nalgebra::SVector<f64, 9> {
+    nalgebra::SVector::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7])
+}

@@ -135,29 +135,9 @@ fn paper() -> Value {
 
 /// The general 3-RPR at x = (1.5, 1.2, 0.3).
 fn general() -> Value {
-    let params = ThreeRprParams(
-        RprParams {
-            bx: 0.0,
-            by: 0.0,
-            px: 0.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 4.0,
-            by: 0.0,
-            px: 1.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 1.5,
-            by: 3.0,
-            px: 0.4,
-            py: 0.8,
-        },
-    );
+    let params = general_params();
     let target = PlanarPose::new(1.5, 1.2, 0.3);
-    let seed =
-        SVector::<f64, 9>::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7]);
+    let seed = general_seed();
     let ik = match ThreeRpr::inverse_kinematics(&target, &seed, &params, &IkOptions::default()) {
         Ok(ik) => ik,
         Err(e) => return json!({ "error": e.to_string() }),

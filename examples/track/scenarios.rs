@@ -6,7 +6,7 @@ use kinematics::control::{ControlOptions, Damping, Reference};
 use kinematics::{Control, FkOptions, IkOptions, Mechanism, PlanarPose, SpatialPose};
 use nalgebra::{Rotation3, SVector, Vector3, Vector6};
 
-use super::legs::{RprParams, ThreeRpr, ThreeRprParams};
+use super::legs::{ThreeRpr, ThreeRprParams};
 use super::sim::{Loop, Sample, run};
 use super::stewart;
 
@@ -50,26 +50,7 @@ pub(crate) const D_MAX: f64 = 0.05;
 pub(crate) const LENGTH: f64 = 0.5;
 
 pub(crate) fn three_rpr_params() -> ThreeRprParams<f64> {
-    ThreeRprParams(
-        RprParams {
-            bx: 0.0,
-            by: 0.0,
-            px: 0.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 4.0,
-            by: 0.0,
-            px: 1.0,
-            py: 0.0,
-        },
-        RprParams {
-            bx: 1.5,
-            by: 3.0,
-            px: 0.4,
-            py: 0.8,
-        },
-    )
+    super::legs::general_params()
 }
 
 /// A planar circle of radius `r` about `(cx, cy)` in `period` seconds from
@@ -110,8 +91,7 @@ pub(crate) fn three_rpr_loop(damping: Damping<f64>, lower: f64, upper: f64) -> L
 
 /// The joints closed at the reference's start, by IK.
 fn start_three_rpr(pose: &PlanarPose<f64>) -> Option<SVector<f64, 9>> {
-    let seed =
-        SVector::<f64, 9>::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7]);
+    let seed = super::legs::general_seed();
     ThreeRpr::inverse_kinematics(pose, &seed, &three_rpr_params(), &IkOptions::default())
         .ok()
         .map(|ik| ik.q_c)
