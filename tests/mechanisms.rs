@@ -3,10 +3,14 @@
 //! spatial mechanism (a Stewart-Gough 6-UPS platform).
 
 mod common;
+#[path = "../examples/stewart/mechanism.rs"]
+#[allow(dead_code)]
+mod stewart;
 
 use common::Rng;
-use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Mechanism, PlanarPose, SpatialPose};
-use nalgebra::{Rotation3, SMatrix, SVector, Vector2, Vector3};
+use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Mechanism, PlanarPose};
+use nalgebra::{SMatrix, SVector, Vector2};
+use stewart::{Stewart, params as stewart_params, seed as stewart_seed};
 
 kinematics::leg! {
     /// The left arm of a five-bar: shoulder at (−0.5, 0).
@@ -36,66 +40,6 @@ kinematics::mechanism! {
         legs: LeftArm, RightArm;
         task: x, y;
     }
-}
-
-kinematics::leg! {
-    /// The U-P-S leg of a Stewart-Gough platform.
-    spatial leg Ups {
-        param bx, by, px, py;
-        translate(bx, by, 0);
-        revolute u1 about x;
-        revolute u2 about y;
-        prismatic d along z, active;
-        revolute s1 about x;
-        revolute s2 about y;
-        revolute s3 about z;
-        translate(-px, -py, 0);
-    }
-}
-
-kinematics::mechanism! {
-    /// A 6-UPS Stewart-Gough platform.
-    spatial mechanism Stewart {
-        legs: Ups, Ups, Ups, Ups, Ups, Ups;
-        task: x, y, z, rx, ry, rz;
-    }
-}
-
-/// Base points on a circle of radius 1 in pairs at 0°, 120°, 240° ± 15°;
-/// platform points on radius 0.5 at 60°, 180°, 300° ∓ 45°, paired so that
-/// neighbouring legs cross.
-fn stewart_params() -> StewartParams<f64> {
-    let leg = |j: usize| {
-        let pair = (j / 2) as f64;
-        let sign = if j.is_multiple_of(2) { -1.0 } else { 1.0 };
-        let b = (120.0 * pair + 15.0 * sign).to_radians();
-        let p = (120.0 * pair + 60.0 * sign).to_radians();
-        UpsParams {
-            bx: b.cos(),
-            by: b.sin(),
-            px: 0.5 * p.cos(),
-            py: 0.5 * p.sin(),
-        }
-    };
-    StewartParams(leg(0), leg(1), leg(2), leg(3), leg(4), leg(5))
-}
-
-fn stewart_seed() -> SVector<f64, 36> {
-    SVector::from_fn(|i, _| if i % 6 == 2 { 1.0 } else { 0.0 })
-}
-
-fn stewart_pose(rng: &mut Rng) -> SpatialPose<f64> {
-    let p = Vector3::new(
-        rng.uniform(-0.1, 0.1),
-        rng.uniform(-0.1, 0.1),
-        rng.uniform(0.9, 1.1),
-    );
-    let w = Vector3::new(
-        rng.uniform(-0.15, 0.15),
-        rng.uniform(-0.15, 0.15),
-        rng.uniform(-0.15, 0.15),
-    );
-    SpatialPose::new(p, *Rotation3::new(w).matrix())
 }
 
 #[test]
@@ -155,7 +99,7 @@ fn stewart_platform_ik_fk_round_trip_and_jacobian() {
     let mut rng = Rng::new(41);
     let h = 1e-6;
     for _ in 0..50 {
-        let target = stewart_pose(&mut rng);
+        let target = stewart::pose(core::array::from_fn(|_| rng.uniform(0.0, 1.0)));
         let ik =
             Stewart::inverse_kinematics(&target, &stewart_seed(), &params, &IkOptions::default())
                 .unwrap();
