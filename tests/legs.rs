@@ -88,7 +88,8 @@ kinematics::leg! {
     }
 }
 
-const CONFIGS: usize = 1000;
+/// Seeded configurations per leg and check (f64 and f32 alike).
+const CONFIGS: usize = 10_000;
 
 /// The paper's geometry for leg 1 (Table 1), base at the origin.
 fn paper_params() -> PaperRprParams<f64> {

@@ -122,23 +122,23 @@ where
 #[test]
 fn three_rrr() {
     use three_rrr::*;
-    check::<ThreeRrr, 3, 9, 3, 6, 6, 3>(61, 500, pose, &seed(), &params());
+    check::<ThreeRrr, 3, 9, 3, 6, 6, 3>(61, 10_000, pose, &seed(), &params());
 }
 
 #[test]
 fn five_bar() {
     use five_bar::*;
-    check::<FiveBar, 2, 4, 2, 2, 2, 2>(62, 500, pose, &seed(), &params());
+    check::<FiveBar, 2, 4, 2, 2, 2, 2>(62, 10_000, pose, &seed(), &params());
 }
 
 #[test]
 fn delta() {
     use delta::*;
-    check::<Delta, 3, 9, 3, 6, 6, 3>(63, 500, pose, &seed(), &params());
+    check::<Delta, 3, 9, 3, 6, 6, 3>(63, 10_000, pose, &seed(), &params());
 }
 
 #[test]
 fn stewart() {
     use stewart::*;
-    check::<Stewart, 6, 36, 6, 30, 30, 6>(64, 200, pose, &seed(), &params());
+    check::<Stewart, 6, 36, 6, 30, 30, 6>(64, 10_000, pose, &seed(), &params());
 }

@@ -174,12 +174,12 @@ fn general_ik_fk_round_trip_and_jacobians() {
 }
 
 #[test]
-fn jacobians_against_finite_differences_on_1000_poses() {
+fn jacobians_against_finite_differences_on_10000_poses() {
     let params = general_params();
     let mut rng = Rng::new(31);
     let h = 1e-6;
     let (mut worst_j, mut worst_jd, mut worst_legs) = (0.0f64, 0.0f64, 0.0f64);
-    for _ in 0..1000 {
+    for _ in 0..10_000 {
         let (_, q_c) = random_pose(&mut rng);
         let (q_a, q_p) = (ThreeRpr::active(&q_c), ThreeRpr::passive(&q_c));
         let q_a_dot = V3::new(
