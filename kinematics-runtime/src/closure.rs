@@ -79,7 +79,8 @@ pub struct Closure<T, P, const K: usize, const NC: usize, const R: usize> {
 }
 
 /// Assembles the closure from the evaluated legs; `task` picks the rows of
-/// the legs' `M` rows that the mechanism closes on.
+/// the legs' `M` rows that the mechanism closes on. Without rates, `Ḃ` and
+/// `Ẇ` stay zero and are not computed.
 pub fn assemble<
     T,
     P,
@@ -91,6 +92,7 @@ pub fn assemble<
 >(
     legs: &[LegEval<T, P, M, NC>; NL],
     task: &[usize; K],
+    with_rates: bool,
 ) -> Closure<T, P, K, NC, R>
 where
     T: RealField + Copy,
@@ -107,7 +109,9 @@ where
     let first = &legs[0];
     for (i, &row) in task.iter().enumerate() {
         c.w.set_row(i, &first.w.row(row));
-        c.w_dot.set_row(i, &first.w_dot.row(row));
+        if with_rates {
+            c.w_dot.set_row(i, &first.w_dot.row(row));
+        }
     }
     for (j, leg) in legs.iter().enumerate().skip(1) {
         let e = first.pose.error(&leg.pose);
@@ -115,8 +119,10 @@ where
             let r = (j - 1) * K + i;
             c.residual[r] = e[row];
             c.b.set_row(r, &(first.w.row(row) - leg.w.row(row)));
-            c.b_dot
-                .set_row(r, &(first.w_dot.row(row) - leg.w_dot.row(row)));
+            if with_rates {
+                c.b_dot
+                    .set_row(r, &(first.w_dot.row(row) - leg.w_dot.row(row)));
+            }
         }
     }
     c

@@ -105,7 +105,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 params: &#params<T>,
             ) -> #krate::Closure<T, #pose, #kk, #nc, #r> {
                 let legs = [#(#pv::leg_eval::<#legs, T, #m, #leg_n, #nc>(q_c, q_c_dot, #offsets, &params.#idx)),*];
-                #pv::assemble::<T, #pose, #m, #kk, #nc, #r, #nl>(&legs, &<Self as #krate::Mechanism<#sizes>>::TASK)
+                #pv::assemble::<T, #pose, #m, #kk, #nc, #r, #nl>(&legs, &<Self as #krate::Mechanism<#sizes>>::TASK, q_c_dot.is_some())
             }
 
             fn task_error<T: #na::RealField + Copy>(target: &#pose, actual: &#pose) -> #na::SVector<T, #kk> {
