@@ -109,6 +109,9 @@ where
     let mut q_c = M::compose(q_a, q_p);
     let mut iterations = 0;
     let mut status = FkStatus::DidNotConverge;
+    // The QR of B_p at the last Newton iterate: one step from the answer, it
+    // serves the singularity gate and the branch sign below.
+    let mut last_qr: Option<Qr<T, R, NP>> = None;
     let c = loop {
         let c = M::closure(&q_c, None, params);
         check_finite(c.residual.as_slice(), Input::Parameters)?;
@@ -122,7 +125,10 @@ where
         }
         let b_p = columns(&c.b, &M::PASSIVE);
         let step = if options.damping == T::zero() && R == NP {
-            Qr::new(b_p).solve(&c.residual)
+            let qr = Qr::new(b_p);
+            let step = qr.solve(&c.residual);
+            last_qr = Some(qr);
+            step
         } else {
             let bt = b_p.transpose();
             let normal =
@@ -143,7 +149,10 @@ where
     // from above, so the SVD is needed only when that bound is small.
     let b_p = columns(&c.b, &M::PASSIVE);
     let margin = options.singular_threshold * nalgebra::convert::<f64, T>(SVD_MARGIN);
-    let qr = Qr::new(b_p);
+    let qr = match last_qr {
+        Some(qr) => qr,
+        None => Qr::new(b_p),
+    };
     let branch = if R == NP { qr.determinant_sign() } else { 0 };
     let sigma_min = if qr.min_abs_diagonal() < margin {
         let sigma = conditioning(&b_p).sigma_min;
