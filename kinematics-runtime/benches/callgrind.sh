@@ -18,3 +18,8 @@ for leg in rpr ups ur5; do
         printf '%-24s %12d\n' "$leg/$what" $(( (b - a) / 2000 ))
     done
 done
+for workload in 3rpr/legs 3rpr/fk_warm 3rpr/fk_jc_jdot stewart/legs stewart/fk_warm; do
+    a=$(count "$workload" 200)
+    b=$(count "$workload" 600)
+    printf '%-24s %12d\n' "$workload" $(( (b - a) / 400 ))
+done

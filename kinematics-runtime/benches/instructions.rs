@@ -5,6 +5,7 @@
 #![allow(missing_docs, unreachable_pub)]
 
 mod chains;
+mod mechanisms;
 
 use std::hint::black_box;
 
@@ -65,6 +66,110 @@ fn run<L: Leg<M, N, Params<f64> = ()>, const M: usize, const N: usize>(
     true
 }
 
+/// Closed-loop workloads: one control cycle of warm forward kinematics
+/// (with and without `J_c`, `J̇_c`) against the legs' fused calls.
+fn run_closed_loop(name: &str, n: usize) -> bool {
+    use kinematics_runtime::{FkOptions, IkOptions, Mechanism, PlanarPose, SpatialPose};
+    use mechanisms::*;
+    use nalgebra::{Rotation3, Vector3};
+    let opts = FkOptions::default();
+    match name {
+        "3rpr/fk_warm" | "3rpr/fk_jc_jdot" | "3rpr/legs" => {
+            let params = rpr_params();
+            let seed = SVector::<f64, 9>::from_column_slice(&[
+                0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7,
+            ]);
+            let ik = |p| {
+                ThreeRpr::inverse_kinematics(&p, &seed, &params, &IkOptions::default())
+                    .map_or(seed, |ik| ik.q_c)
+            };
+            let q_c = ik(PlanarPose::new(1.5, 1.2, 0.3));
+            let q_a = ThreeRpr::active(&ik(PlanarPose::new(1.5002, 1.2001, 0.3001)));
+            let Ok(d) = ThreeRpr::differential(&q_c, None, &params, 1e-8) else {
+                return false;
+            };
+            let rates = Vector3::new(0.1, -0.2, 0.3);
+            let legs = [params.0, params.1, params.2];
+            for _ in 0..n {
+                match name {
+                    "3rpr/legs" => {
+                        for (j, p) in legs.iter().enumerate() {
+                            let q = q_c.fixed_rows::<3>(3 * j).into_owned();
+                            black_box(Rpr::kinematics(black_box(&q), &rates, p));
+                        }
+                    }
+                    "3rpr/fk_warm" => {
+                        black_box(ThreeRpr::forward_kinematics_warm(
+                            black_box(&q_a),
+                            &q_c,
+                            &d.dqp_dqa,
+                            &params,
+                            &opts,
+                        ))
+                        .ok();
+                    }
+                    _ => {
+                        let fk = ThreeRpr::forward_kinematics_warm(
+                            black_box(&q_a),
+                            &q_c,
+                            &d.dqp_dqa,
+                            &params,
+                            &opts,
+                        );
+                        black_box(fk.map(|fk| {
+                            ThreeRpr::differential(&fk.q_c, Some(&rates), &params, 1e-8)
+                        }))
+                        .ok();
+                    }
+                }
+            }
+            true
+        }
+        "stewart/fk_warm" | "stewart/legs" => {
+            let params = stewart_params();
+            let seed = SVector::<f64, 36>::from_fn(|i, _| if i % 6 == 2 { 1.0 } else { 0.0 });
+            let pose =
+                |p: Vector3<f64>, w: Vector3<f64>| SpatialPose::new(p, *Rotation3::new(w).matrix());
+            let ik = |p| {
+                Stewart::inverse_kinematics(&p, &seed, &params, &IkOptions::default())
+                    .map_or(seed, |ik| ik.q_c)
+            };
+            let q_c = ik(pose(
+                Vector3::new(0.02, -0.01, 1.0),
+                Vector3::new(0.05, -0.03, 0.02),
+            ));
+            let q_a = Stewart::active(&ik(pose(
+                Vector3::new(0.0202, -0.0101, 1.0001),
+                Vector3::new(0.0501, -0.0301, 0.0201),
+            )));
+            let Ok(d) = Stewart::differential(&q_c, None, &params, 1e-8) else {
+                return false;
+            };
+            let legs = [params.0, params.1, params.2, params.3, params.4, params.5];
+            let rates = SVector::<f64, 6>::repeat(0.01);
+            for _ in 0..n {
+                if name == "stewart/legs" {
+                    for (j, p) in legs.iter().enumerate() {
+                        let q = q_c.fixed_rows::<6>(6 * j).into_owned();
+                        black_box(Ups::kinematics(black_box(&q), &rates, p));
+                    }
+                } else {
+                    black_box(Stewart::forward_kinematics_warm(
+                        black_box(&q_a),
+                        &q_c,
+                        &d.dqp_dqa,
+                        &params,
+                        &opts,
+                    ))
+                    .ok();
+                }
+            }
+            true
+        }
+        _ => false,
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let (Some(name), Some(n)) = (
@@ -81,7 +186,7 @@ fn main() {
         "rpr" => run::<Rpr, 3, 3>(what, &chains::rpr(), &[0, 2], n),
         "ups" => run::<Ups, 6, 6>(what, &chains::ups(), &[0, 1, 3, 4, 5], n),
         "ur5" => run::<Ur5, 6, 6>(what, &chains::ur5(), &[0, 1, 2, 3, 4, 5], n),
-        _ => false,
+        _ => run_closed_loop(name, n),
     };
     if !ok {
         eprintln!("unknown workload {name}");
