@@ -49,31 +49,30 @@ pub(crate) fn generate(model: &model::Model) -> syn::Result<(TokenStream, String
     Ok((items, source))
 }
 
+/// Every message of a (combined) error, one per line.
+fn messages(e: syn::Error) -> String {
+    e.into_iter()
+        .map(|e| e.to_string())
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// A declaration parsed and checked, or every error message.
+fn checked(input: TokenStream) -> Result<model::Model, String> {
+    let decl: LegDecl = syn::parse2(input).map_err(messages)?;
+    model::check(decl).map_err(messages)
+}
+
 /// The formatted expansion of a declaration, for tests and inspection.
 pub(crate) fn source(input: TokenStream) -> Result<String, String> {
-    let all = |e: syn::Error| {
-        e.into_iter()
-            .map(|e| e.to_string())
-            .collect::<Vec<_>>()
-            .join("\n")
-    };
-    let decl: LegDecl = syn::parse2(input).map_err(all)?;
-    let model = model::check(decl).map_err(all)?;
-    generate(&model).map(|(_, s)| s).map_err(all)
+    generate(&checked(input)?).map(|(_, s)| s).map_err(messages)
 }
 
 /// Generated and naive operation counts of each function of a leg.
 pub(crate) fn op_counts(
     input: TokenStream,
 ) -> Result<Vec<(&'static str, crate::Ops, crate::Ops)>, String> {
-    let all = |e: syn::Error| {
-        e.into_iter()
-            .map(|e| e.to_string())
-            .collect::<Vec<_>>()
-            .join("\n")
-    };
-    let decl: LegDecl = syn::parse2(input).map_err(all)?;
-    let model = model::check(decl).map_err(all)?;
+    let model = checked(input)?;
     let symbols = Symbols::new(model.joints.iter().map(|j| &j.name), &model.params);
     let exprs = kin::build(&model, &symbols);
     let ops = |c: emit::OpCounts| crate::Ops {

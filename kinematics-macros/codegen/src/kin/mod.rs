@@ -79,6 +79,23 @@ pub(crate) fn build(model: &Model, symbols: &Symbols) -> LegExprs {
     }
 }
 
+/// Adds a constant translation to a frame's pending translation.
+fn translate_pending(g: &mut Graph, pending: &mut [ExprId], t: &[Const; 3]) {
+    for (slot, c) in pending.iter_mut().zip(t) {
+        let v = constant(g, c);
+        *slot = g.add(*slot, v);
+    }
+}
+
+/// Adds a prismatic joint's travel `q · axis` to a frame's pending translation.
+fn slide_pending(g: &mut Graph, pending: &mut [ExprId], axis: &[f64; 3], q: ExprId) {
+    for (slot, a) in pending.iter_mut().zip(axis) {
+        let ka = g.num(*a);
+        let v = g.mul(ka, q);
+        *slot = g.add(*slot, v);
+    }
+}
+
 /// The graph node of a checked constant.
 fn constant(graph: &mut Graph, c: &Const) -> ExprId {
     match c {

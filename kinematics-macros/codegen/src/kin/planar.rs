@@ -9,7 +9,7 @@
 
 use std::collections::HashMap;
 
-use super::constant;
+use super::{constant, slide_pending, translate_pending};
 use crate::expr::diff::Var;
 use crate::expr::print::{Symbols, math};
 use crate::expr::{ExprId, Graph, Node};
@@ -80,12 +80,7 @@ pub(super) fn walk(
     };
     for element in &model.chain {
         match element {
-            Element::Translate(t) => {
-                for (slot, c) in f.pending.iter_mut().zip(t) {
-                    let v = constant(g, c);
-                    *slot = g.add(*slot, v);
-                }
-            }
+            Element::Translate(t) => translate_pending(g, &mut f.pending, t),
             Element::Rotate { axis, angle } => {
                 let a = constant(g, angle);
                 let signed = if axis[2] < 0.0 { g.neg(a) } else { a };
@@ -99,11 +94,7 @@ pub(super) fn walk(
                         f.rotate(g, signed, labels);
                     }
                     JointKind::Prismatic => {
-                        for (slot, a) in f.pending.iter_mut().zip(axis) {
-                            let ka = g.num(*a);
-                            let v = g.mul(ka, q);
-                            *slot = g.add(*slot, v);
-                        }
+                        slide_pending(g, &mut f.pending, axis, q);
                     }
                 }
             }

@@ -5,7 +5,7 @@
 //! `R` rotates them. Joint rotations use Rodrigues' formula with the axis
 //! folded in, so a coordinate axis gives the usual sparse matrix.
 
-use super::constant;
+use super::{constant, slide_pending, translate_pending};
 use crate::expr::diff::Var;
 use crate::expr::{ExprId, Graph};
 use crate::model::{Axis, Element, JointKind, Model};
@@ -103,12 +103,7 @@ pub(super) fn walk(model: &Model, g: &mut Graph) -> (Vec<ExprId>, [Vec<ExprId>; 
         vec![([zero; 3], None); model.joints.len()];
     for element in &model.chain {
         match element {
-            Element::Translate(t) => {
-                for (slot, c) in f.pending.iter_mut().zip(t) {
-                    let v = constant(g, c);
-                    *slot = g.add(*slot, v);
-                }
-            }
+            Element::Translate(t) => translate_pending(g, &mut f.pending, t),
             Element::Rotate { axis, angle } => {
                 let a = constant(g, angle);
                 f.rotate(g, axis, a);
@@ -125,11 +120,7 @@ pub(super) fn walk(model: &Model, g: &mut Graph) -> (Vec<ExprId>, [Vec<ExprId>; 
                     JointKind::Prismatic => {
                         let unit = axis.map(|v| g.num(v));
                         axes[*index] = (mat_vec(g, &f.rotation, &unit), None);
-                        for (slot, a) in f.pending.iter_mut().zip(axis) {
-                            let ka = g.num(*a);
-                            let v = g.mul(ka, q);
-                            *slot = g.add(*slot, v);
-                        }
+                        slide_pending(g, &mut f.pending, axis, q);
                     }
                 }
             }
