@@ -38,27 +38,62 @@ where
     let pose = match q_c_dot {
         Some(rates) => {
             let k = L::kinematics(&q, &slice::<T, N, NC>(rates, offset), params);
-            w.fixed_view_mut::<M, N>(0, offset).copy_from(&k.jacobian);
-            w_dot
-                .fixed_view_mut::<M, N>(0, offset)
-                .copy_from(&k.jacobian_dot);
+            place(&mut w, &k.jacobian, offset);
+            place(&mut w_dot, &k.jacobian_dot, offset);
             k.pose
         }
         None => {
-            w.fixed_view_mut::<M, N>(0, offset)
-                .copy_from(&L::jacobian(&q, params));
-            L::pose(&q, params)
+            let (pose, jacobian) = L::pose_and_jacobian(&q, params);
+            place(&mut w, &jacobian, offset);
+            pose
         }
     };
     LegEval { pose, w, w_dot }
 }
 
-/// `v[offset..offset + N]` as a fixed-size vector.
+/// Writes `m` into the columns `offset..offset + N` of `wide`. Column-major
+/// slices and zipped iterators: nothing past the edge is written, and there
+/// is no panicking path.
+fn place<T: RealField + Copy, const M: usize, const N: usize, const NC: usize>(
+    wide: &mut SMatrix<T, M, NC>,
+    m: &SMatrix<T, M, N>,
+    offset: usize,
+) {
+    let columns = wide.as_mut_slice().chunks_exact_mut(M).skip(offset);
+    for (dst, src) in columns.zip(m.as_slice().chunks_exact(M)) {
+        for (d, s) in dst.iter_mut().zip(src) {
+            *d = *s;
+        }
+    }
+}
+
+/// `v[offset..offset + N]` as a fixed-size vector (zeros past the end).
 pub(crate) fn slice<T: RealField + Copy, const N: usize, const NC: usize>(
     v: &SVector<T, NC>,
     offset: usize,
 ) -> SVector<T, N> {
-    v.fixed_rows::<N>(offset).into_owned()
+    SVector::from_fn(|i, _| v.get(offset + i).copied().unwrap_or_else(T::zero))
+}
+
+/// Copies row `from` of `src` into row `to` of `dst`, minus row `from` of
+/// `minus` when given; rows out of range are skipped.
+fn copy_row<T: RealField + Copy, const A: usize, const B: usize, const C: usize>(
+    dst: &mut SMatrix<T, A, C>,
+    to: usize,
+    src: &SMatrix<T, B, C>,
+    minus: Option<&SMatrix<T, B, C>>,
+    from: usize,
+) {
+    for col in 0..C {
+        let value = src.get((from, col)).copied().unwrap_or_else(T::zero)
+            - minus
+                .and_then(|m| m.get((from, col)))
+                .copied()
+                .unwrap_or_else(T::zero);
+        if let Some(d) = dst.get_mut((to, col)) {
+            *d = value;
+        }
+    }
 }
 
 /// The assembled closure of a mechanism at `q_c`.
@@ -108,20 +143,21 @@ where
     };
     let first = &legs[0];
     for (i, &row) in task.iter().enumerate() {
-        c.w.set_row(i, &first.w.row(row));
+        copy_row(&mut c.w, i, &first.w, None, row);
         if with_rates {
-            c.w_dot.set_row(i, &first.w_dot.row(row));
+            copy_row(&mut c.w_dot, i, &first.w_dot, None, row);
         }
     }
     for (j, leg) in legs.iter().enumerate().skip(1) {
         let e = first.pose.error(&leg.pose);
         for (i, &row) in task.iter().enumerate() {
             let r = (j - 1) * K + i;
-            c.residual[r] = e[row];
-            c.b.set_row(r, &(first.w.row(row) - leg.w.row(row)));
+            if let Some(slot) = c.residual.get_mut(r) {
+                *slot = e.get(row).copied().unwrap_or_else(T::zero);
+            }
+            copy_row(&mut c.b, r, &first.w, Some(&leg.w), row);
             if with_rates {
-                c.b_dot
-                    .set_row(r, &(first.w_dot.row(row) - leg.w_dot.row(row)));
+                copy_row(&mut c.b_dot, r, &first.w_dot, Some(&leg.w_dot), row);
             }
         }
     }
@@ -133,7 +169,12 @@ pub(crate) fn columns<T: RealField + Copy, const R: usize, const C: usize, const
     m: &SMatrix<T, R, C>,
     idx: &[usize; K],
 ) -> SMatrix<T, R, K> {
-    SMatrix::from_fn(|r, k| m[(r, idx[k])])
+    SMatrix::from_fn(|r, k| {
+        idx.get(k)
+            .and_then(|&c| m.get((r, c)))
+            .copied()
+            .unwrap_or_else(T::zero)
+    })
 }
 
 /// The entries `idx` of `v`: `S_idx v`.
@@ -141,5 +182,10 @@ pub(crate) fn select<T: RealField + Copy, const C: usize, const K: usize>(
     v: &SVector<T, C>,
     idx: &[usize; K],
 ) -> SVector<T, K> {
-    SVector::from_fn(|k, _| v[idx[k]])
+    SVector::from_fn(|k, _| {
+        idx.get(k)
+            .and_then(|&i| v.get(i))
+            .copied()
+            .unwrap_or_else(T::zero)
+    })
 }

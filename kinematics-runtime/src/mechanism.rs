@@ -116,11 +116,15 @@ pub trait Mechanism<
     /// `q_c = S_aᵀ q_a + S_pᵀ q_p` (eq. 30).
     fn compose<T: RealField + Copy>(q_a: &SVector<T, NA>, q_p: &SVector<T, NP>) -> SVector<T, NC> {
         let mut q_c = SVector::<T, NC>::zeros();
-        for (i, &at) in Self::ACTIVE.iter().enumerate() {
-            q_c[at] = q_a[i];
+        for (&at, &v) in Self::ACTIVE.iter().zip(q_a.iter()) {
+            if let Some(slot) = q_c.get_mut(at) {
+                *slot = v;
+            }
         }
-        for (i, &at) in Self::PASSIVE.iter().enumerate() {
-            q_c[at] = q_p[i];
+        for (&at, &v) in Self::PASSIVE.iter().zip(q_p.iter()) {
+            if let Some(slot) = q_c.get_mut(at) {
+                *slot = v;
+            }
         }
         q_c
     }
@@ -270,8 +274,8 @@ pub trait Mechanism<
         singular_threshold: T,
     ) -> Result<SMatrix<T, K, NA>, KinematicsError<T>> {
         let mut e = SVector::<T, NA>::zeros();
-        if i < NA {
-            e[i] = T::one();
+        if let Some(slot) = e.get_mut(i) {
+            *slot = T::one();
         }
         Ok(Self::differential(q_c, Some(&e), params, singular_threshold)?.jacobian_dot)
     }

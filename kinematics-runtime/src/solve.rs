@@ -140,8 +140,10 @@ where
             status = FkStatus::Singular;
             break c;
         }
-        for (i, &at) in M::PASSIVE.iter().enumerate() {
-            q_c[at] -= step[i];
+        for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
+            if let Some(slot) = q_c.get_mut(at) {
+                *slot -= d;
+            }
         }
         iterations += 1;
     };
@@ -376,8 +378,8 @@ where
     let (converged, residual, jac) = loop {
         let (pose, full) = L::pose_and_jacobian(&q, params);
         let e_full = target.error(&pose);
-        let e = SVector::<T, K>::from_fn(|i, _| e_full[task[i]]);
-        let jac = SMatrix::<T, K, N>::from_fn(|i, k| full[(task[i], k)]);
+        let e = task_rows_vector(&e_full, task);
+        let jac = task_rows(&full, task);
         let residual = e.norm();
         if !residual.is_finite() {
             break (false, residual, jac);
@@ -403,10 +405,16 @@ where
     // Revolute joints end within π of where they started, not wound up.
     for (i, joint) in L::JOINTS.iter().enumerate() {
         if joint.kind == JointKind::Revolute {
-            q[i] = start[i] + wrap_angle(q[i] - start[i]);
+            if let (Some(v), Some(&s)) = (q.get_mut(i), start.get(i)) {
+                *v = s + wrap_angle(*v - s);
+            }
         }
     }
-    q_c.fixed_rows_mut::<N>(offset).copy_from(&q);
+    for (i, &v) in q.iter().enumerate() {
+        if let Some(slot) = q_c.get_mut(offset + i) {
+            *slot = v;
+        }
+    }
     LegIk {
         converged,
         iterations,
@@ -434,5 +442,31 @@ where
     T: RealField + Copy,
 {
     let full = L::jacobian(&slice::<T, N, NC>(q_c, offset), params);
-    conditioning(&SMatrix::<T, K, N>::from_fn(|i, k| full[(task[i], k)]))
+    conditioning(&task_rows(&full, task))
+}
+
+/// The rows `task` of a leg Jacobian (zeros for rows out of range).
+fn task_rows<T: RealField + Copy, const M: usize, const N: usize, const K: usize>(
+    full: &SMatrix<T, M, N>,
+    task: &[usize; K],
+) -> SMatrix<T, K, N> {
+    SMatrix::from_fn(|i, k| {
+        task.get(i)
+            .and_then(|&r| full.get((r, k)))
+            .copied()
+            .unwrap_or_else(T::zero)
+    })
+}
+
+/// The entries `task` of a task-space vector.
+fn task_rows_vector<T: RealField + Copy, const M: usize, const K: usize>(
+    full: &SVector<T, M>,
+    task: &[usize; K],
+) -> SVector<T, K> {
+    SVector::from_fn(|i, _| {
+        task.get(i)
+            .and_then(|&r| full.get(r))
+            .copied()
+            .unwrap_or_else(T::zero)
+    })
 }
