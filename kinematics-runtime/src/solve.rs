@@ -404,10 +404,10 @@ where
     };
     // Revolute joints end within π of where they started, not wound up.
     for (i, joint) in L::JOINTS.iter().enumerate() {
-        if joint.kind == JointKind::Revolute {
-            if let (Some(v), Some(&s)) = (q.get_mut(i), start.get(i)) {
-                *v = s + wrap_angle(*v - s);
-            }
+        if joint.kind == JointKind::Revolute
+            && let (Some(v), Some(&s)) = (q.get_mut(i), start.get(i))
+        {
+            *v = s + wrap_angle(*v - s);
         }
     }
     for (i, &v) in q.iter().enumerate() {
