@@ -1,0 +1,111 @@
+//! Every closed-loop entry point a controller calls each cycle, in `f64`
+//! on the general 3-RPR, marked `#[no_panic]`: if any can panic, linking
+//! this binary fails and names it.
+
+use kinematics::__private::nalgebra::{SVector, Vector3};
+use kinematics::control::{ControlOptions, Damping, JointState, Reference};
+use kinematics::{Control, FkOptions, IkOptions, Leg, Mechanism, PlanarPose};
+use no_panic::no_panic;
+
+kinematics::leg! {
+    /// The general 3-RPR leg.
+    planar leg Rpr {
+        param bx, by, px, py;
+        translate(bx, by);
+        revolute theta about z;
+        prismatic rho along x, active;
+        revolute psi about z;
+        translate(-px, -py);
+    }
+}
+
+kinematics::mechanism! {
+    /// The general 3-RPR.
+    planar mechanism ThreeRpr {
+        legs: Rpr, Rpr, Rpr;
+        task: x, y, phi;
+    }
+}
+
+#[no_panic]
+fn leg(q: &Vector3<f64>, p: &RprParams<f64>) -> f64 {
+    let k = Rpr::kinematics(q, q, p);
+    k.pose.x + Rpr::jacobian_partials(q, p)[2].sum()
+}
+
+#[no_panic]
+fn forward(q_a: &Vector3<f64>, q_p: &SVector<f64, 6>, p: &ThreeRprParams<f64>) -> f64 {
+    ThreeRpr::forward_kinematics(q_a, q_p, p, &FkOptions::default())
+        .map_or(f64::NAN, |fk| fk.pose.x)
+}
+
+#[no_panic]
+fn differential(q_c: &SVector<f64, 9>, rates: &Vector3<f64>, p: &ThreeRprParams<f64>) -> f64 {
+    ThreeRpr::differential(q_c, Some(rates), p, 1e-8).map_or(f64::NAN, |d| d.jacobian_dot.sum())
+}
+
+#[no_panic]
+fn inverse(target: &PlanarPose<f64>, seed: &SVector<f64, 9>, p: &ThreeRprParams<f64>) -> f64 {
+    ThreeRpr::inverse_kinematics(target, seed, p, &IkOptions::default())
+        .map_or(f64::NAN, |ik| ik.q_a.sum())
+}
+
+#[no_panic]
+fn margins(q_c: &SVector<f64, 9>, p: &ThreeRprParams<f64>) -> f64 {
+    ThreeRpr::singularities(q_c, p).type_two.sigma_min
+}
+
+#[no_panic]
+fn step(
+    reference: &Reference<f64, PlanarPose<f64>, 3>,
+    state: &JointState<f64, 3>,
+    q_c: &SVector<f64, 9>,
+    p: &ThreeRprParams<f64>,
+    options: &ControlOptions<f64, 3>,
+) -> f64 {
+    ThreeRpr::control_step(reference, state, q_c, p, options)
+        .map_or(f64::NAN, |s| s.correction.dq.sum())
+}
+
+fn main() {
+    // Inputs the optimiser cannot see through.
+    let n = std::env::args().count() as f64;
+    let leg_params = |bx, by, px, py| RprParams { bx, by, px, py };
+    let p = ThreeRprParams(
+        leg_params(0.0, 0.0, 0.0, 0.0),
+        leg_params(4.0, 0.0, 1.0, 0.0),
+        leg_params(1.5, 3.0, 0.4, 0.8),
+    );
+    let q = Vector3::repeat(n);
+    let q_c = SVector::<f64, 9>::repeat(n);
+    let options = ControlOptions {
+        d_max: 0.05,
+        damping: Damping::Adaptive {
+            lambda_max: 0.05,
+            epsilon: 0.1,
+        },
+        weights: ThreeRpr::task_weights(0.5),
+        fk: FkOptions::default(),
+    };
+    let target = PlanarPose::new(1.5, 1.2, 0.3);
+    let reference = Reference {
+        pose: target,
+        velocity: q,
+        acceleration: q,
+    };
+    let state = JointState {
+        q,
+        q_dot: q,
+        q_ddot: q,
+    };
+    println!(
+        "{} {} {} {} {} {} {}",
+        leg(&q, &p.0),
+        forward(&q, &SVector::repeat(n), &p),
+        differential(&q_c, &q, &p),
+        inverse(&target, &q_c, &p),
+        margins(&q_c, &p),
+        step(&reference, &state, &q_c, &p, &options),
+        <Rpr as Leg<3, 3>>::N_ACTIVE,
+    );
+}
