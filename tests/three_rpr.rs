@@ -480,7 +480,7 @@ fn f32_closed_loop_agrees_with_f64() {
     };
     let p32 = ThreeRprParams(leg(&p64.0), leg(&p64.1), leg(&p64.2));
     let mut rng = Rng::new(35);
-    for _ in 0..200 {
+    for _ in 0..10_000 {
         let (target, q_c) = random_pose(&mut rng);
         let q_a: Vector3<f32> = ThreeRpr::active(&q_c).cast();
         let q_p: SVector<f32, 6> = (ThreeRpr::passive(&q_c) + SVector::repeat(0.02)).cast();
