@@ -1,7 +1,7 @@
 //! The mechanisms of the examples (3-RRR, five-bar, Delta, Stewart-Gough),
 //! each through the same checks: IK → FK round trip, `J_c` against finite
 //! differences of the FK solve, `J̇_c` against finite differences of `J_c`,
-//! finite singularity margins.
+//! finite singularity margins, and the f32 closed loop against the f64 one.
 
 mod common;
 #[path = "../examples/delta/mechanism.rs"]
@@ -13,7 +13,7 @@ mod stewart;
 #[path = "../examples/three_rrr/mechanism.rs"]
 mod three_rrr;
 
-use common::Rng;
+use common::{Rng, TestPose};
 use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Mechanism};
 use nalgebra::{SMatrix, SVector};
 
@@ -23,6 +23,7 @@ struct Worst {
     round_trip: f64,
     jacobian: f64,
     jacobian_dot: f64,
+    f32_position: f64,
 }
 
 fn check<
@@ -33,16 +34,19 @@ fn check<
     const NP: usize,
     const R: usize,
     const U: usize,
+    const TM: usize,
 >(
     seed_rng: u64,
     poses: usize,
     pose: impl Fn([f64; U]) -> M::Pose<f64>,
     seed: &SVector<f64, NC>,
     params: &M::Params<f64>,
+    params32: &M::Params<f32>,
 ) -> Worst
 where
     M: Mechanism<K, NC, NA, NP, R>,
-    M::Pose<f64>: core::fmt::Debug,
+    M::Pose<f64>: core::fmt::Debug + TestPose<TM>,
+    M::Pose<f32>: TestPose<TM>,
 {
     let fk_opts = FkOptions::default();
     let h = 1e-6;
@@ -109,6 +113,20 @@ where
             .jacobian_dot
             .max((d.jacobian_dot - fd_dot).amax() / d.jacobian_dot.amax().max(1.0));
 
+        // The same closed loop in f32 lands on the same pose.
+        let fk32 = M::forward_kinematics(
+            &ik.q_a.cast::<f32>(),
+            &M::passive(&fk.q_c).cast::<f32>(),
+            params32,
+            &FkOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(fk32.status, FkStatus::Converged, "{}: f32 FK", M::NAME);
+        let (p64, p32) = (fk.pose.position(), fk32.pose.position());
+        worst.f32_position = worst
+            .f32_position
+            .max((p32 - p64).amax() / p64.amax().max(1.0));
+
         let s = M::singularities(&fk.q_c, params);
         assert!(s.type_two.sigma_min.is_finite() && s.type_two.sigma_min > 0.0);
         assert!(s.type_one.conditioning.sigma_min.is_finite());
@@ -116,29 +134,58 @@ where
     assert!(worst.round_trip <= 1e-10, "{}: {worst:?}", M::NAME);
     assert!(worst.jacobian <= 1e-6, "{}: {worst:?}", M::NAME);
     assert!(worst.jacobian_dot <= 1e-5, "{}: {worst:?}", M::NAME);
+    assert!(worst.f32_position <= 1e-5, "{}: {worst:?}", M::NAME);
     worst
 }
 
 #[test]
 fn three_rrr() {
     use three_rrr::*;
-    check::<ThreeRrr, 3, 9, 3, 6, 6, 3>(61, 10_000, pose, &seed(), &params());
+    let p = params();
+    let leg = |l: RrrParams<f64>| RrrParams {
+        bx: l.bx as f32,
+        by: l.by as f32,
+        px: l.px as f32,
+        py: l.py as f32,
+    };
+    let p32 = ThreeRrrParams(leg(p.0), leg(p.1), leg(p.2));
+    check::<ThreeRrr, 3, 9, 3, 6, 6, 3, 3>(61, 10_000, pose, &seed(), &p, &p32);
 }
 
 #[test]
 fn five_bar() {
     use five_bar::*;
-    check::<FiveBar, 2, 4, 2, 2, 2, 2>(62, 10_000, pose, &seed(), &params());
+    let p = params();
+    let arm = |a: ArmParams<f64>| ArmParams {
+        shoulder: a.shoulder as f32,
+        upper: a.upper as f32,
+        fore: a.fore as f32,
+    };
+    let p32 = FiveBarParams(arm(p.0), arm(p.1));
+    check::<FiveBar, 2, 4, 2, 2, 2, 2, 3>(62, 10_000, pose, &seed(), &p, &p32);
 }
 
 #[test]
 fn delta() {
     use delta::*;
-    check::<Delta, 3, 9, 3, 6, 6, 3>(63, 10_000, pose, &seed(), &params());
+    let p = params();
+    let leg = |l: DeltaLegParams<f64>| DeltaLegParams {
+        azimuth: l.azimuth as f32,
+    };
+    let p32 = DeltaParams(leg(p.0), leg(p.1), leg(p.2));
+    check::<Delta, 3, 9, 3, 6, 6, 3, 6>(63, 10_000, pose, &seed(), &p, &p32);
 }
 
 #[test]
 fn stewart() {
     use stewart::*;
-    check::<Stewart, 6, 36, 6, 30, 30, 6>(64, 10_000, pose, &seed(), &params());
+    let p = params();
+    let leg = |l: UpsParams<f64>| UpsParams {
+        bx: l.bx as f32,
+        by: l.by as f32,
+        px: l.px as f32,
+        py: l.py as f32,
+    };
+    let p32 = StewartParams(leg(p.0), leg(p.1), leg(p.2), leg(p.3), leg(p.4), leg(p.5));
+    check::<Stewart, 6, 36, 6, 30, 30, 6, 6>(64, 10_000, pose, &seed(), &p, &p32);
 }
