@@ -72,7 +72,11 @@ pub(crate) fn slice<T: RealField + Copy, const N: usize, const NC: usize>(
     v: &SVector<T, NC>,
     offset: usize,
 ) -> SVector<T, N> {
-    SVector::from_fn(|i, _| v.get(offset + i).copied().unwrap_or_else(T::zero))
+    if offset + N <= NC {
+        SVector::from_fn(|i, _| v[offset + i])
+    } else {
+        SVector::zeros()
+    }
 }
 
 /// Copies row `from` of `src` into row `to` of `dst`, minus row `from` of
@@ -170,10 +174,8 @@ pub(crate) fn columns<T: RealField + Copy, const R: usize, const C: usize, const
     idx: &[usize; K],
 ) -> SMatrix<T, R, K> {
     SMatrix::from_fn(|r, k| {
-        idx.get(k)
-            .and_then(|&c| m.get((r, c)))
-            .copied()
-            .unwrap_or_else(T::zero)
+        let c = idx[k];
+        if r < R && c < C { m[(r, c)] } else { T::zero() }
     })
 }
 
@@ -183,9 +185,7 @@ pub(crate) fn select<T: RealField + Copy, const C: usize, const K: usize>(
     idx: &[usize; K],
 ) -> SVector<T, K> {
     SVector::from_fn(|k, _| {
-        idx.get(k)
-            .and_then(|&i| v.get(i))
-            .copied()
-            .unwrap_or_else(T::zero)
+        let i = idx[k];
+        if i < C { v[i] } else { T::zero() }
     })
 }
