@@ -8,19 +8,12 @@ use core::f64::consts::{FRAC_PI_2, FRAC_PI_3, PI};
 use kinematics::{JointKind, Leg, PoseOf, TaskSpace};
 use nalgebra::{SMatrix, SVector};
 
-kinematics::leg! {
-    /// The paper's R-P-R leg (SPEC §10).
-    pub planar leg PaperRpr {
-        param bx, by, x1, x2, x3;
-        translate(bx, by);
-        revolute theta about z;
-        translate(x1, 0.0);
-        prismatic rho along x, active;
-        translate(x2, 0.0);
-        revolute psi about z;
-        translate(x3, 0.0);
-    }
-}
+// The paper's R-P-R leg, as the `three_rpr` example declares it.
+#[path = "../examples/three_rpr/legs.rs"]
+#[allow(dead_code)]
+mod paper;
+
+use paper::{PaperRpr, PaperRprParams};
 
 kinematics::leg! {
     /// A planar leg that uses every planar construct: a negative axis, an
