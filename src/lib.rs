@@ -84,11 +84,12 @@
 //! | `forward_kinematics(q_a, q_p, params, options)` | `F_c`: Newton on the closure from a passive guess, typed [`FkStatus`] |
 //! | `forward_kinematics_warm(q_a, previous_q_c, dqp_dqa, …)` | the same from the predictor `q_p + (∂q_p/∂q_a) Δq_a` |
 //! | `forward_kinematics_tracking(q_a, previous, dqp_dqa, …)` | warm, and reports `AssemblyModeChanged` when the sign of `det B_p` (the branch signature) flips |
-//! | `differential(q_c, q_a_dot, params, threshold)` | `∂q_p/∂q_a`, `J_c`, `J̇_c` from one QR of `B_p` |
+//! | `differential(q_c, q_a_dot, params, threshold)` | `∂q_p/∂q_a`, `J_c`, `J̇_c` from one block-structured QR of `B_p` |
 //! | `jacobian_partial(q_c, i, …)` | `∂J_c/∂q_a,i` |
 //! | `inverse_kinematics(target, seed, params, options)` | each leg solved for the pose, typed [`IkStatus`] |
 //! | `singularities(q_c, params)` | `σ_min` and condition of `B_p` (Type II) and of the worst leg Jacobian (Type I) |
-//! | `closure(q_c, q_c_dot, params)` | the residual `r`, `B`, `Ḃ` themselves |
+//! | `closure(q_c, params)` | the residual `r` and `B` split into `B_a`, `B_p` (and `W_a`, `W_p`); `closure_matrix` puts `B` together |
+//! | `closure_rates(q_c, q_c_dot, dq_c, params)` | `Ḃ Q` and `Ẇ Q` for `Q = ∂q_c/∂q_a`, from the legs' `J̇` |
 //!
 //! The active and passive joints are index maps ([`Mechanism::ACTIVE`],
 //! [`Mechanism::PASSIVE`]); `selection_active`/`selection_passive` build

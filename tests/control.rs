@@ -242,9 +242,10 @@ fn torque_mapping_satisfies_virtual_work() {
             "{lhs} vs {rhs}"
         );
         // Eq. (47) as written: τ_a − B_aᵀ (B_p⁻¹)ᵀ τ_p.
-        let c = ThreeRpr::closure(&q_c, None, &params);
-        let b_p = c.b * ThreeRpr::selection_passive::<f64>().transpose();
-        let b_a = c.b * ThreeRpr::selection_active::<f64>().transpose();
+        // B itself, split by the selection matrices (eqs. 25-26).
+        let b = ThreeRpr::closure_matrix(&ThreeRpr::closure(&q_c, &params));
+        let b_p = b * ThreeRpr::selection_passive::<f64>().transpose();
+        let b_a = b * ThreeRpr::selection_active::<f64>().transpose();
         let eq47 = tau_a - b_a.transpose() * b_p.try_inverse().unwrap().transpose() * tau_p;
         assert!((eq47 - tau_c).amax() < 1e-9 * tau_c.amax().max(1.0));
     }

@@ -50,8 +50,7 @@ fn stewart_platform_rotated_90_degrees_is_type_two_singular() {
             report.type_two.sigma_min
         );
         assert!(report.type_one.conditioning.sigma_min > 0.2);
-        let closure = Stewart::closure(&ik.q_c, None, &params);
-        let b_p = closure.b * Stewart::selection_passive::<f64>().transpose();
+        let b_p = Stewart::closure(&ik.q_c, &params).b_p;
         let (r, _) = rank(b_p, 1e-8);
         assert_eq!(r, 29, "B_p loses one rank at ±90°");
         let fk = Stewart::forward_kinematics(
@@ -92,8 +91,7 @@ fn three_rpr_type_two_pose_by_bisection() {
         let pose = PlanarPose::new(1.5 + 1.7 * t, 1.2, 0.3);
         let ik = ThreeRpr::inverse_kinematics(&pose, seed, &params, &IkOptions::default()).unwrap();
         assert_eq!(ik.status, IkStatus::Converged);
-        let closure = ThreeRpr::closure(&ik.q_c, None, &params);
-        let b_p = closure.b * ThreeRpr::selection_passive::<f64>().transpose();
+        let b_p = ThreeRpr::closure(&ik.q_c, &params).b_p;
         (b_p.determinant(), ik.q_c)
     };
     // Walk the segment, each IK seeded from the last, to the first sign change.
@@ -121,11 +119,8 @@ fn three_rpr_type_two_pose_by_bisection() {
         "σ_min(B_p) = {:e}",
         report.type_two.sigma_min
     );
-    let closure = ThreeRpr::closure(&q_c, None, &params);
-    let (r, _) = rank(
-        closure.b * ThreeRpr::selection_passive::<f64>().transpose(),
-        1e-6,
-    );
+    let closure = ThreeRpr::closure(&q_c, &params);
+    let (r, _) = rank(closure.b_p, 1e-6);
     assert_eq!(r, 5);
     assert!(matches!(
         ThreeRpr::differential(&q_c, None, &params, 1e-8),

@@ -83,8 +83,8 @@ fn paper() -> Value {
 
     // The diagnosis: the rank of B_p, its null motion, and where the
     // distal joints are (the leg chain without its last offset).
-    let closure = PaperThreeRpr::closure(&fk.q_c, None, &params);
-    let b_p = closure.b * PaperThreeRpr::selection_passive::<f64>().transpose();
+    let closure = PaperThreeRpr::closure(&fk.q_c, &params);
+    let b_p = closure.b_p;
     let svd = Svd::new(b_p);
     let threshold = FkOptions::<f64>::default().singular_threshold;
     let rank = svd
@@ -93,7 +93,7 @@ fn paper() -> Value {
         .filter(|s| **s >= threshold)
         .count();
     let null = svd.v.column(5).into_owned();
-    let w_p = closure.w * PaperThreeRpr::selection_passive::<f64>().transpose();
+    let w_p = closure.w_p;
     let mut platform = w_p * null;
     if platform[2] < 0.0 {
         platform = -platform;

@@ -11,14 +11,14 @@ count() {
         | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
 }
 printf '%-24s %12s\n' workload instructions/call
-for leg in rpr ups ur5; do
+for leg in ${LEGS-rpr ups ur5}; do
     for what in fused pose_and_jacobian partials floor chain k; do
         a=$(count "$leg/$what" 1000)
         b=$(count "$leg/$what" 3000)
         printf '%-24s %12d\n' "$leg/$what" $(( (b - a) / 2000 ))
     done
 done
-for workload in 3rpr/legs 3rpr/fk_warm 3rpr/fk_jc_jdot stewart/legs stewart/fk_warm; do
+for workload in ${CLOSED_LOOP:-3rpr/legs 3rpr/fk_warm 3rpr/fk_jc_jdot 3rpr/cycle stewart/legs stewart/fk_warm stewart/fk_jc_jdot stewart/cycle}; do
     a=$(count "$workload" 200)
     b=$(count "$workload" 600)
     printf '%-24s %12d\n' "$workload" $(( (b - a) / 400 ))

@@ -69,12 +69,13 @@ fn run<L: Leg<M, N, Params<f64> = ()>, const M: usize, const N: usize>(
 /// Closed-loop workloads: one control cycle of warm forward kinematics
 /// (with and without `J_c`, `J̇_c`) against the legs' fused calls.
 fn run_closed_loop(name: &str, n: usize) -> bool {
+    use kinematics_runtime::control::{Control, JointState};
     use kinematics_runtime::{FkOptions, IkOptions, Mechanism, PlanarPose, SpatialPose};
     use mechanisms::*;
     use nalgebra::{Rotation3, Vector3};
     let opts = FkOptions::default();
     match name {
-        "3rpr/fk_warm" | "3rpr/fk_jc_jdot" | "3rpr/legs" => {
+        "3rpr/fk_warm" | "3rpr/fk_jc_jdot" | "3rpr/cycle" | "3rpr/legs" => {
             let params = rpr_params();
             let seed = SVector::<f64, 9>::from_column_slice(&[
                 0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7,
@@ -90,8 +91,25 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             };
             let rates = Vector3::new(0.1, -0.2, 0.3);
             let legs = [params.0, params.1, params.2];
+            let state = JointState {
+                q: q_a,
+                q_dot: rates,
+                q_ddot: rates,
+            };
+            let Ok(previous) = ThreeRpr::forward_block(&state, &q_c, &params, &opts) else {
+                return false;
+            };
             for _ in 0..n {
                 match name {
+                    "3rpr/cycle" => {
+                        black_box(ThreeRpr::forward_block_warm(
+                            black_box(&state),
+                            &previous,
+                            &params,
+                            &opts,
+                        ))
+                        .ok();
+                    }
                     "3rpr/legs" => {
                         for (j, p) in legs.iter().enumerate() {
                             let q = q_c.fixed_rows::<3>(3 * j).into_owned();
@@ -125,7 +143,7 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             }
             true
         }
-        "stewart/fk_warm" | "stewart/legs" => {
+        "stewart/fk_warm" | "stewart/fk_jc_jdot" | "stewart/cycle" | "stewart/legs" => {
             let params = stewart_params();
             let seed = SVector::<f64, 36>::from_fn(|i, _| if i % 6 == 2 { 1.0 } else { 0.0 });
             let pose =
@@ -147,12 +165,40 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             };
             let legs = [params.0, params.1, params.2, params.3, params.4, params.5];
             let rates = SVector::<f64, 6>::repeat(0.01);
+            let state = JointState {
+                q: q_a,
+                q_dot: rates,
+                q_ddot: rates,
+            };
+            let Ok(previous) = Stewart::forward_block(&state, &q_c, &params, &opts) else {
+                return false;
+            };
             for _ in 0..n {
                 if name == "stewart/legs" {
                     for (j, p) in legs.iter().enumerate() {
                         let q = q_c.fixed_rows::<6>(6 * j).into_owned();
                         black_box(Ups::kinematics(black_box(&q), &rates, p));
                     }
+                } else if name == "stewart/cycle" {
+                    black_box(Stewart::forward_block_warm(
+                        black_box(&state),
+                        &previous,
+                        &params,
+                        &opts,
+                    ))
+                    .ok();
+                } else if name == "stewart/fk_jc_jdot" {
+                    let fk = Stewart::forward_kinematics_warm(
+                        black_box(&q_a),
+                        &q_c,
+                        &d.dqp_dqa,
+                        &params,
+                        &opts,
+                    );
+                    black_box(
+                        fk.map(|fk| Stewart::differential(&fk.q_c, Some(&rates), &params, 1e-8)),
+                    )
+                    .ok();
                 } else {
                     black_box(Stewart::forward_kinematics_warm(
                         black_box(&q_a),

@@ -1,74 +1,321 @@
 //! The closure of a loop of legs (SPEC §2): residual `r`, velocity-closure
 //! matrix `B` and its rate `Ḃ`, assembled from each leg's pose and Jacobian.
 //!
-//! A leg's Jacobian is placed in the columns of its joints in `q_c` (`J_j S_j`
-//! without any multiplication by selection matrices). Rows block `j − 1`
-//! closes leg 1 on leg `j`: `F_1 ⊖ F_j` on the mechanism's task rows.
+//! `B` is kept split by the selection maps, `B_a = B S_aᵀ` and
+//! `B_p = B S_pᵀ`, because that is how every solve uses it: each leg's
+//! Jacobian column goes straight into the active or the passive block, and
+//! no `R × n_c` matrix (mostly zeros) is built, copied or sliced. Row block
+//! `j − 1` closes leg 1 on leg `j` (`F_1 ⊖ F_j` on the task rows), so a leg
+//! `j > 1` only has entries in its own row block: the structure
+//! [`BlockQr`](crate::linalg::BlockQr) factors.
 
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::leg::{Leg, PoseOf};
 use crate::pose::TaskPose;
 
-/// One leg evaluated at `q_c`, its Jacobian widened to all `NC` joints.
+/// The assembled closure of a mechanism at `q_c`.
 #[derive(Clone, Copy, Debug)]
-pub struct LegEval<T, P, const M: usize, const NC: usize> {
-    /// The leg's pose.
+pub struct Closure<T, P, const K: usize, const NA: usize, const NP: usize, const R: usize> {
+    /// The platform pose, `F_1(q_1)`.
     pub pose: P,
-    /// `J_j S_j`: the leg Jacobian in the columns of its joints.
-    pub w: SMatrix<T, M, NC>,
-    /// `J̇_j S_j` (zero when no rates were given).
-    pub w_dot: SMatrix<T, M, NC>,
+    /// `r(q_c) = [F_1 ⊖ F_2; …; F_1 ⊖ F_n]` on the task rows.
+    pub residual: SVector<T, R>,
+    /// `B_a = ∂r/∂q_a` at closure.
+    pub b_a: SMatrix<T, R, NA>,
+    /// `B_p = ∂r/∂q_p` at closure.
+    pub b_p: SMatrix<T, R, NP>,
+    /// `W_a`: leg 1's Jacobian on the task rows, active columns (`ẋ = W_a q̇_a + W_p q̇_p`).
+    pub w_a: SMatrix<T, K, NA>,
+    /// `W_p`: the same, passive columns.
+    pub w_p: SMatrix<T, K, NP>,
 }
 
-/// Evaluates leg `L`, whose joints are `q_c[offset..offset + N]`.
-pub fn leg_eval<L, T, const M: usize, const N: usize, const NC: usize>(
-    q_c: &SVector<T, NC>,
-    q_c_dot: Option<&SVector<T, NC>>,
-    offset: usize,
-    params: &L::Params<T>,
-) -> LegEval<T, PoseOf<L, T, M, N>, M, NC>
-where
-    L: Leg<M, N>,
-    T: RealField + Copy,
-{
-    let q = slice::<T, N, NC>(q_c, offset);
-    let mut w = SMatrix::<T, M, NC>::zeros();
-    let mut w_dot = SMatrix::<T, M, NC>::zeros();
-    let pose = match q_c_dot {
-        Some(rates) => {
-            let k = L::kinematics(&q, &slice::<T, N, NC>(rates, offset), params);
-            place(&mut w, &k.jacobian, offset);
-            place(&mut w_dot, &k.jacobian_dot, offset);
-            k.pose
-        }
-        None => {
-            let (pose, jacobian) = L::pose_and_jacobian(&q, params);
-            place(&mut w, &jacobian, offset);
-            pose
-        }
-    };
-    LegEval { pose, w, w_dot }
+/// The closure's rates on the motions that keep it closed: with
+/// `Q = ∂q_c/∂q_a` (the identity on the active joints, `∂q_p/∂q_a` on the
+/// passive ones) and the legs' `J̇` along `q̇_c`, the products `Ḃ Q` and
+/// `Ẇ Q`. They are all that `J̇_c = Ẇ Q − W_p B_p⁻¹ Ḃ Q` needs (SPEC §5), and
+/// each leg computes its share as `J̇_j Q_j` on its own joints' rows of `Q`,
+/// so no `R × n_c` rate matrix is formed.
+#[derive(Clone, Copy, Debug)]
+pub struct ClosureRates<T, const K: usize, const NA: usize, const R: usize> {
+    /// `Ḃ Q`, `R × n_a`.
+    pub b_q: SMatrix<T, R, NA>,
+    /// `Ẇ Q`, `K × n_a`.
+    pub w_q: SMatrix<T, K, NA>,
 }
 
-/// Writes `m` into the columns `offset..offset + N` of `wide`. Column-major
-/// slices and zipped iterators: nothing past the edge is written, and there
-/// is no panicking path.
-fn place<T: RealField + Copy, const M: usize, const N: usize, const NC: usize>(
-    wide: &mut SMatrix<T, M, NC>,
-    m: &SMatrix<T, M, N>,
-    offset: usize,
-) {
-    let columns = wide.as_mut_slice().chunks_exact_mut(M).skip(offset);
-    for (dst, src) in columns.zip(m.as_slice().chunks_exact(M)) {
-        for (d, s) in dst.iter_mut().zip(src) {
-            *d = *s;
+/// Where one leg's joints go: its first joint in `q_c`, `q_a` and `q_p`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LegSlot {
+    /// Index in `q_c` of the leg's first joint.
+    pub joint: usize,
+    /// Index in `q_a` of the leg's first active joint.
+    pub active: usize,
+    /// Index in `q_p` of the leg's first passive joint.
+    pub passive: usize,
+}
+
+impl LegSlot {
+    /// The slot of a leg that comes after `joints` joints, `active` of them
+    /// active.
+    pub const fn after(joints: usize, active: usize) -> Self {
+        LegSlot {
+            joint: joints,
+            active,
+            passive: joints.saturating_sub(active),
         }
     }
 }
 
+/// The blocks a leg Jacobian's columns are written into.
+struct Blocks<'a, T, const RA: usize, const NA: usize, const NP: usize> {
+    active: &'a mut SMatrix<T, RA, NA>,
+    passive: &'a mut SMatrix<T, RA, NP>,
+}
+
+impl<T: RealField + Copy, const RA: usize, const NA: usize, const NP: usize>
+    Blocks<'_, T, RA, NA, NP>
+{
+    /// Writes `sign ·` the task rows of leg `L`'s Jacobian `jac` into rows
+    /// `first_row..first_row + K` of the active and passive blocks, each
+    /// joint into its column. Slices and zipped iterators: out-of-range
+    /// rows or columns are skipped, with no panicking path.
+    #[inline]
+    fn place<L: Leg<M, N>, const M: usize, const N: usize, const K: usize>(
+        &mut self,
+        jac: &SMatrix<T, M, N>,
+        slot: LegSlot,
+        task: &[usize; K],
+        first_row: usize,
+        negate: bool,
+    ) {
+        let (mut a, mut p) = (slot.active, slot.passive);
+        let columns = jac.as_slice().chunks_exact(M);
+        for (joint, src) in L::JOINTS.iter().zip(columns) {
+            let (block, col) = if joint.active {
+                a += 1;
+                (self.active.as_mut_slice(), a - 1)
+            } else {
+                p += 1;
+                (self.passive.as_mut_slice(), p - 1)
+            };
+            let Some(dst) = block
+                .chunks_exact_mut(RA)
+                .nth(col)
+                .and_then(|c| c.get_mut(first_row..))
+            else {
+                continue;
+            };
+            for (d, &row) in dst.iter_mut().zip(task) {
+                let v = src.get(row).copied().unwrap_or_else(T::zero);
+                *d = if negate { -v } else { v };
+            }
+        }
+    }
+}
+
+impl<T: RealField + Copy, P, const K: usize, const NA: usize, const NP: usize, const R: usize>
+    Closure<T, P, K, NA, NP, R>
+{
+    /// All zeros at `pose`: what [`closure_first`] and [`closure_leg`] fill.
+    /// The blocks that the closure's structure leaves zero stay so, so a
+    /// closure can be filled again in place at the next configuration.
+    pub fn zeroed(pose: P) -> Self {
+        Closure {
+            pose,
+            residual: SVector::zeros(),
+            b_a: SMatrix::zeros(),
+            b_p: SMatrix::zeros(),
+            w_a: SMatrix::zeros(),
+            w_p: SMatrix::zeros(),
+        }
+    }
+}
+
+/// Leg 1 at its joints `q`: the platform pose, `W` from its Jacobian, and
+/// its columns of `B` in every row block.
+#[inline]
+pub fn closure_first<
+    L,
+    T,
+    const M: usize,
+    const N: usize,
+    const K: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    c: &mut Closure<T, PoseOf<L, T, M, N>, K, NA, NP, R>,
+    q: &SVector<T, N>,
+    slot: LegSlot,
+    params: &L::Params<T>,
+    task: &[usize; K],
+) where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+{
+    let (pose, jac) = L::pose_and_jacobian(q, params);
+    c.pose = pose;
+    first_blocks::<L, T, M, N, K, NA, NP, R>(
+        &jac,
+        slot,
+        task,
+        (&mut c.w_a, &mut c.w_p),
+        (&mut c.b_a, &mut c.b_p),
+    );
+}
+
+/// Adds leg `leg` (from 1; leg 0 started the closure) at its joints `q`:
+/// its row block of `r` and its columns of `B`.
+#[inline]
+pub fn closure_leg<
+    L,
+    T,
+    const M: usize,
+    const N: usize,
+    const K: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    c: &mut Closure<T, PoseOf<L, T, M, N>, K, NA, NP, R>,
+    leg: usize,
+    q: &SVector<T, N>,
+    slot: LegSlot,
+    params: &L::Params<T>,
+    task: &[usize; K],
+) where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+    PoseOf<L, T, M, N>: TaskPose<T, M>,
+{
+    let (pose, jac) = L::pose_and_jacobian(q, params);
+    let first_row = leg.saturating_sub(1) * K;
+    let e = c.pose.error(&pose);
+    if let Some(block) = c.residual.as_mut_slice().get_mut(first_row..) {
+        for (r, &row) in block.iter_mut().zip(task) {
+            *r = e.get(row).copied().unwrap_or_else(T::zero);
+        }
+    }
+    let mut b = Blocks {
+        active: &mut c.b_a,
+        passive: &mut c.b_p,
+    };
+    b.place::<L, M, N, K>(&jac, slot, task, first_row, true);
+}
+
+/// Leg `L`'s share of the closure's rates: the task rows of `J̇_j Q_j`,
+/// where `q_c[offset..offset + N]` are its joints (`q̇_c` their rates) and
+/// `Q_j` its rows of `dq_c = ∂q_c/∂q_a`.
+#[inline]
+pub fn leg_rates<
+    L,
+    T,
+    const M: usize,
+    const N: usize,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+>(
+    q_c: &SVector<T, NC>,
+    q_c_dot: &SVector<T, NC>,
+    dq_c: &SMatrix<T, NC, NA>,
+    offset: usize,
+    params: &L::Params<T>,
+    task: &[usize; K],
+) -> SMatrix<T, K, NA>
+where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+{
+    let jac_dot = L::jacobian_dot(
+        &slice::<T, N, NC>(q_c, offset),
+        &slice::<T, N, NC>(q_c_dot, offset),
+        params,
+    );
+    let q_j = if offset + N <= NC {
+        SMatrix::<T, N, NA>::from_fn(|i, a| dq_c[(offset + i, a)])
+    } else {
+        SMatrix::zeros()
+    };
+    let product = jac_dot * q_j;
+    SMatrix::from_fn(|i, a| {
+        task.get(i)
+            .and_then(|&row| product.get((row, a)))
+            .copied()
+            .unwrap_or_else(T::zero)
+    })
+}
+
+/// Assembles [`ClosureRates`] from leg 1's share and the other legs'
+/// (row block `j − 1` of `Ḃ Q` is leg 1's minus leg `j`'s).
+#[inline]
+pub fn assemble_rates<
+    T: RealField + Copy,
+    const K: usize,
+    const NA: usize,
+    const R: usize,
+    const L: usize,
+>(
+    first: &SMatrix<T, K, NA>,
+    others: &[SMatrix<T, K, NA>; L],
+) -> ClosureRates<T, K, NA, R> {
+    let mut b_q = SMatrix::<T, R, NA>::zeros();
+    for (a, column) in b_q.as_mut_slice().chunks_exact_mut(R).enumerate() {
+        for (block, leg) in column.chunks_exact_mut(K).zip(others) {
+            for (i, slot) in block.iter_mut().enumerate() {
+                let (Some(&f), Some(&o)) = (first.get((i, a)), leg.get((i, a))) else {
+                    continue;
+                };
+                *slot = f - o;
+            }
+        }
+    }
+    ClosureRates { b_q, w_q: *first }
+}
+
+/// Leg 1's Jacobian into `W` and into its columns of every row block
+/// of `B`.
+#[allow(clippy::type_complexity)]
+#[inline]
+fn first_blocks<
+    L,
+    T,
+    const M: usize,
+    const N: usize,
+    const K: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    jac: &SMatrix<T, M, N>,
+    slot: LegSlot,
+    task: &[usize; K],
+    w: (&mut SMatrix<T, K, NA>, &mut SMatrix<T, K, NP>),
+    b: (&mut SMatrix<T, R, NA>, &mut SMatrix<T, R, NP>),
+) where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+{
+    let mut wb = Blocks {
+        active: w.0,
+        passive: w.1,
+    };
+    wb.place::<L, M, N, K>(jac, slot, task, 0, false);
+    let mut bb = Blocks {
+        active: b.0,
+        passive: b.1,
+    };
+    let mut first_row = 0;
+    while first_row + K <= R {
+        bb.place::<L, M, N, K>(jac, slot, task, first_row, false);
+        first_row += K;
+    }
+}
+
 /// `v[offset..offset + N]` as a fixed-size vector (zeros past the end).
-pub(crate) fn slice<T: RealField + Copy, const N: usize, const NC: usize>(
+pub fn slice<T: RealField + Copy, const N: usize, const NC: usize>(
     v: &SVector<T, NC>,
     offset: usize,
 ) -> SVector<T, N> {
@@ -77,106 +324,6 @@ pub(crate) fn slice<T: RealField + Copy, const N: usize, const NC: usize>(
     } else {
         SVector::zeros()
     }
-}
-
-/// Copies row `from` of `src` into row `to` of `dst`, minus row `from` of
-/// `minus` when given; rows out of range are skipped.
-fn copy_row<T: RealField + Copy, const A: usize, const B: usize, const C: usize>(
-    dst: &mut SMatrix<T, A, C>,
-    to: usize,
-    src: &SMatrix<T, B, C>,
-    minus: Option<&SMatrix<T, B, C>>,
-    from: usize,
-) {
-    for col in 0..C {
-        let value = src.get((from, col)).copied().unwrap_or_else(T::zero)
-            - minus
-                .and_then(|m| m.get((from, col)))
-                .copied()
-                .unwrap_or_else(T::zero);
-        if let Some(d) = dst.get_mut((to, col)) {
-            *d = value;
-        }
-    }
-}
-
-/// The assembled closure of a mechanism at `q_c`.
-#[derive(Clone, Copy, Debug)]
-pub struct Closure<T, P, const K: usize, const NC: usize, const R: usize> {
-    /// The platform pose, `F_1(q_1)`.
-    pub pose: P,
-    /// `r(q_c) = [F_1 ⊖ F_2; …; F_1 ⊖ F_n]` on the task rows.
-    pub residual: SVector<T, R>,
-    /// `B = ∂r/∂q_c` at closure.
-    pub b: SMatrix<T, R, NC>,
-    /// `Ḃ`, from the legs' `J̇` (zero when no rates were given).
-    pub b_dot: SMatrix<T, R, NC>,
-    /// `J_1 S_1` on the task rows: `ẋ = w q̇_c`.
-    pub w: SMatrix<T, K, NC>,
-    /// `J̇_1 S_1` on the task rows.
-    pub w_dot: SMatrix<T, K, NC>,
-}
-
-/// Assembles the closure from the evaluated legs; `task` picks the rows of
-/// the legs' `M` rows that the mechanism closes on. Without rates, `Ḃ` and
-/// `Ẇ` stay zero and are not computed.
-pub fn assemble<
-    T,
-    P,
-    const M: usize,
-    const K: usize,
-    const NC: usize,
-    const R: usize,
-    const NL: usize,
->(
-    legs: &[LegEval<T, P, M, NC>; NL],
-    task: &[usize; K],
-    with_rates: bool,
-) -> Closure<T, P, K, NC, R>
-where
-    T: RealField + Copy,
-    P: TaskPose<T, M>,
-{
-    let mut c = Closure {
-        pose: legs[0].pose,
-        residual: SVector::<T, R>::zeros(),
-        b: SMatrix::<T, R, NC>::zeros(),
-        b_dot: SMatrix::<T, R, NC>::zeros(),
-        w: SMatrix::<T, K, NC>::zeros(),
-        w_dot: SMatrix::<T, K, NC>::zeros(),
-    };
-    let first = &legs[0];
-    for (i, &row) in task.iter().enumerate() {
-        copy_row(&mut c.w, i, &first.w, None, row);
-        if with_rates {
-            copy_row(&mut c.w_dot, i, &first.w_dot, None, row);
-        }
-    }
-    for (j, leg) in legs.iter().enumerate().skip(1) {
-        let e = first.pose.error(&leg.pose);
-        for (i, &row) in task.iter().enumerate() {
-            let r = (j - 1) * K + i;
-            if let Some(slot) = c.residual.get_mut(r) {
-                *slot = e.get(row).copied().unwrap_or_else(T::zero);
-            }
-            copy_row(&mut c.b, r, &first.w, Some(&leg.w), row);
-            if with_rates {
-                copy_row(&mut c.b_dot, r, &first.w_dot, Some(&leg.w_dot), row);
-            }
-        }
-    }
-    c
-}
-
-/// The columns `idx` of `m`: `m S_idxᵀ` as an index map.
-pub(crate) fn columns<T: RealField + Copy, const R: usize, const C: usize, const K: usize>(
-    m: &SMatrix<T, R, C>,
-    idx: &[usize; K],
-) -> SMatrix<T, R, K> {
-    SMatrix::from_fn(|r, k| {
-        let c = idx[k];
-        if r < R && c < C { m[(r, c)] } else { T::zero() }
-    })
 }
 
 /// The entries `idx` of `v`: `S_idx v`.

@@ -303,34 +303,38 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
     Mechanism<K, NC, NA, NP, R>
 {
     /// The forward block N1 (eqs. 4-6): `(q_a, q̇_a, q̈_a) → (x, ẋ, ẍ)`,
-    /// forward kinematics warm-started from `q_c_guess` (the last cycle's).
+    /// forward kinematics from the passive joints of `q_c_guess`. The
+    /// closure at the answer and its factored `B_p` serve `J_c` and `J̇_c`
+    /// too: one leg evaluation and one factorisation fewer than forward
+    /// kinematics followed by [`differential`](Mechanism::differential).
     fn forward_block<T: RealField + Copy>(
         state: &JointState<T, NA>,
         q_c_guess: &SVector<T, NC>,
         params: &Self::Params<T>,
         options: &FkOptions<T>,
     ) -> Result<ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
-        check_finite(state.q_dot.as_slice(), Input::JointRates)?;
-        check_finite(state.q_ddot.as_slice(), Input::JointRates)?;
-        let fk = Self::forward_kinematics(&state.q, &Self::passive(q_c_guess), params, options)?;
-        let differential = Self::differential(
-            &fk.q_c,
-            Some(&state.q_dot),
+        forward_block_from::<Self, T, K, NC, NA, NP, R>(
+            state,
+            &Self::passive(q_c_guess),
             params,
-            options.singular_threshold,
-        )?;
-        let velocity = differential.jacobian * state.q_dot;
-        let acceleration =
-            differential.jacobian * state.q_ddot + differential.jacobian_dot * state.q_dot;
-        Ok(ForwardBlock {
-            state: OperationalState {
-                pose: fk.pose,
-                velocity,
-                acceleration,
-            },
-            fk,
-            differential,
-        })
+            options,
+        )
+    }
+
+    /// N1 warm-started from the previous cycle's output: the first guess of
+    /// forward kinematics is the predictor `q_p + (∂q_p/∂q_a) Δq_a`. This is
+    /// the call a control loop makes every cycle.
+    fn forward_block_warm<T: RealField + Copy>(
+        state: &JointState<T, NA>,
+        previous: &ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
+        check_finite(state.q.as_slice(), Input::JointValues)?;
+        let before = &previous.fk.q_c;
+        let guess = Self::passive(before)
+            + previous.differential.dqp_dqa * (state.q - Self::active(before));
+        forward_block_from::<Self, T, K, NC, NA, NP, R>(state, &guess, params, options)
     }
 
     /// One control step with the clamp out of the loop (eq. 48):
@@ -387,6 +391,54 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
     ) -> SVector<T, NA> {
         tau_a + differential.dqp_dqa.transpose() * tau_p
     }
+}
+
+/// N1 from a passive guess: forward kinematics, then `J_c` and `J̇_c` from
+/// the closure and factorisation it ended on.
+fn forward_block_from<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    state: &JointState<T, NA>,
+    q_p_guess: &SVector<T, NP>,
+    params: &M::Params<T>,
+    options: &FkOptions<T>,
+) -> Result<ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    check_finite(state.q_dot.as_slice(), Input::JointRates)?;
+    check_finite(state.q_ddot.as_slice(), Input::JointRates)?;
+    check_finite(state.q.as_slice(), Input::JointValues)?;
+    check_finite(q_p_guess.as_slice(), Input::JointValues)?;
+    let mut newton = crate::solve::Newton::new::<M>(M::compose(&state.q, q_p_guess), params);
+    let fk = newton.run::<M>(params, options)?;
+    let differential = M::differential_of(
+        &newton.closure,
+        &newton.qr,
+        &fk.q_c,
+        Some(&state.q_dot),
+        params,
+        options.singular_threshold,
+    )?;
+    let velocity = differential.jacobian * state.q_dot;
+    let acceleration =
+        differential.jacobian * state.q_ddot + differential.jacobian_dot * state.q_dot;
+    Ok(ForwardBlock {
+        state: OperationalState {
+            pose: fk.pose,
+            velocity,
+            acceleration,
+        },
+        fk,
+        differential,
+    })
 }
 
 impl<M, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>

@@ -14,6 +14,7 @@
     deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+mod block_qr;
 mod closure;
 pub mod control;
 mod error;
@@ -23,7 +24,7 @@ mod mechanism;
 mod pose;
 mod solve;
 
-pub use closure::Closure;
+pub use closure::{Closure, ClosureRates, LegSlot};
 pub use control::Control;
 pub use error::{Input, KinematicsError};
 pub use leg::{
@@ -39,7 +40,7 @@ pub use solve::{
 /// Paths used by generated code. Not part of the public API.
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::closure::{LegEval, assemble, leg_eval};
+    pub use crate::closure::{assemble_rates, closure_first, closure_leg, leg_rates, slice};
     pub use crate::solve::{leg_ik, leg_jacobian_conditioning};
     pub use nalgebra;
 

@@ -6,6 +6,8 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
+pub use crate::block_qr::BlockQr;
+
 /// A Householder QR factorisation of an `R × C` matrix, `R ≥ C`.
 ///
 /// Factor once, then solve for as many right-hand sides as needed: the

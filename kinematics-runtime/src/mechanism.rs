@@ -14,10 +14,10 @@ use core::fmt::Debug;
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use crate::closure::{Closure, columns, select};
+use crate::closure::{Closure, ClosureRates, select};
 use crate::error::{Input, KinematicsError};
 use crate::leg::SpaceKind;
-use crate::linalg::{Conditioning, Qr, conditioning};
+use crate::linalg::{BlockQr, Conditioning, conditioning};
 use crate::solve::{self, FkOptions, ForwardKinematics, IkOptions, InverseKinematics, LegsIk};
 
 /// Which leg is worst conditioned, and how badly.
@@ -66,7 +66,7 @@ pub trait Mechanism<
     /// Each leg's parameters, in leg order.
     type Params<T: RealField + Copy>: Copy + Debug;
     /// The platform pose (the legs' pose type).
-    type Pose<T: RealField + Copy>: Copy + Debug;
+    type Pose<T: RealField + Copy>: Copy + Debug + Default;
 
     /// The mechanism's name in its declaration.
     const NAME: &'static str;
@@ -82,13 +82,47 @@ pub trait Mechanism<
     const TASK: [usize; K];
     /// Index in `q_c` of each leg's first joint (the maps `S_j`).
     const LEG_OFFSETS: &'static [usize];
+    /// Passive joints of each leg, in leg order: the column blocks of `B_p`.
+    const LEG_PASSIVE: &'static [usize];
 
-    /// Evaluates every leg at `q_c` (and `q̇_c`) and assembles the closure.
+    /// Evaluates every leg at `q_c` and assembles the closure: `r`, `B_a`,
+    /// `B_p`, `W_a`, `W_p`.
     fn closure<T: RealField + Copy>(
         q_c: &SVector<T, NC>,
-        q_c_dot: Option<&SVector<T, NC>>,
         params: &Self::Params<T>,
-    ) -> Closure<T, Self::Pose<T>, K, NC, R>;
+    ) -> Closure<T, Self::Pose<T>, K, NA, NP, R>;
+
+    /// [`closure`](Mechanism::closure) in place: fills the blocks that
+    /// depend on `q_c` and leaves the structural zeros of `c` as they are
+    /// (start from a closure this mechanism made).
+    fn closure_into<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        params: &Self::Params<T>,
+        c: &mut Closure<T, Self::Pose<T>, K, NA, NP, R>,
+    );
+
+    /// The closure's rates `Ḃ Q` and `Ẇ Q` along `q̇_c`, for
+    /// `Q = dq_c = ∂q_c/∂q_a`, from each leg's `J̇`.
+    fn closure_rates<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        q_c_dot: &SVector<T, NC>,
+        dq_c: &SMatrix<T, NC, NA>,
+        params: &Self::Params<T>,
+    ) -> ClosureRates<T, K, NA, R>;
+
+    /// The block-structured QR of `B_p` (one row block per leg after the
+    /// first; see [`BlockQr`]).
+    fn factor<T: RealField + Copy>(b_p: &SMatrix<T, R, NP>) -> BlockQr<T, K, R, NP> {
+        BlockQr::new(b_p, Self::LEG_PASSIVE)
+    }
+
+    /// `B = B_a S_a + B_p S_p`, the whole `R × n_c` closure matrix, for
+    /// inspection: the solvers use the two blocks.
+    fn closure_matrix<T: RealField + Copy>(
+        closure: &Closure<T, Self::Pose<T>, K, NA, NP, R>,
+    ) -> SMatrix<T, R, NC> {
+        closure.b_a * Self::selection_active::<T>() + closure.b_p * Self::selection_passive::<T>()
+    }
 
     /// `target ⊖ actual` on the task rows.
     fn task_error<T: RealField + Copy>(
@@ -169,7 +203,9 @@ pub trait Mechanism<
         params: &Self::Params<T>,
         options: &FkOptions<T>,
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
-        solve::forward_kinematics::<Self, T, K, NC, NA, NP, R>(q_a, q_p, params, options)
+        crate::error::check_finite(q_a.as_slice(), Input::JointValues)?;
+        crate::error::check_finite(q_p.as_slice(), Input::JointValues)?;
+        solve::Newton::new::<Self>(Self::compose(q_a, q_p), params).run::<Self>(params, options)
     }
 
     /// Forward kinematics warm-started from the previous cycle: the first
@@ -221,14 +257,26 @@ pub trait Mechanism<
         if let Some(v) = q_a_dot {
             crate::error::check_finite(v.as_slice(), Input::JointRates)?;
         }
-        let c = Self::closure(q_c, None, params);
-        crate::error::check_finite(c.b.as_slice(), Input::Parameters)?;
-        let b_p = columns(&c.b, &Self::PASSIVE);
-        let b_a = columns(&c.b, &Self::ACTIVE);
-        let qr = Qr::new(b_p);
-        let scale = b_p.amax().max(T::one());
+        let c = Self::closure(q_c, params);
+        crate::error::check_finite(c.b_a.as_slice(), Input::Parameters)?;
+        crate::error::check_finite(c.b_p.as_slice(), Input::Parameters)?;
+        let qr = Self::factor(&c.b_p);
+        Self::differential_of(&c, &qr, q_c, q_a_dot, params, singular_threshold)
+    }
+
+    /// [`differential`](Mechanism::differential) from the closure at `q_c`
+    /// and its factored `B_p`, already at hand after forward kinematics.
+    fn differential_of<T: RealField + Copy>(
+        c: &Closure<T, Self::Pose<T>, K, NA, NP, R>,
+        qr: &BlockQr<T, K, R, NP>,
+        q_c: &SVector<T, NC>,
+        q_a_dot: Option<&SVector<T, NA>>,
+        params: &Self::Params<T>,
+        singular_threshold: T,
+    ) -> Result<Differential<T, K, NA, NP>, KinematicsError<T>> {
+        let scale = c.b_p.amax().max(T::one());
         if qr.min_abs_diagonal() <= singular_threshold * scale {
-            let sigma_min = conditioning(&b_p).sigma_min;
+            let sigma_min = conditioning(&c.b_p).sigma_min;
             if sigma_min < singular_threshold {
                 return Err(KinematicsError::Singular {
                     sigma_min,
@@ -237,23 +285,19 @@ pub trait Mechanism<
             }
         }
         // M = B_p⁻¹ B_a; ∂q_p/∂q_a = −M; J_c = W Q = W_a − W_p M.
-        let m = qr.solve(&b_a);
-        let w_a = columns(&c.w, &Self::ACTIVE);
-        let w_p = columns(&c.w, &Self::PASSIVE);
-        let jacobian = w_a - w_p * m;
+        let m = qr.solve(&c.b_a);
+        let jacobian = c.w_a - c.w_p * m;
         let (jacobian_dot, q_p_dot) = match q_a_dot {
             None => (SMatrix::zeros(), SVector::zeros()),
             Some(q_a_dot) => {
                 let q_p_dot = -(m * q_a_dot);
                 let q_c_dot = Self::compose(q_a_dot, &q_p_dot);
-                let rates = Self::closure(q_c, Some(&q_c_dot), params);
-                // Ṁ = B_p⁻¹ (Ḃ_a − Ḃ_p M); J̇_c = Ẇ Q − W_p Ṁ.
-                let b_dot_a = columns(&rates.b_dot, &Self::ACTIVE);
-                let b_dot_p = columns(&rates.b_dot, &Self::PASSIVE);
-                let m_dot = qr.solve(&(b_dot_a - b_dot_p * m));
-                let wd_a = columns(&rates.w_dot, &Self::ACTIVE);
-                let wd_p = columns(&rates.w_dot, &Self::PASSIVE);
-                (wd_a - wd_p * m - w_p * m_dot, q_p_dot)
+                let dq_c = Self::compose_columns(&-m);
+                let rates = Self::closure_rates(q_c, &q_c_dot, &dq_c, params);
+                // B Q = 0 along the motion: B_p Ṁ = Ḃ Q for Q̇ = [0; −Ṁ], and
+                // J̇_c = Ẇ Q − W_p Ṁ.
+                let m_dot = qr.solve(&rates.b_q);
+                (rates.w_q - c.w_p * m_dot, q_p_dot)
             }
         };
         let out = Differential {
@@ -264,6 +308,24 @@ pub trait Mechanism<
         };
         crate::error::check_finite(out.jacobian.as_slice(), Input::Parameters)?;
         Ok(out)
+    }
+
+    /// `∂q_c/∂q_a`: the identity rows at the active joints, `dqp_dqa` at the
+    /// passive ones (`Q = S_aᵀ + S_pᵀ ∂q_p/∂q_a`).
+    fn compose_columns<T: RealField + Copy>(dqp_dqa: &SMatrix<T, NP, NA>) -> SMatrix<T, NC, NA> {
+        let mut q = SMatrix::<T, NC, NA>::zeros();
+        for (a, column) in q.as_mut_slice().chunks_exact_mut(NC).enumerate() {
+            if let Some(slot) = Self::ACTIVE.get(a).and_then(|&at| column.get_mut(at)) {
+                *slot = T::one();
+            }
+            let passive = dqp_dqa.as_slice().chunks_exact(NP).nth(a).unwrap_or(&[]);
+            for (&at, &v) in Self::PASSIVE.iter().zip(passive) {
+                if let Some(slot) = column.get_mut(at) {
+                    *slot = v;
+                }
+            }
+        }
+        q
     }
 
     /// `∂J_c/∂q_a,i`: `J̇_c` along `q̇_a = e_i`.
@@ -296,9 +358,9 @@ pub trait Mechanism<
         q_c: &SVector<T, NC>,
         params: &Self::Params<T>,
     ) -> SingularityReport<T> {
-        let c = Self::closure(q_c, None, params);
+        let c = Self::closure(q_c, params);
         SingularityReport {
-            type_two: conditioning(&columns(&c.b, &Self::PASSIVE)),
+            type_two: conditioning(&c.b_p),
             type_one: Self::leg_conditioning(q_c, params),
         }
     }

@@ -6,6 +6,7 @@ use nalgebra::{Matrix3, RealField, Rotation3, Scalar, Vector3};
 ///
 /// `phi` is the sum of the joint and constant angles along the leg, not wrapped:
 /// it is the exact value whose derivative the leg Jacobian's third row gives.
+/// The default is the base frame itself.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlanarPose<T> {
     /// Position along the base x axis.
@@ -58,6 +59,20 @@ impl<T: RealField + Copy> SpatialPose<T> {
             position,
             rotation: Rotation3::from_matrix_unchecked(rotation),
         }
+    }
+}
+
+impl<T: RealField + Copy> Default for PlanarPose<T> {
+    /// The base frame itself.
+    fn default() -> Self {
+        Self::new(T::zero(), T::zero(), T::zero())
+    }
+}
+
+impl<T: RealField + Copy> Default for SpatialPose<T> {
+    /// The base frame itself: zero position, identity rotation.
+    fn default() -> Self {
+        Self::new(Vector3::zeros(), Matrix3::identity())
     }
 }
 

@@ -4,10 +4,10 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use crate::closure::{columns, slice};
+use crate::closure::{Closure, slice};
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::leg::{JointKind, Leg, PoseOf};
-use crate::linalg::{Conditioning, Qr, conditioning};
+use crate::linalg::{BlockQr, Conditioning, Qr, conditioning};
 use crate::mechanism::{LegConditioning, Mechanism};
 use crate::pose::{TaskPose, wrap_angle};
 
@@ -86,94 +86,116 @@ pub struct ForwardKinematics<T, P, const NC: usize> {
     pub sigma_min: Option<T>,
 }
 
-pub(crate) fn forward_kinematics<
-    M,
-    T,
+/// Newton's iteration on the closure, in place: the joints, the closure
+/// at them and its factored `B_p`. At the end it holds the closure at the
+/// answer, factored, which is what `J_c` and `J̇_c` need next.
+pub(crate) struct Newton<
+    T: RealField + Copy,
+    P,
     const K: usize,
     const NC: usize,
     const NA: usize,
     const NP: usize,
     const R: usize,
->(
-    q_a: &SVector<T, NA>,
-    q_p: &SVector<T, NP>,
-    params: &M::Params<T>,
-    options: &FkOptions<T>,
-) -> Result<ForwardKinematics<T, M::Pose<T>, NC>, KinematicsError<T>>
-where
-    M: Mechanism<K, NC, NA, NP, R>,
+> {
+    pub(crate) q_c: SVector<T, NC>,
+    pub(crate) closure: Closure<T, P, K, NA, NP, R>,
+    pub(crate) qr: BlockQr<T, K, R, NP>,
+}
+
+impl<
     T: RealField + Copy,
+    P: Copy + Default,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+> Newton<T, P, K, NC, NA, NP, R>
 {
-    check_finite(q_a.as_slice(), Input::JointValues)?;
-    check_finite(q_p.as_slice(), Input::JointValues)?;
-    let mut q_c = M::compose(q_a, q_p);
-    let mut iterations = 0;
-    let mut status = FkStatus::DidNotConverge;
-    // The QR of B_p at the last Newton iterate: one step from the answer, it
-    // serves the singularity gate and the branch sign below.
-    let mut last_qr: Option<Qr<T, R, NP>> = None;
-    let c = loop {
-        let c = M::closure(&q_c, None, params);
-        check_finite(c.residual.as_slice(), Input::Parameters)?;
-        check_finite(c.b.as_slice(), Input::Parameters)?;
-        if c.residual.norm() <= options.tolerance {
-            status = FkStatus::Converged;
-            break c;
-        }
-        if iterations >= options.max_iterations {
-            break c;
-        }
-        let b_p = columns(&c.b, &M::PASSIVE);
-        let step = if options.damping == T::zero() && R == NP {
-            let qr = Qr::new(b_p);
-            let step = qr.solve(&c.residual);
-            last_qr = Some(qr);
-            step
-        } else {
-            let bt = b_p.transpose();
-            let normal =
-                bt * b_p + SMatrix::<T, NP, NP>::identity() * (options.damping * options.damping);
-            Qr::new(normal).solve(&(bt * c.residual))
+    /// Evaluates and factors the closure at `q_c`, the first guess. Built
+    /// in place (the closure and factorisation of a Stewart platform are
+    /// 16 KB, not to be moved about every cycle).
+    pub(crate) fn new<M>(q_c: SVector<T, NC>, params: &M::Params<T>) -> Self
+    where
+        M: Mechanism<K, NC, NA, NP, R, Pose<T> = P>,
+    {
+        let mut newton = Newton {
+            q_c,
+            closure: Closure::zeroed(P::default()),
+            qr: BlockQr::zeroed(M::LEG_PASSIVE),
         };
-        if step.iter().any(|v| !v.is_finite()) {
-            // B_p is exactly singular: no Newton step exists.
-            status = FkStatus::Singular;
-            break c;
-        }
-        for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
-            if let Some(slot) = q_c.get_mut(at) {
-                *slot -= d;
+        M::closure_into(&newton.q_c, params, &mut newton.closure);
+        newton.qr.refactor(&newton.closure.b_p);
+        newton
+    }
+
+    /// Iterates to the answer (SPEC §3).
+    pub(crate) fn run<M>(
+        &mut self,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, P, NC>, KinematicsError<T>>
+    where
+        M: Mechanism<K, NC, NA, NP, R, Pose<T> = P>,
+    {
+        let mut iterations = 0;
+        let status = loop {
+            let c = &self.closure;
+            check_finite(c.residual.as_slice(), Input::Parameters)?;
+            check_finite(c.b_p.as_slice(), Input::Parameters)?;
+            if c.residual.norm() <= options.tolerance {
+                break FkStatus::Converged;
             }
-        }
-        iterations += 1;
-    };
-    // Singular only if σ_min(B_p) < threshold; the QR diagonal bounds σ_min
-    // from above, so the SVD is needed only when that bound is small.
-    let b_p = columns(&c.b, &M::PASSIVE);
-    let margin = options.singular_threshold * nalgebra::convert::<f64, T>(SVD_MARGIN);
-    let qr = match last_qr {
-        Some(qr) => qr,
-        None => Qr::new(b_p),
-    };
-    let branch = if R == NP { qr.determinant_sign() } else { 0 };
-    let sigma_min = if qr.min_abs_diagonal() < margin {
-        let sigma = conditioning(&b_p).sigma_min;
-        if sigma < options.singular_threshold {
-            status = FkStatus::Singular;
-        }
-        Some(sigma)
-    } else {
-        None
-    };
-    Ok(ForwardKinematics {
-        branch,
-        status,
-        pose: c.pose,
-        q_c,
-        iterations,
-        residual: c.residual.norm(),
-        sigma_min,
-    })
+            if iterations >= options.max_iterations {
+                break FkStatus::DidNotConverge;
+            }
+            let step = if options.damping == T::zero() {
+                // The Newton step (Gauss-Newton when R > NP).
+                self.qr.solve(&c.residual)
+            } else {
+                let bt = c.b_p.transpose();
+                let normal = bt * c.b_p
+                    + SMatrix::<T, NP, NP>::identity() * (options.damping * options.damping);
+                Qr::new(normal).solve(&(bt * c.residual))
+            };
+            if step.iter().any(|v| !v.is_finite()) {
+                // B_p is exactly singular: no Newton step exists.
+                break FkStatus::Singular;
+            }
+            for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
+                if let Some(slot) = self.q_c.get_mut(at) {
+                    *slot -= d;
+                }
+            }
+            iterations += 1;
+            M::closure_into(&self.q_c, params, &mut self.closure);
+            self.qr.refactor(&self.closure.b_p);
+        };
+        // Singular only if σ_min(B_p) < threshold; the QR diagonal bounds
+        // σ_min from above, so the SVD is needed only when that bound is small.
+        let c = &self.closure;
+        let margin = options.singular_threshold * nalgebra::convert::<f64, T>(SVD_MARGIN);
+        let mut status = status;
+        let sigma_min = if self.qr.min_abs_diagonal() < margin {
+            let sigma = conditioning(&c.b_p).sigma_min;
+            if sigma < options.singular_threshold {
+                status = FkStatus::Singular;
+            }
+            Some(sigma)
+        } else {
+            None
+        };
+        Ok(ForwardKinematics {
+            branch: self.qr.determinant_sign(),
+            status,
+            pose: c.pose,
+            q_c: self.q_c,
+            iterations,
+            residual: c.residual.norm(),
+            sigma_min,
+        })
+    }
 }
 
 /// How inverse kinematics iterates, leg by leg.

@@ -15,6 +15,11 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
     let (name, vis, attrs) = (&decl.name, &decl.vis, &decl.attrs);
     let params = format_ident!("{}Params", name);
     let legs = &decl.legs;
+    if legs.len() < 2 {
+        // `check` refuses this first; the guard keeps the indexing below total.
+        return syn::Error::new(name.span(), "a parallel mechanism needs at least two legs")
+            .into_compile_error();
+    }
     let nl = Literal::usize_unsuffixed(legs.len());
     let k = Literal::usize_unsuffixed(task.len());
     let m = Literal::usize_unsuffixed(decl.space.task_rows());
@@ -32,8 +37,27 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             quote!(0 #(+ #before::N_JOINTS)*)
         })
         .collect();
+    // Each leg's first joint in q_c, q_a and q_p, from the joints and
+    // active joints of the legs before it.
+    let slots: Vec<TokenStream> = (0..legs.len())
+        .map(|i| {
+            let before = &legs[..i];
+            quote!(#krate::LegSlot::after(0 #(+ #before::N_JOINTS)*, 0 #(+ #before::N_ACTIVE)*))
+        })
+        .collect();
     let idx: Vec<Index> = (0..legs.len()).map(Index::from).collect();
     let leg_n: Vec<TokenStream> = legs.iter().map(|l| quote!({ #l::N_JOINTS })).collect();
+    let na_ = quote!({ #name::N_ACTIVE });
+    let np_ = quote!({ #name::N_PASSIVE });
+    let (first, rest) = (&legs[0], &legs[1..]);
+    let first_n = &leg_n[0];
+    let first_offset = &offsets[0];
+    let first_slot = &slots[0];
+    let rest_n = &leg_n[1..];
+    let rest_offsets = &offsets[1..];
+    let rest_slots = &slots[1..];
+    let rest_idx = &idx[1..];
+    let n_rest = Literal::usize_unsuffixed(legs.len() - 1);
     let task_rows = task.iter().map(|&t| Literal::usize_unsuffixed(t));
     let name_str = name.to_string();
     let msg_dof = format!(
@@ -98,14 +122,41 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             const PASSIVE: [usize; #name::N_PASSIVE] = #pv::indices::<#nc, { #name::N_PASSIVE }>(&#name::ACTIVE_FLAGS, false);
             const TASK: [usize; #name::TASK_ROWS] = [#(#task_rows),*];
             const LEG_OFFSETS: &'static [usize] = &[#(#offsets),*];
+            const LEG_PASSIVE: &'static [usize] = &[#(#legs::N_JOINTS.saturating_sub(#legs::N_ACTIVE)),*];
 
             fn closure<T: #na::RealField + Copy>(
                 q_c: &#na::SVector<T, #nc>,
-                q_c_dot: ::core::option::Option<&#na::SVector<T, #nc>>,
                 params: &#params<T>,
-            ) -> #krate::Closure<T, #pose, #kk, #nc, #r> {
-                let legs = [#(#pv::leg_eval::<#legs, T, #m, #leg_n, #nc>(q_c, q_c_dot, #offsets, &params.#idx)),*];
-                #pv::assemble::<T, #pose, #m, #kk, #nc, #r, #nl>(&legs, &<Self as #krate::Mechanism<#sizes>>::TASK, q_c_dot.is_some())
+            ) -> #krate::Closure<T, #pose, #kk, #na_, #np_, #r> {
+                let mut c = #krate::Closure::zeroed(<#pose as ::core::default::Default>::default());
+                <Self as #krate::Mechanism<#sizes>>::closure_into(q_c, params, &mut c);
+                c
+            }
+
+            fn closure_into<T: #na::RealField + Copy>(
+                q_c: &#na::SVector<T, #nc>,
+                params: &#params<T>,
+                c: &mut #krate::Closure<T, #pose, #kk, #na_, #np_, #r>,
+            ) {
+                let task = <Self as #krate::Mechanism<#sizes>>::TASK;
+                #pv::closure_first::<#first, T, #m, #first_n, #kk, #na_, #np_, #r>(
+                    c, &#pv::slice::<T, #first_n, #nc>(q_c, #first_offset), #first_slot, &params.0, &task,
+                );
+                #(#pv::closure_leg::<#rest, T, #m, #rest_n, #kk, #na_, #np_, #r>(
+                    c, #rest_idx, &#pv::slice::<T, #rest_n, #nc>(q_c, #rest_offsets), #rest_slots, &params.#rest_idx, &task,
+                );)*
+            }
+
+            fn closure_rates<T: #na::RealField + Copy>(
+                q_c: &#na::SVector<T, #nc>,
+                q_c_dot: &#na::SVector<T, #nc>,
+                dq_c: &#na::SMatrix<T, #nc, #na_>,
+                params: &#params<T>,
+            ) -> #krate::ClosureRates<T, #kk, #na_, #r> {
+                let task = <Self as #krate::Mechanism<#sizes>>::TASK;
+                let first = #pv::leg_rates::<#first, T, #m, #first_n, #kk, #nc, #na_>(q_c, q_c_dot, dq_c, #first_offset, &params.0, &task);
+                let others = [#(#pv::leg_rates::<#rest, T, #m, #rest_n, #kk, #nc, #na_>(q_c, q_c_dot, dq_c, #rest_offsets, &params.#rest_idx, &task)),*];
+                #pv::assemble_rates::<T, #kk, #na_, #r, #n_rest>(&first, &others)
             }
 
             fn task_error<T: #na::RealField + Copy>(target: &#pose, actual: &#pose) -> #na::SVector<T, #kk> {

@@ -1,0 +1,501 @@
+//! A Householder QR of the closure matrix `B_p` that follows its block
+//! structure (SPEC §2): row block `j − 1` closes leg 1 on leg `j`, so leg
+//! `j > 1`'s passive columns are zero outside their own `K` rows, and only
+//! leg 1's columns are dense.
+//!
+//! Each leg `j > 1` is factored within its row block, `Q_jᵀ B_j = [R_j; 0]`,
+//! and the same reflectors are applied to leg 1's columns in those rows.
+//! The rows of every block below its leg's pivots then hold a reduced system
+//! in leg 1's passive joints alone (a Schur complement, `p_1` unknowns),
+//! which is factored last. Together this is an exact QR of `B_p` with its
+//! rows and columns reordered, so everything the dense factorisation gives
+//! still holds: `min |R_kk|` bounds `σ_min(B_p)` from above, the sign of
+//! `det B_p` follows from the reflectors, the diagonal and the reordering,
+//! and tall systems get their least-squares solution.
+//!
+//! For the Stewart platform (`B_p` 30 × 30) that is five 6 × 5 blocks and a
+//! 5 × 5 reduced system instead of a dense 30 × 30 factorisation.
+
+use nalgebra::{RealField, SMatrix, SVector};
+
+/// The block-structured QR of an `R × C` closure matrix `B_p` whose row
+/// blocks have `K` rows (the task rows).
+#[derive(Clone, Copy, Debug)]
+pub struct BlockQr<T, const K: usize, const R: usize, const C: usize> {
+    /// `R` (off its diagonal) and the Householder vectors, in `B_p`'s places.
+    qr: SMatrix<T, R, C>,
+    /// The diagonal of `R`, per column.
+    diag: SVector<T, C>,
+    /// The `β` of each column's reflector (zero: no reflector).
+    beta: SVector<T, C>,
+    /// The row that holds each column's diagonal entry.
+    pivot: [usize; C],
+    /// The rows of the reduced system, in pivot order.
+    reduced: [usize; R],
+    /// How many rows the reduced system has.
+    n_reduced: usize,
+    /// Passive joints per leg, in leg order (`B_p`'s column blocks).
+    counts: &'static [usize],
+}
+
+/// Rows `K b..K b + K` of column `c` of a column-major `R`-row matrix.
+#[inline]
+fn block<T, const K: usize, const R: usize>(data: &[T], c: usize, b: usize) -> Option<&[T; K]> {
+    let at = c * R + b * K;
+    data.get(at..at + K)?.try_into().ok()
+}
+
+/// The same, to write.
+#[inline]
+fn block_mut<T, const K: usize, const R: usize>(
+    data: &mut [T],
+    c: usize,
+    b: usize,
+) -> Option<&mut [T; K]> {
+    let at = c * R + b * K;
+    data.get_mut(at..at + K)?.try_into().ok()
+}
+
+/// `x ← (I − β v vᵀ) x` on one block.
+#[inline]
+fn reflect<T: RealField + Copy, const K: usize>(beta: T, v: &[T; K], x: &mut [T; K]) {
+    let f = beta * dot(v, x);
+    for (xi, vi) in x.iter_mut().zip(v) {
+        *xi -= f * *vi;
+    }
+}
+
+/// `Σ aᵢ bᵢ`.
+#[inline]
+fn dot<T: RealField + Copy>(a: &[T], b: &[T]) -> T {
+    a.iter().zip(b).fold(T::zero(), |s, (x, y)| s + *x * *y)
+}
+
+/// The Householder vector of `x` from entry `k` on (entries before `k`
+/// zero): `(v, α, β)` with `(I − β v vᵀ) x = α e_k` on those entries, or
+/// `None` when they are all zero.
+#[inline]
+fn householder<T: RealField + Copy, const K: usize>(x: &[T], k: usize) -> Option<([T; K], T, T)> {
+    let mut v = [T::zero(); K];
+    for (i, (vi, xi)) in v.iter_mut().zip(x).enumerate() {
+        if i >= k {
+            *vi = *xi;
+        }
+    }
+    let norm = dot(&v, &v).sqrt();
+    let head = v.get_mut(k)?;
+    if norm == T::zero() {
+        return None;
+    }
+    let alpha = if *head > T::zero() { -norm } else { norm };
+    *head -= alpha;
+    let beta = (T::one() + T::one()) / dot(&v, &v);
+    Some((v, alpha, beta))
+}
+
+impl<T: RealField + Copy, const K: usize, const R: usize, const C: usize> BlockQr<T, K, R, C> {
+    /// Factors `b_p`, whose columns are `counts[j]` passive joints per leg
+    /// and whose row block `j − 1` closes leg 1 on leg `j`. Never fails: a
+    /// rank-deficient `B_p` (including a leg with more passive joints than
+    /// its block has rows) shows as a zero or small diagonal entry.
+    pub fn new(b_p: &SMatrix<T, R, C>, counts: &'static [usize]) -> Self {
+        let mut f = Self::zeroed(counts);
+        f.refactor(b_p);
+        f
+    }
+
+    /// The factorisation of a zero `B_p` of this structure, to
+    /// [`refactor`](BlockQr::refactor) in place.
+    pub fn zeroed(counts: &'static [usize]) -> Self {
+        BlockQr {
+            qr: SMatrix::zeros(),
+            diag: SVector::zeros(),
+            beta: SVector::zeros(),
+            pivot: [0; C],
+            reduced: [0; R],
+            n_reduced: 0,
+            counts,
+        }
+    }
+
+    /// Factors `b_p` in the place of the previous factorisation (the same
+    /// structure): what a Newton iteration does at every step.
+    pub fn refactor(&mut self, b_p: &SMatrix<T, R, C>) {
+        self.qr.copy_from(b_p);
+        self.diag.fill(T::zero());
+        self.beta.fill(T::zero());
+        self.n_reduced = 0;
+        self.factor();
+    }
+
+    /// Factors `self.qr` in place.
+    fn factor(&mut self) {
+        let counts = self.counts;
+        let first = self.first();
+        let data = self.qr.as_mut_slice();
+        let (diag, beta, pivot) = (&mut self.diag, &mut self.beta, &mut self.pivot);
+        let (reduced, n_reduced) = (&mut self.reduced, &mut self.n_reduced);
+        let mut start = first;
+        for (b, &count) in counts.iter().skip(1).enumerate() {
+            for k in 0..count {
+                let c = start + k;
+                if let Some(p) = pivot.get_mut(c) {
+                    *p = b * K + k.min(K.saturating_sub(1));
+                }
+                let Some(column) = block_mut::<T, K, R>(data, c, b) else {
+                    continue;
+                };
+                let Some((v, alpha, f)) = householder::<T, K>(column, k) else {
+                    continue;
+                };
+                for (i, (x, vi)) in column.iter_mut().zip(&v).enumerate() {
+                    if i >= k {
+                        *x = *vi;
+                    }
+                }
+                if let (Some(d), Some(bt)) = (diag.get_mut(c), beta.get_mut(c)) {
+                    (*d, *bt) = (alpha, f);
+                }
+                // The later columns of this leg, and leg 1's, in this block.
+                for other in (c + 1..start + count).chain(0..first) {
+                    if let Some(x) = block_mut::<T, K, R>(data, other, b) {
+                        reflect(f, &v, x);
+                    }
+                }
+            }
+            for i in count..K {
+                if let Some(slot) = reduced.get_mut(*n_reduced) {
+                    *slot = b * K + i;
+                    *n_reduced += 1;
+                }
+            }
+            start += count;
+        }
+        if counts.len() <= 1 {
+            // One leg: the reduced system is all of B_p.
+            for (i, slot) in reduced.iter_mut().enumerate() {
+                *slot = i;
+            }
+            *n_reduced = R;
+        }
+        // The reduced system in leg 1's columns, on the rows gathered above.
+        let rows = reduced.get(..*n_reduced).unwrap_or(&[]);
+        for k in 0..first {
+            let (Some(&row), Some(below)) = (rows.get(k), rows.get(k..)) else {
+                break;
+            };
+            if let Some(p) = pivot.get_mut(k) {
+                *p = row;
+            }
+            let Some(column) = data.get_mut(k * R..(k + 1) * R) else {
+                break;
+            };
+            let norm = below
+                .iter()
+                .filter_map(|&i| column.get(i))
+                .fold(T::zero(), |s, &x| s + x * x)
+                .sqrt();
+            let Some(head) = column.get_mut(row) else {
+                continue;
+            };
+            if norm == T::zero() {
+                continue;
+            }
+            let alpha = if *head > T::zero() { -norm } else { norm };
+            *head -= alpha;
+            let vv = below
+                .iter()
+                .filter_map(|&i| column.get(i))
+                .fold(T::zero(), |s, &x| s + x * x);
+            let f = (T::one() + T::one()) / vv;
+            if let (Some(d), Some(bt)) = (diag.get_mut(k), beta.get_mut(k)) {
+                (*d, *bt) = (alpha, f);
+            }
+            if let Some((head, tail)) = data.split_at_mut_checked((k + 1) * R)
+                && let Some(v) = head.get(k * R..)
+            {
+                for x in tail.chunks_exact_mut(R).take(first.saturating_sub(k + 1)) {
+                    reflect_gathered(f, v, x, below);
+                }
+            }
+        }
+    }
+
+    /// Leg 1's passive joints: the reduced system's unknowns.
+    fn first(&self) -> usize {
+        self.counts.first().copied().unwrap_or(C).min(C)
+    }
+
+    /// The smallest `|R_kk|`: zero when `B_p` is rank deficient, and an
+    /// upper bound on its smallest singular value.
+    pub fn min_abs_diagonal(&self) -> T {
+        self.diag
+            .iter()
+            .fold(T::max_value().unwrap_or(T::one()), |m, d| m.min(d.abs()))
+    }
+
+    /// The sign of `det B_p` (square `B_p`): `+1`, `−1`, or `0` when a
+    /// diagonal entry of `R` is zero. Each reflector has determinant `−1`,
+    /// `R` contributes its diagonal's signs, and the reordering its parity.
+    pub fn determinant_sign(&self) -> i8 {
+        if R != C {
+            return 0;
+        }
+        let mut sign = 1i8;
+        for (d, b) in self.diag.iter().zip(self.beta.iter()) {
+            if *d == T::zero() {
+                return 0;
+            }
+            if *b != T::zero() {
+                sign = -sign;
+            }
+            if *d < T::zero() {
+                sign = -sign;
+            }
+        }
+        // Column c's diagonal sits in row pivot[c]: the parity of that
+        // permutation, from its cycles.
+        let mut seen = [false; C];
+        for start in 0..C {
+            let mut at = start;
+            let mut length = 0;
+            while let Some(s) = seen.get_mut(at) {
+                if *s {
+                    break;
+                }
+                *s = true;
+                length += 1;
+                at = self.pivot.get(at).copied().unwrap_or(C);
+            }
+            if length > 0 && length % 2 == 0 {
+                sign = -sign;
+            }
+        }
+        sign
+    }
+
+    /// The least-squares solution `X` of `B_p X = B` (the exact one for a
+    /// square, invertible `B_p`).
+    pub fn solve<const N: usize>(&self, b: &SMatrix<T, R, N>) -> SMatrix<T, C, N> {
+        let mut y = *b;
+        let mut x = SMatrix::<T, C, N>::zeros();
+        for (y, x) in y
+            .as_mut_slice()
+            .chunks_exact_mut(R)
+            .zip(x.as_mut_slice().chunks_exact_mut(C))
+        {
+            self.solve_column(y, x);
+        }
+        x
+    }
+
+    /// One right-hand side: `y` (overwritten with `Qᵀ y`) into `x`.
+    fn solve_column(&self, y: &mut [T], x: &mut [T]) {
+        let qr = self.qr.as_slice();
+        let first = self.first();
+        let rows = self.reduced.get(..self.n_reduced).unwrap_or(&[]);
+        // Qᵀ: each leg's reflectors in its block, then the reduced system's.
+        let mut start = first;
+        for (b, &count) in self.counts.iter().skip(1).enumerate() {
+            let Some(yb) = block_mut::<T, K, R>(y, 0, b) else {
+                break;
+            };
+            for k in 0..count.min(K) {
+                let c = start + k;
+                let (Some(&beta), Some(v)) = (self.beta.get(c), block::<T, K, R>(qr, c, b)) else {
+                    continue;
+                };
+                // v is zero above its pivot k; what is stored there is R.
+                let mut d = T::zero();
+                for i in k..K {
+                    d += v[i] * yb[i];
+                }
+                let f = beta * d;
+                for i in k..K {
+                    yb[i] -= f * v[i];
+                }
+            }
+            start += count;
+        }
+        for k in 0..first.min(rows.len()) {
+            let (Some(&beta), Some(v), Some(below)) =
+                (self.beta.get(k), qr.get(k * R..(k + 1) * R), rows.get(k..))
+            else {
+                continue;
+            };
+            if beta != T::zero() {
+                reflect_gathered(beta, v, y, below);
+            }
+        }
+        // Back-substitution, last eliminated first: leg 1's joints on the
+        // reduced system's rows...
+        for k in (0..first).rev() {
+            let pivot = self.pivot.get(k).copied().unwrap_or(R);
+            let mut s = y.get(pivot).copied().unwrap_or_else(T::zero);
+            for l in k + 1..first {
+                if let (Some(&a), Some(&xl)) = (qr.get(l * R + pivot), x.get(l)) {
+                    s -= a * xl;
+                }
+            }
+            if let Some(xk) = x.get_mut(k) {
+                *xk = s / self.diag.get(k).copied().unwrap_or_else(T::zero);
+            }
+        }
+        // ...then each other leg's in its block, given leg 1's.
+        let (x0, rest) = x.split_at_mut(first.min(x.len()));
+        let mut start = 0;
+        for (b, &count) in self.counts.iter().skip(1).enumerate() {
+            let Some(yb) = block::<T, K, R>(y, 0, b) else {
+                break;
+            };
+            let mut t = *yb;
+            for (m, &xm) in x0.iter().enumerate() {
+                if let Some(a) = block::<T, K, R>(qr, m, b) {
+                    for (ti, ai) in t.iter_mut().zip(a) {
+                        *ti -= *ai * xm;
+                    }
+                }
+            }
+            let Some(xs) = rest.get_mut(start..start + count.min(K)) else {
+                break;
+            };
+            for k in (0..xs.len()).rev() {
+                let mut s = t[k.min(K - 1)];
+                for l in k + 1..xs.len() {
+                    if let (Some(a), Some(&xl)) =
+                        (block::<T, K, R>(qr, first + start + l, b), xs.get(l))
+                    {
+                        s -= a[k.min(K - 1)] * xl;
+                    }
+                }
+                let d = self
+                    .diag
+                    .get(first + start + k)
+                    .copied()
+                    .unwrap_or_else(T::zero);
+                if let Some(xk) = xs.get_mut(k) {
+                    *xk = s / d;
+                }
+            }
+            // Columns past the block's rows have no pivot: undetermined, as
+            // a zero pivot makes them anywhere else.
+            for xc in rest
+                .iter_mut()
+                .skip(start + K)
+                .take(count.saturating_sub(K))
+            {
+                *xc = T::zero() / T::zero();
+            }
+            start += count;
+        }
+    }
+}
+
+/// `x ← (I − β v vᵀ) x` on the entries `rows` of `v` and `x` only.
+#[inline]
+fn reflect_gathered<T: RealField + Copy>(beta: T, v: &[T], x: &mut [T], rows: &[usize]) {
+    let mut d = T::zero();
+    for &i in rows {
+        if let (Some(&vi), Some(&xi)) = (v.get(i), x.get(i)) {
+            d += vi * xi;
+        }
+    }
+    let f = beta * d;
+    for &i in rows {
+        if let (Some(&vi), Some(xi)) = (v.get(i), x.get_mut(i)) {
+            *xi -= f * vi;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::{Qr, conditioning};
+
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+    }
+
+    /// A closure-structured matrix: leg 1's columns dense, leg j's only in
+    /// row block j − 1.
+    fn structured<const R: usize, const C: usize>(
+        rng: &mut Rng,
+        k: usize,
+        counts: &[usize],
+    ) -> SMatrix<f64, R, C> {
+        let mut m = SMatrix::<f64, R, C>::zeros();
+        let mut start = counts[0];
+        for r in 0..R {
+            for c in 0..counts[0] {
+                m[(r, c)] = rng.next();
+            }
+        }
+        for (block, &count) in counts.iter().skip(1).enumerate() {
+            for r in block * k..(block + 1) * k {
+                for c in start..start + count {
+                    m[(r, c)] = rng.next();
+                }
+            }
+            start += count;
+        }
+        m
+    }
+
+    fn check<const K: usize, const R: usize, const C: usize>(counts: &'static [usize], seeds: u64) {
+        let mut rng = Rng(seeds);
+        for _ in 0..200 {
+            let a = structured::<R, C>(&mut rng, K, counts);
+            let b = SMatrix::<f64, R, 3>::from_fn(|_, _| rng.next());
+            let block = BlockQr::<f64, K, R, C>::new(&a, counts);
+            let dense = Qr::new(a);
+            let x = block.solve(&b);
+            let expected = dense.solve(&b);
+            let scale = expected.amax().max(1.0);
+            assert!((x - expected).amax() < 1e-9 * scale, "{x} vs {expected}");
+            let sigma = conditioning(&a).sigma_min;
+            assert!(block.min_abs_diagonal() >= sigma * (1.0 - 1e-12));
+            if R == C {
+                // The dense sign is tested against the determinant itself.
+                assert_ne!(block.determinant_sign(), 0);
+                assert_eq!(block.determinant_sign(), dense.determinant_sign());
+            }
+        }
+    }
+
+    #[test]
+    fn agrees_with_the_dense_factorisation() {
+        // 3-RPR: three legs of two passive joints, blocks of three rows.
+        check::<3, 6, 6>(&[2, 2, 2], 1);
+        // Stewart: six legs of five passive joints, blocks of six rows.
+        check::<6, 30, 30>(&[5, 5, 5, 5, 5, 5], 2);
+        // Uneven legs, and a leg with no passive joint.
+        check::<3, 6, 6>(&[3, 1, 2], 3);
+        check::<3, 6, 6>(&[3, 3, 0], 4);
+        // Five-bar: two legs of one passive joint, blocks of two rows.
+        check::<2, 2, 2>(&[1, 1], 5);
+        // One leg: the dense factorisation itself.
+        check::<4, 4, 4>(&[4], 6);
+        // Tall (more closure equations than passive joints): least squares.
+        check::<3, 9, 7>(&[3, 2, 1, 1], 7);
+    }
+
+    #[test]
+    fn a_leg_with_more_passive_joints_than_rows_is_singular() {
+        let mut rng = Rng(9);
+        const COUNTS: &[usize] = &[1, 4, 1];
+        let a = structured::<6, 6>(&mut rng, 3, COUNTS);
+        let qr = BlockQr::<f64, 3, 6, 6>::new(&a, COUNTS);
+        assert_eq!(qr.min_abs_diagonal(), 0.0);
+        assert_eq!(qr.determinant_sign(), 0);
+        let x = qr.solve(&SMatrix::<f64, 6, 1>::from_element(1.0));
+        assert!(x.iter().any(|v| !v.is_finite()));
+    }
+}
