@@ -297,3 +297,63 @@ fn control_step_moves_toward_the_reference() {
     };
     assert!(ThreeRpr::control_step(&bad, &state, &q_c, &params, &options).is_err());
 }
+
+#[test]
+fn warm_forward_block_follows_a_trajectory_and_matches_the_separate_calls() {
+    // A controller's loop: each cycle N1 warm-started from the last cycle's
+    // output. Every cycle must equal forward kinematics followed by the
+    // differential at the answer, and take at most two Newton steps.
+    let params = params();
+    let options = FkOptions::default();
+    let actuators = |t: f64| {
+        let pose = PlanarPose::new(
+            1.5 + 0.1 * (2.0 * t).sin(),
+            1.2 + 0.1 * t.cos(),
+            0.3 + 0.05 * t.sin(),
+        );
+        ThreeRpr::active(&q_c_at(&pose))
+    };
+    let (dt, steps) = (1e-3, 500);
+    let state_at = |k: usize| {
+        let t = k as f64 * dt;
+        let (before, now, after) = (actuators(t - dt), actuators(t), actuators(t + dt));
+        JointState {
+            q: now,
+            q_dot: (after - before) / (2.0 * dt),
+            q_ddot: (after - 2.0 * now + before) / (dt * dt),
+        }
+    };
+    let first = state_at(0);
+    let mut previous = ThreeRpr::forward_block(
+        &first,
+        &q_c_at(&PlanarPose::new(1.5, 1.3, 0.3)),
+        &params,
+        &options,
+    )
+    .unwrap();
+    for k in 1..steps {
+        let state = state_at(k);
+        let warm = ThreeRpr::forward_block_warm(&state, &previous, &params, &options).unwrap();
+        assert_eq!(warm.fk.status, kinematics::FkStatus::Converged);
+        assert!(
+            warm.fk.iterations <= 2,
+            "cycle {k}: {} iterations",
+            warm.fk.iterations
+        );
+        let fk = ThreeRpr::forward_kinematics(
+            &state.q,
+            &ThreeRpr::passive(&previous.fk.q_c),
+            &params,
+            &options,
+        )
+        .unwrap();
+        assert!((fk.q_c - warm.fk.q_c).amax() < 1e-10);
+        let d = ThreeRpr::differential(&warm.fk.q_c, Some(&state.q_dot), &params, 1e-8).unwrap();
+        assert!((d.jacobian - warm.differential.jacobian).amax() < 1e-12);
+        assert!((d.jacobian_dot - warm.differential.jacobian_dot).amax() < 1e-12);
+        assert!((d.dqp_dqa - warm.differential.dqp_dqa).amax() < 1e-12);
+        let acceleration = d.jacobian * state.q_ddot + d.jacobian_dot * state.q_dot;
+        assert!((acceleration - warm.state.acceleration).amax() < 1e-9);
+        previous = warm;
+    }
+}

@@ -113,6 +113,16 @@ fn three_rpr(c: &mut Criterion) {
             fk.map(|fk| ThreeRpr::differential(&fk.q_c, Some(&q_dot), &params, 1e-8))
         })
     });
+    // The last cycle's N1, at q_c: this cycle moves the actuators to q_a_next.
+    let last = JointState {
+        q: ThreeRpr::active(&q_c),
+        ..state
+    };
+    let previous =
+        ThreeRpr::forward_block(&last, &q_c, &params, &opts).unwrap_or_else(|_| unreachable!());
+    g.bench_function("N1 warm: FK + J_c + J̇_c in one forward_block_warm", |b| {
+        b.iter(|| ThreeRpr::forward_block_warm(black_box(&state), &previous, &params, &opts))
+    });
     g.bench_function("control step (N1 + clamp + N2)", |b| {
         b.iter(|| ThreeRpr::control_step(black_box(&reference), &state, &q_c, &params, &options))
     });
@@ -193,6 +203,15 @@ fn stewart(c: &mut Criterion) {
     });
     g.bench_function("J_c + J̇_c", |b| {
         b.iter(|| Stewart::differential(black_box(&q_c), Some(&q_dot), &params, 1e-8))
+    });
+    let last = JointState {
+        q: Stewart::active(&q_c),
+        ..state
+    };
+    let previous =
+        Stewart::forward_block(&last, &q_c, &params, &opts).unwrap_or_else(|_| unreachable!());
+    g.bench_function("N1 warm: FK + J_c + J̇_c in one forward_block_warm", |b| {
+        b.iter(|| Stewart::forward_block_warm(black_box(&state), &previous, &params, &opts))
     });
     g.bench_function("control step (N1 + clamp + N2)", |b| {
         b.iter(|| Stewart::control_step(black_box(&reference), &state, &q_c, &params, &options))

@@ -96,7 +96,12 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                 q_dot: rates,
                 q_ddot: rates,
             };
-            let Ok(previous) = ThreeRpr::forward_block(&state, &q_c, &params, &opts) else {
+            // The last cycle's N1, at q_c: this cycle moves the actuators to q_a.
+            let last = JointState {
+                q: ThreeRpr::active(&q_c),
+                ..state
+            };
+            let Ok(previous) = ThreeRpr::forward_block(&last, &q_c, &params, &opts) else {
                 return false;
             };
             for _ in 0..n {
@@ -170,7 +175,11 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                 q_dot: rates,
                 q_ddot: rates,
             };
-            let Ok(previous) = Stewart::forward_block(&state, &q_c, &params, &opts) else {
+            let last = JointState {
+                q: Stewart::active(&q_c),
+                ..state
+            };
+            let Ok(previous) = Stewart::forward_block(&last, &q_c, &params, &opts) else {
                 return false;
             };
             for _ in 0..n {

@@ -16,27 +16,39 @@
 //! For the Stewart platform (`B_p` 30 × 30) that is five 6 × 5 blocks and a
 //! 5 × 5 reduced system instead of a dense 30 × 30 factorisation.
 
+use core::marker::PhantomData;
+
 use nalgebra::{RealField, SMatrix, SVector};
 
+/// The column blocks of a closure matrix `B_p`: the passive joints of each
+/// leg, in leg order. A compile-time constant of each mechanism, so that
+/// the factorisation and the solves are specialised to it (the loops over
+/// legs and blocks have constant bounds, and unroll).
+pub trait LegBlocks {
+    /// Passive joints of each leg, in leg order.
+    const LEG_PASSIVE: &'static [usize];
+}
+
 /// The block-structured QR of an `R × C` closure matrix `B_p` whose row
-/// blocks have `K` rows (the task rows).
-#[derive(Clone, Copy, Debug)]
-pub struct BlockQr<T, const K: usize, const R: usize, const C: usize> {
+/// blocks have `K` rows (the task rows) and whose column blocks are `S`'s.
+#[derive(Debug)]
+pub struct BlockQr<T, S, const K: usize, const R: usize, const C: usize> {
     /// `R` (off its diagonal) and the Householder vectors, in `B_p`'s places.
     qr: SMatrix<T, R, C>,
     /// The diagonal of `R`, per column.
     diag: SVector<T, C>,
     /// The `β` of each column's reflector (zero: no reflector).
     beta: SVector<T, C>,
-    /// The row that holds each column's diagonal entry.
-    pivot: [usize; C],
-    /// The rows of the reduced system, in pivot order.
-    reduced: [usize; R],
-    /// How many rows the reduced system has.
-    n_reduced: usize,
-    /// Passive joints per leg, in leg order (`B_p`'s column blocks).
-    counts: &'static [usize],
+    structure: PhantomData<S>,
 }
+
+impl<T: Copy, S, const K: usize, const R: usize, const C: usize> Clone for BlockQr<T, S, K, R, C> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<T: Copy, S, const K: usize, const R: usize, const C: usize> Copy for BlockQr<T, S, K, R, C> {}
 
 /// Rows `K b..K b + K` of column `c` of a column-major `R`-row matrix.
 #[inline]
@@ -93,28 +105,114 @@ fn householder<T: RealField + Copy, const K: usize>(x: &[T], k: usize) -> Option
     Some((v, alpha, beta))
 }
 
-impl<T: RealField + Copy, const K: usize, const R: usize, const C: usize> BlockQr<T, K, R, C> {
-    /// Factors `b_p`, whose columns are `counts[j]` passive joints per leg
-    /// and whose row block `j − 1` closes leg 1 on leg `j`. Never fails: a
-    /// rank-deficient `B_p` (including a leg with more passive joints than
-    /// its block has rows) shows as a zero or small diagonal entry.
-    pub fn new(b_p: &SMatrix<T, R, C>, counts: &'static [usize]) -> Self {
-        let mut f = Self::zeroed(counts);
+/// Where the factorisation puts things, from the structure alone: the row
+/// of each column's diagonal entry, the rows of the reduced system in pivot
+/// order, and the parity of the column-to-pivot-row permutation. A
+/// compile-time constant of each mechanism.
+#[derive(Clone, Copy, Debug)]
+struct Plan<const R: usize, const C: usize> {
+    pivot: [usize; C],
+    reduced: [usize; R],
+    n_reduced: usize,
+    odd: bool,
+}
+
+/// The [`Plan`] of `counts` passive joints per leg and `K`-row blocks.
+const fn plan<const K: usize, const R: usize, const C: usize>(counts: &[usize]) -> Plan<R, C> {
+    let mut pivot = [0; C];
+    let mut reduced = [0; R];
+    let mut n_reduced = 0;
+    let first = if counts.is_empty() || counts[0] > C {
+        C
+    } else {
+        counts[0]
+    };
+    let mut start = first;
+    let mut b = 1;
+    while b < counts.len() {
+        let top = (b - 1) * K;
+        let mut k = 0;
+        while k < counts[b] {
+            if start + k < C {
+                // Columns past the block's rows have no pivot of their own:
+                // their diagonal stays zero, and the last row stands in.
+                pivot[start + k] = top + if k < K { k } else { K - 1 };
+            }
+            k += 1;
+        }
+        let mut i = counts[b];
+        while i < K {
+            if n_reduced < R {
+                reduced[n_reduced] = top + i;
+                n_reduced += 1;
+            }
+            i += 1;
+        }
+        start += counts[b];
+        b += 1;
+    }
+    if counts.len() <= 1 {
+        // One leg: the reduced system is all of B_p.
+        while n_reduced < R {
+            reduced[n_reduced] = n_reduced;
+            n_reduced += 1;
+        }
+    }
+    let mut k = 0;
+    while k < first && k < n_reduced {
+        pivot[k] = reduced[k];
+        k += 1;
+    }
+    // Parity from the cycles of c -> pivot[c] (a permutation when B_p is
+    // square and every leg fits its block; otherwise the sign is zero anyway).
+    let mut seen = [false; C];
+    let mut odd = false;
+    let mut c = 0;
+    while c < C {
+        let mut at = c;
+        let mut length = 0;
+        while at < C && !seen[at] {
+            seen[at] = true;
+            length += 1;
+            at = pivot[at];
+        }
+        if length > 0 && length % 2 == 0 {
+            odd = !odd;
+        }
+        c += 1;
+    }
+    Plan {
+        pivot,
+        reduced,
+        n_reduced,
+        odd,
+    }
+}
+
+impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C: usize>
+    BlockQr<T, S, K, R, C>
+{
+    const PLAN: Plan<R, C> = plan::<K, R, C>(S::LEG_PASSIVE);
+
+    /// Factors `b_p`, whose columns are `S::LEG_PASSIVE[j]` passive joints
+    /// per leg and whose row block `j − 1` closes leg 1 on leg `j`. Never
+    /// fails: a rank-deficient `B_p` (including a leg with more passive
+    /// joints than its block has rows) shows as a zero or small diagonal
+    /// entry.
+    pub fn new(b_p: &SMatrix<T, R, C>) -> Self {
+        let mut f = Self::zeroed();
         f.refactor(b_p);
         f
     }
 
     /// The factorisation of a zero `B_p` of this structure, to
     /// [`refactor`](BlockQr::refactor) in place.
-    pub fn zeroed(counts: &'static [usize]) -> Self {
+    pub fn zeroed() -> Self {
         BlockQr {
             qr: SMatrix::zeros(),
             diag: SVector::zeros(),
             beta: SVector::zeros(),
-            pivot: [0; C],
-            reduced: [0; R],
-            n_reduced: 0,
-            counts,
+            structure: PhantomData,
         }
     }
 
@@ -124,24 +222,19 @@ impl<T: RealField + Copy, const K: usize, const R: usize, const C: usize> BlockQ
         self.qr.copy_from(b_p);
         self.diag.fill(T::zero());
         self.beta.fill(T::zero());
-        self.n_reduced = 0;
         self.factor();
     }
 
     /// Factors `self.qr` in place.
     fn factor(&mut self) {
-        let counts = self.counts;
+        let counts = S::LEG_PASSIVE;
         let first = self.first();
         let data = self.qr.as_mut_slice();
-        let (diag, beta, pivot) = (&mut self.diag, &mut self.beta, &mut self.pivot);
-        let (reduced, n_reduced) = (&mut self.reduced, &mut self.n_reduced);
+        let (diag, beta) = (&mut self.diag, &mut self.beta);
         let mut start = first;
         for (b, &count) in counts.iter().skip(1).enumerate() {
             for k in 0..count {
                 let c = start + k;
-                if let Some(p) = pivot.get_mut(c) {
-                    *p = b * K + k.min(K.saturating_sub(1));
-                }
                 let Some(column) = block_mut::<T, K, R>(data, c, b) else {
                     continue;
                 };
@@ -163,30 +256,15 @@ impl<T: RealField + Copy, const K: usize, const R: usize, const C: usize> BlockQ
                     }
                 }
             }
-            for i in count..K {
-                if let Some(slot) = reduced.get_mut(*n_reduced) {
-                    *slot = b * K + i;
-                    *n_reduced += 1;
-                }
-            }
             start += count;
         }
-        if counts.len() <= 1 {
-            // One leg: the reduced system is all of B_p.
-            for (i, slot) in reduced.iter_mut().enumerate() {
-                *slot = i;
-            }
-            *n_reduced = R;
-        }
         // The reduced system in leg 1's columns, on the rows gathered above.
-        let rows = reduced.get(..*n_reduced).unwrap_or(&[]);
+        let plan = &Self::PLAN;
+        let rows = plan.reduced.get(..plan.n_reduced).unwrap_or(&[]);
         for k in 0..first {
             let (Some(&row), Some(below)) = (rows.get(k), rows.get(k..)) else {
                 break;
             };
-            if let Some(p) = pivot.get_mut(k) {
-                *p = row;
-            }
             let Some(column) = data.get_mut(k * R..(k + 1) * R) else {
                 break;
             };
@@ -223,7 +301,7 @@ impl<T: RealField + Copy, const K: usize, const R: usize, const C: usize> BlockQ
 
     /// Leg 1's passive joints: the reduced system's unknowns.
     fn first(&self) -> usize {
-        self.counts.first().copied().unwrap_or(C).min(C)
+        S::LEG_PASSIVE.first().copied().unwrap_or(C).min(C)
     }
 
     /// The smallest `|R_kk|`: zero when `B_p` is rank deficient, and an
@@ -253,23 +331,9 @@ impl<T: RealField + Copy, const K: usize, const R: usize, const C: usize> BlockQ
                 sign = -sign;
             }
         }
-        // Column c's diagonal sits in row pivot[c]: the parity of that
-        // permutation, from its cycles.
-        let mut seen = [false; C];
-        for start in 0..C {
-            let mut at = start;
-            let mut length = 0;
-            while let Some(s) = seen.get_mut(at) {
-                if *s {
-                    break;
-                }
-                *s = true;
-                length += 1;
-                at = self.pivot.get(at).copied().unwrap_or(C);
-            }
-            if length > 0 && length % 2 == 0 {
-                sign = -sign;
-            }
+        // Column c's diagonal sits in row pivot[c]: that permutation's parity.
+        if Self::PLAN.odd {
+            sign = -sign;
         }
         sign
     }
@@ -279,40 +343,35 @@ impl<T: RealField + Copy, const K: usize, const R: usize, const C: usize> BlockQ
     pub fn solve<const N: usize>(&self, b: &SMatrix<T, R, N>) -> SMatrix<T, C, N> {
         let mut y = *b;
         let mut x = SMatrix::<T, C, N>::zeros();
-        for (y, x) in y
-            .as_mut_slice()
-            .chunks_exact_mut(R)
-            .zip(x.as_mut_slice().chunks_exact_mut(C))
-        {
-            self.solve_column(y, x);
-        }
-        x
-    }
-
-    /// One right-hand side: `y` (overwritten with `Qᵀ y`) into `x`.
-    fn solve_column(&self, y: &mut [T], x: &mut [T]) {
         let qr = self.qr.as_slice();
         let first = self.first();
-        let rows = self.reduced.get(..self.n_reduced).unwrap_or(&[]);
-        // Qᵀ: each leg's reflectors in its block, then the reduced system's.
+        let plan = &Self::PLAN;
+        let rows = plan.reduced.get(..plan.n_reduced).unwrap_or(&[]);
+        // Qᵀ, each reflector on every right-hand side: each leg's in its
+        // block, then the reduced system's.
         let mut start = first;
-        for (b, &count) in self.counts.iter().skip(1).enumerate() {
-            let Some(yb) = block_mut::<T, K, R>(y, 0, b) else {
-                break;
-            };
+        for (b, &count) in S::LEG_PASSIVE.iter().skip(1).enumerate() {
             for k in 0..count.min(K) {
                 let c = start + k;
                 let (Some(&beta), Some(v)) = (self.beta.get(c), block::<T, K, R>(qr, c, b)) else {
                     continue;
                 };
-                // v is zero above its pivot k; what is stored there is R.
-                let mut d = T::zero();
-                for i in k..K {
-                    d += v[i] * yb[i];
+                if beta == T::zero() {
+                    continue;
                 }
-                let f = beta * d;
-                for i in k..K {
-                    yb[i] -= f * v[i];
+                for column in y.as_mut_slice().chunks_exact_mut(R) {
+                    let Some(yb) = block_mut::<T, K, R>(column, 0, b) else {
+                        continue;
+                    };
+                    // v is zero above its pivot k; what is stored there is R.
+                    let mut d = T::zero();
+                    for i in k..K {
+                        d += v[i] * yb[i];
+                    }
+                    let f = beta * d;
+                    for i in k..K {
+                        yb[i] -= f * v[i];
+                    }
                 }
             }
             start += count;
@@ -324,13 +383,29 @@ impl<T: RealField + Copy, const K: usize, const R: usize, const C: usize> BlockQ
                 continue;
             };
             if beta != T::zero() {
-                reflect_gathered(beta, v, y, below);
+                for column in y.as_mut_slice().chunks_exact_mut(R) {
+                    reflect_gathered(beta, v, column, below);
+                }
             }
         }
+        for (y, x) in y
+            .as_mut_slice()
+            .chunks_exact_mut(R)
+            .zip(x.as_mut_slice().chunks_exact_mut(C))
+        {
+            self.back_substitute(y, x);
+        }
+        x
+    }
+
+    /// `x = R⁻¹ y` for one right-hand side `y = Qᵀ b`.
+    fn back_substitute(&self, y: &[T], x: &mut [T]) {
+        let qr = self.qr.as_slice();
+        let first = self.first();
         // Back-substitution, last eliminated first: leg 1's joints on the
         // reduced system's rows...
         for k in (0..first).rev() {
-            let pivot = self.pivot.get(k).copied().unwrap_or(R);
+            let pivot = Self::PLAN.pivot.get(k).copied().unwrap_or(R);
             let mut s = y.get(pivot).copied().unwrap_or_else(T::zero);
             for l in k + 1..first {
                 if let (Some(&a), Some(&xl)) = (qr.get(l * R + pivot), x.get(l)) {
@@ -344,7 +419,7 @@ impl<T: RealField + Copy, const K: usize, const R: usize, const C: usize> BlockQ
         // ...then each other leg's in its block, given leg 1's.
         let (x0, rest) = x.split_at_mut(first.min(x.len()));
         let mut start = 0;
-        for (b, &count) in self.counts.iter().skip(1).enumerate() {
+        for (b, &count) in S::LEG_PASSIVE.iter().skip(1).enumerate() {
             let Some(yb) = block::<T, K, R>(y, 0, b) else {
                 break;
             };
@@ -449,12 +524,21 @@ mod tests {
         m
     }
 
-    fn check<const K: usize, const R: usize, const C: usize>(counts: &'static [usize], seeds: u64) {
+    macro_rules! structure {
+        ($name:ident = $counts:expr) => {
+            struct $name;
+            impl LegBlocks for $name {
+                const LEG_PASSIVE: &'static [usize] = &$counts;
+            }
+        };
+    }
+
+    fn check<S: LegBlocks, const K: usize, const R: usize, const C: usize>(seeds: u64) {
         let mut rng = Rng(seeds);
         for _ in 0..200 {
-            let a = structured::<R, C>(&mut rng, K, counts);
+            let a = structured::<R, C>(&mut rng, K, S::LEG_PASSIVE);
             let b = SMatrix::<f64, R, 3>::from_fn(|_, _| rng.next());
-            let block = BlockQr::<f64, K, R, C>::new(&a, counts);
+            let block = BlockQr::<f64, S, K, R, C>::new(&a);
             let dense = Qr::new(a);
             let x = block.solve(&b);
             let expected = dense.solve(&b);
@@ -473,26 +557,33 @@ mod tests {
     #[test]
     fn agrees_with_the_dense_factorisation() {
         // 3-RPR: three legs of two passive joints, blocks of three rows.
-        check::<3, 6, 6>(&[2, 2, 2], 1);
+        structure!(ThreeRpr = [2, 2, 2]);
+        check::<ThreeRpr, 3, 6, 6>(1);
         // Stewart: six legs of five passive joints, blocks of six rows.
-        check::<6, 30, 30>(&[5, 5, 5, 5, 5, 5], 2);
+        structure!(Stewart = [5, 5, 5, 5, 5, 5]);
+        check::<Stewart, 6, 30, 30>(2);
         // Uneven legs, and a leg with no passive joint.
-        check::<3, 6, 6>(&[3, 1, 2], 3);
-        check::<3, 6, 6>(&[3, 3, 0], 4);
+        structure!(Uneven = [3, 1, 2]);
+        check::<Uneven, 3, 6, 6>(3);
+        structure!(NoPassive = [3, 3, 0]);
+        check::<NoPassive, 3, 6, 6>(4);
         // Five-bar: two legs of one passive joint, blocks of two rows.
-        check::<2, 2, 2>(&[1, 1], 5);
+        structure!(FiveBar = [1, 1]);
+        check::<FiveBar, 2, 2, 2>(5);
         // One leg: the dense factorisation itself.
-        check::<4, 4, 4>(&[4], 6);
+        structure!(OneLeg = [4]);
+        check::<OneLeg, 4, 4, 4>(6);
         // Tall (more closure equations than passive joints): least squares.
-        check::<3, 9, 7>(&[3, 2, 1, 1], 7);
+        structure!(Tall = [3, 2, 1, 1]);
+        check::<Tall, 3, 9, 7>(7);
     }
 
     #[test]
     fn a_leg_with_more_passive_joints_than_rows_is_singular() {
         let mut rng = Rng(9);
-        const COUNTS: &[usize] = &[1, 4, 1];
-        let a = structured::<6, 6>(&mut rng, 3, COUNTS);
-        let qr = BlockQr::<f64, 3, 6, 6>::new(&a, COUNTS);
+        structure!(Crowded = [1, 4, 1]);
+        let a = structured::<6, 6>(&mut rng, 3, Crowded::LEG_PASSIVE);
+        let qr = BlockQr::<f64, Crowded, 3, 6, 6>::new(&a);
         assert_eq!(qr.min_abs_diagonal(), 0.0);
         assert_eq!(qr.determinant_sign(), 0);
         let x = qr.solve(&SMatrix::<f64, 6, 1>::from_element(1.0));

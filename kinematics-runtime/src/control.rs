@@ -395,6 +395,7 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
 
 /// N1 from a passive guess: forward kinematics, then `J_c` and `J̇_c` from
 /// the closure and factorisation it ended on.
+#[inline]
 fn forward_block_from<
     M,
     T,
@@ -417,8 +418,9 @@ where
     check_finite(state.q_ddot.as_slice(), Input::JointRates)?;
     check_finite(state.q.as_slice(), Input::JointValues)?;
     check_finite(q_p_guess.as_slice(), Input::JointValues)?;
-    let mut newton = crate::solve::Newton::new::<M>(M::compose(&state.q, q_p_guess), params);
-    let fk = newton.run::<M>(params, options)?;
+    let mut newton =
+        crate::solve::newton::<M, T, K, NC, NA, NP, R>(M::compose(&state.q, q_p_guess), params);
+    let fk = newton.run(params, options)?;
     let differential = M::differential_of(
         &newton.closure,
         &newton.qr,

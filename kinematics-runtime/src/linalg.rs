@@ -6,7 +6,7 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-pub use crate::block_qr::BlockQr;
+pub use crate::block_qr::{BlockQr, LegBlocks};
 
 /// A Householder QR factorisation of an `R × C` matrix, `R ≥ C`.
 ///

@@ -17,7 +17,7 @@ use nalgebra::{RealField, SMatrix, SVector};
 use crate::closure::{Closure, ClosureRates, select};
 use crate::error::{Input, KinematicsError};
 use crate::leg::SpaceKind;
-use crate::linalg::{BlockQr, Conditioning, conditioning};
+use crate::linalg::{BlockQr, Conditioning, LegBlocks, conditioning};
 use crate::solve::{self, FkOptions, ForwardKinematics, IkOptions, InverseKinematics, LegsIk};
 
 /// Which leg is worst conditioned, and how badly.
@@ -61,7 +61,7 @@ pub trait Mechanism<
     const NA: usize,
     const NP: usize,
     const R: usize,
->: Sized
+>: Sized + LegBlocks
 {
     /// Each leg's parameters, in leg order.
     type Params<T: RealField + Copy>: Copy + Debug;
@@ -82,8 +82,6 @@ pub trait Mechanism<
     const TASK: [usize; K];
     /// Index in `q_c` of each leg's first joint (the maps `S_j`).
     const LEG_OFFSETS: &'static [usize];
-    /// Passive joints of each leg, in leg order: the column blocks of `B_p`.
-    const LEG_PASSIVE: &'static [usize];
 
     /// Evaluates every leg at `q_c` and assembles the closure: `r`, `B_a`,
     /// `B_p`, `W_a`, `W_p`.
@@ -112,8 +110,8 @@ pub trait Mechanism<
 
     /// The block-structured QR of `B_p` (one row block per leg after the
     /// first; see [`BlockQr`]).
-    fn factor<T: RealField + Copy>(b_p: &SMatrix<T, R, NP>) -> BlockQr<T, K, R, NP> {
-        BlockQr::new(b_p, Self::LEG_PASSIVE)
+    fn factor<T: RealField + Copy>(b_p: &SMatrix<T, R, NP>) -> BlockQr<T, Self, K, R, NP> {
+        BlockQr::new(b_p)
     }
 
     /// `B = B_a S_a + B_p S_p`, the whole `R × n_c` closure matrix, for
@@ -205,7 +203,8 @@ pub trait Mechanism<
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         crate::error::check_finite(q_a.as_slice(), Input::JointValues)?;
         crate::error::check_finite(q_p.as_slice(), Input::JointValues)?;
-        solve::Newton::new::<Self>(Self::compose(q_a, q_p), params).run::<Self>(params, options)
+        solve::newton::<Self, T, K, NC, NA, NP, R>(Self::compose(q_a, q_p), params)
+            .run(params, options)
     }
 
     /// Forward kinematics warm-started from the previous cycle: the first
@@ -268,14 +267,16 @@ pub trait Mechanism<
     /// and its factored `B_p`, already at hand after forward kinematics.
     fn differential_of<T: RealField + Copy>(
         c: &Closure<T, Self::Pose<T>, K, NA, NP, R>,
-        qr: &BlockQr<T, K, R, NP>,
+        qr: &BlockQr<T, Self, K, R, NP>,
         q_c: &SVector<T, NC>,
         q_a_dot: Option<&SVector<T, NA>>,
         params: &Self::Params<T>,
         singular_threshold: T,
     ) -> Result<Differential<T, K, NA, NP>, KinematicsError<T>> {
-        let scale = c.b_p.amax().max(T::one());
-        if qr.min_abs_diagonal() <= singular_threshold * scale {
+        // σ_min ≤ min |R_kk|: the SVD decides only when that bound is near
+        // the threshold (the same gate as forward kinematics).
+        let margin = singular_threshold * nalgebra::convert::<f64, T>(crate::solve::SVD_MARGIN);
+        if qr.min_abs_diagonal() < margin {
             let sigma_min = conditioning(&c.b_p).sigma_min;
             if sigma_min < singular_threshold {
                 return Err(KinematicsError::Singular {

@@ -90,60 +90,68 @@ pub struct ForwardKinematics<T, P, const NC: usize> {
 /// at them and its factored `B_p`. At the end it holds the closure at the
 /// answer, factored, which is what `J_c` and `J̇_c` need next.
 pub(crate) struct Newton<
-    T: RealField + Copy,
+    M,
+    T,
     P,
     const K: usize,
     const NC: usize,
     const NA: usize,
     const NP: usize,
     const R: usize,
-> {
+> where
+    T: RealField + Copy,
+{
     pub(crate) q_c: SVector<T, NC>,
     pub(crate) closure: Closure<T, P, K, NA, NP, R>,
-    pub(crate) qr: BlockQr<T, K, R, NP>,
+    pub(crate) qr: BlockQr<T, M, K, R, NP>,
 }
 
-impl<
-    T: RealField + Copy,
-    P: Copy + Default,
+/// Evaluates and factors the closure of `M` at `q_c`, the first guess.
+/// Built in place: the closure and factorisation of a Stewart platform are
+/// 16 KB, not to be moved about every cycle.
+pub(crate) fn newton<
+    M,
+    T,
     const K: usize,
     const NC: usize,
     const NA: usize,
     const NP: usize,
     const R: usize,
-> Newton<T, P, K, NC, NA, NP, R>
+>(
+    q_c: SVector<T, NC>,
+    params: &M::Params<T>,
+) -> Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
 {
-    /// Evaluates and factors the closure at `q_c`, the first guess. Built
-    /// in place (the closure and factorisation of a Stewart platform are
-    /// 16 KB, not to be moved about every cycle).
-    pub(crate) fn new<M>(q_c: SVector<T, NC>, params: &M::Params<T>) -> Self
-    where
-        M: Mechanism<K, NC, NA, NP, R, Pose<T> = P>,
-    {
-        let mut newton = Newton {
-            q_c,
-            closure: Closure::zeroed(P::default()),
-            qr: BlockQr::zeroed(M::LEG_PASSIVE),
-        };
-        M::closure_into(&newton.q_c, params, &mut newton.closure);
-        newton.qr.refactor(&newton.closure.b_p);
-        newton
-    }
+    let mut newton = Newton {
+        q_c,
+        closure: Closure::zeroed(M::Pose::<T>::default()),
+        qr: BlockQr::zeroed(),
+    };
+    M::closure_into(&newton.q_c, params, &mut newton.closure);
+    newton.qr.refactor(&newton.closure.b_p);
+    newton
+}
 
+impl<M, T, P, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
+    Newton<M, T, P, K, NC, NA, NP, R>
+where
+    M: Mechanism<K, NC, NA, NP, R, Pose<T> = P>,
+    T: RealField + Copy,
+    P: Copy,
+{
     /// Iterates to the answer (SPEC §3).
-    pub(crate) fn run<M>(
+    pub(crate) fn run(
         &mut self,
         params: &M::Params<T>,
         options: &FkOptions<T>,
-    ) -> Result<ForwardKinematics<T, P, NC>, KinematicsError<T>>
-    where
-        M: Mechanism<K, NC, NA, NP, R, Pose<T> = P>,
-    {
+    ) -> Result<ForwardKinematics<T, P, NC>, KinematicsError<T>> {
         let mut iterations = 0;
         let status = loop {
             let c = &self.closure;
             check_finite(c.residual.as_slice(), Input::Parameters)?;
-            check_finite(c.b_p.as_slice(), Input::Parameters)?;
             if c.residual.norm() <= options.tolerance {
                 break FkStatus::Converged;
             }
@@ -160,7 +168,9 @@ impl<
                 Qr::new(normal).solve(&(bt * c.residual))
             };
             if step.iter().any(|v| !v.is_finite()) {
-                // B_p is exactly singular: no Newton step exists.
+                // Either B_p is not finite, or it is exactly singular and no
+                // Newton step exists.
+                check_finite(c.b_p.as_slice(), Input::Parameters)?;
                 break FkStatus::Singular;
             }
             for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
@@ -175,6 +185,7 @@ impl<
         // Singular only if σ_min(B_p) < threshold; the QR diagonal bounds
         // σ_min from above, so the SVD is needed only when that bound is small.
         let c = &self.closure;
+        check_finite(c.b_p.as_slice(), Input::Parameters)?;
         let margin = options.singular_threshold * nalgebra::convert::<f64, T>(SVD_MARGIN);
         let mut status = status;
         let sigma_min = if self.qr.min_abs_diagonal() < margin {

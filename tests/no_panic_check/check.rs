@@ -67,6 +67,21 @@ fn step(
         .map_or(f64::NAN, |s| s.correction.dq.sum())
 }
 
+#[no_panic]
+fn cycle(
+    state: &JointState<f64, 3>,
+    q_c: &SVector<f64, 9>,
+    p: &ThreeRprParams<f64>,
+    options: &FkOptions<f64>,
+) -> f64 {
+    // N1 cold, then warm-started from its own answer: the control loop's call.
+    match ThreeRpr::forward_block(state, q_c, p, options) {
+        Ok(previous) => ThreeRpr::forward_block_warm(state, &previous, p, options)
+            .map_or(f64::NAN, |b| b.state.velocity.sum()),
+        Err(_) => f64::NAN,
+    }
+}
+
 fn main() {
     // Inputs the optimiser cannot see through.
     let n = std::env::args().count() as f64;
@@ -99,13 +114,14 @@ fn main() {
         q_ddot: q,
     };
     println!(
-        "{} {} {} {} {} {} {}",
+        "{} {} {} {} {} {} {} {}",
         leg(&q, &p.0),
         forward(&q, &SVector::repeat(n), &p),
         differential(&q_c, &q, &p),
         inverse(&target, &q_c, &p),
         margins(&q_c, &p),
         step(&reference, &state, &q_c, &p, &options),
+        cycle(&state, &q_c, &p, &options.fk),
         <Rpr as Leg<3, 3>>::N_ACTIVE,
     );
 }

@@ -112,6 +112,10 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
 
         #checks
 
+        impl #krate::linalg::LegBlocks for #name {
+            const LEG_PASSIVE: &'static [usize] = &[#(#legs::N_JOINTS.saturating_sub(#legs::N_ACTIVE)),*];
+        }
+
         impl #krate::Mechanism<#sizes> for #name {
             type Params<T: #na::RealField + Copy> = #params<T>;
             type Pose<T: #na::RealField + Copy> = #pose;
@@ -122,7 +126,6 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             const PASSIVE: [usize; #name::N_PASSIVE] = #pv::indices::<#nc, { #name::N_PASSIVE }>(&#name::ACTIVE_FLAGS, false);
             const TASK: [usize; #name::TASK_ROWS] = [#(#task_rows),*];
             const LEG_OFFSETS: &'static [usize] = &[#(#offsets),*];
-            const LEG_PASSIVE: &'static [usize] = &[#(#legs::N_JOINTS.saturating_sub(#legs::N_ACTIVE)),*];
 
             fn closure<T: #na::RealField + Copy>(
                 q_c: &#na::SVector<T, #nc>,
