@@ -68,49 +68,53 @@ impl LegSlot {
     }
 }
 
-/// The blocks a leg Jacobian's columns are written into.
-struct Blocks<'a, T, const RA: usize, const NA: usize, const NP: usize> {
-    active: &'a mut SMatrix<T, RA, NA>,
-    passive: &'a mut SMatrix<T, RA, NP>,
-}
-
-impl<T: RealField + Copy, const RA: usize, const NA: usize, const NP: usize>
-    Blocks<'_, T, RA, NA, NP>
+/// Writes the task rows of leg `L`'s Jacobian `jac` (negated when `negate`)
+/// into rows `first_row..first_row + K` of the active and passive blocks,
+/// each joint into its column. Slices and zipped iterators: out-of-range
+/// rows or columns are skipped, with no panicking path.
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn place<
+    L,
+    T,
+    const M: usize,
+    const N: usize,
+    const K: usize,
+    const RA: usize,
+    const NA: usize,
+    const NP: usize,
+>(
+    active: &mut SMatrix<T, RA, NA>,
+    passive: &mut SMatrix<T, RA, NP>,
+    jac: &SMatrix<T, M, N>,
+    slot: LegSlot,
+    task: &[usize; K],
+    first_row: usize,
+    negate: bool,
+) where
+    L: Leg<M, N>,
+    T: RealField + Copy,
 {
-    /// Writes `sign ·` the task rows of leg `L`'s Jacobian `jac` into rows
-    /// `first_row..first_row + K` of the active and passive blocks, each
-    /// joint into its column. Slices and zipped iterators: out-of-range
-    /// rows or columns are skipped, with no panicking path.
-    #[inline]
-    fn place<L: Leg<M, N>, const M: usize, const N: usize, const K: usize>(
-        &mut self,
-        jac: &SMatrix<T, M, N>,
-        slot: LegSlot,
-        task: &[usize; K],
-        first_row: usize,
-        negate: bool,
-    ) {
-        let (mut a, mut p) = (slot.active, slot.passive);
-        let columns = jac.as_slice().chunks_exact(M);
-        for (joint, src) in L::JOINTS.iter().zip(columns) {
-            let (block, col) = if joint.active {
-                a += 1;
-                (self.active.as_mut_slice(), a - 1)
-            } else {
-                p += 1;
-                (self.passive.as_mut_slice(), p - 1)
-            };
-            let Some(dst) = block
-                .chunks_exact_mut(RA)
-                .nth(col)
-                .and_then(|c| c.get_mut(first_row..))
-            else {
-                continue;
-            };
-            for (d, &row) in dst.iter_mut().zip(task) {
-                let v = src.get(row).copied().unwrap_or_else(T::zero);
-                *d = if negate { -v } else { v };
-            }
+    let (mut a, mut p) = (slot.active, slot.passive);
+    let columns = jac.as_slice().chunks_exact(M);
+    for (joint, src) in L::JOINTS.iter().zip(columns) {
+        let (block, col) = if joint.active {
+            a += 1;
+            (active.as_mut_slice(), a - 1)
+        } else {
+            p += 1;
+            (passive.as_mut_slice(), p - 1)
+        };
+        let Some(dst) = block
+            .chunks_exact_mut(RA)
+            .nth(col)
+            .and_then(|c| c.get_mut(first_row..))
+        else {
+            continue;
+        };
+        for (d, &row) in dst.iter_mut().zip(task) {
+            let v = src.get(row).copied().unwrap_or_else(T::zero);
+            *d = if negate { -v } else { v };
         }
     }
 }
@@ -157,13 +161,14 @@ pub fn closure_first<
 {
     let (pose, jac) = L::pose_and_jacobian(q, params);
     c.pose = pose;
-    first_blocks::<L, T, M, N, K, NA, NP, R>(
-        &jac,
-        slot,
-        task,
-        (&mut c.w_a, &mut c.w_p),
-        (&mut c.b_a, &mut c.b_p),
-    );
+    place::<L, T, M, N, K, K, NA, NP>(&mut c.w_a, &mut c.w_p, &jac, slot, task, 0, false);
+    let mut first_row = 0;
+    while first_row + K <= R {
+        place::<L, T, M, N, K, R, NA, NP>(
+            &mut c.b_a, &mut c.b_p, &jac, slot, task, first_row, false,
+        );
+        first_row += K;
+    }
 }
 
 /// Adds leg `leg` (from 1; leg 0 started the closure) at its joints `q`:
@@ -198,11 +203,7 @@ pub fn closure_leg<
             *r = e.get(row).copied().unwrap_or_else(T::zero);
         }
     }
-    let mut b = Blocks {
-        active: &mut c.b_a,
-        passive: &mut c.b_p,
-    };
-    b.place::<L, M, N, K>(&jac, slot, task, first_row, true);
+    place::<L, T, M, N, K, R, NA, NP>(&mut c.b_a, &mut c.b_p, &jac, slot, task, first_row, true);
 }
 
 /// Leg `L`'s share of the closure's rates: the task rows of `J̇_j Q_j`,
@@ -239,13 +240,7 @@ where
     } else {
         SMatrix::zeros()
     };
-    let product = jac_dot * q_j;
-    SMatrix::from_fn(|i, a| {
-        task.get(i)
-            .and_then(|&row| product.get((row, a)))
-            .copied()
-            .unwrap_or_else(T::zero)
-    })
+    crate::solve::task_rows(&jac_dot, task) * q_j
 }
 
 /// Assembles [`ClosureRates`] from leg 1's share and the other legs'
@@ -273,45 +268,6 @@ pub fn assemble_rates<
         }
     }
     ClosureRates { b_q, w_q: *first }
-}
-
-/// Leg 1's Jacobian into `W` and into its columns of every row block
-/// of `B`.
-#[allow(clippy::type_complexity)]
-#[inline]
-fn first_blocks<
-    L,
-    T,
-    const M: usize,
-    const N: usize,
-    const K: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    jac: &SMatrix<T, M, N>,
-    slot: LegSlot,
-    task: &[usize; K],
-    w: (&mut SMatrix<T, K, NA>, &mut SMatrix<T, K, NP>),
-    b: (&mut SMatrix<T, R, NA>, &mut SMatrix<T, R, NP>),
-) where
-    L: Leg<M, N>,
-    T: RealField + Copy,
-{
-    let mut wb = Blocks {
-        active: w.0,
-        passive: w.1,
-    };
-    wb.place::<L, M, N, K>(jac, slot, task, 0, false);
-    let mut bb = Blocks {
-        active: b.0,
-        passive: b.1,
-    };
-    let mut first_row = 0;
-    while first_row + K <= R {
-        bb.place::<L, M, N, K>(jac, slot, task, first_row, false);
-        first_row += K;
-    }
 }
 
 /// `v[offset..offset + N]` as a fixed-size vector (zeros past the end).

@@ -479,7 +479,7 @@ where
 }
 
 /// The rows `task` of a leg Jacobian (zeros for rows out of range).
-fn task_rows<T: RealField + Copy, const M: usize, const N: usize, const K: usize>(
+pub(crate) fn task_rows<T: RealField + Copy, const M: usize, const N: usize, const K: usize>(
     full: &SMatrix<T, M, N>,
     task: &[usize; K],
 ) -> SMatrix<T, K, N> {
