@@ -77,7 +77,9 @@ fn reflect<T: RealField + Copy, const K: usize>(beta: T, v: &[T; K], x: &mut [T;
     }
 }
 
-/// `Σ aᵢ bᵢ`.
+/// `Σ aᵢ bᵢ` over one block (at most `K` entries). Not `linalg`'s
+/// four-way dot: on blocks this short its set-up costs more than it saves
+/// (3-RPR warm FK 5,406 → 6,646 instructions when tried).
 #[inline]
 fn dot<T: RealField + Copy>(a: &[T], b: &[T]) -> T {
     a.iter().zip(b).fold(T::zero(), |s, (x, y)| s + *x * *y)
