@@ -298,13 +298,10 @@ fn control_step_moves_toward_the_reference() {
     assert!(ThreeRpr::control_step(&bad, &state, &q_c, &params, &options).is_err());
 }
 
-#[test]
-fn warm_forward_block_follows_a_trajectory_and_matches_the_separate_calls() {
-    // A controller's loop: each cycle N1 warm-started from the last cycle's
-    // output. Every cycle must equal forward kinematics followed by the
-    // differential at the answer, and take at most two Newton steps.
-    let params = params();
-    let options = FkOptions::default();
+/// A controller's trajectory: the actuators that follow a smooth path of
+/// the platform at cycle `k` of 1 ms, with their rates and accelerations by
+/// central differences.
+fn trajectory_state(k: usize) -> JointState<f64, 3> {
     let actuators = |t: f64| {
         let pose = PlanarPose::new(
             1.5 + 0.1 * (2.0 * t).sin(),
@@ -313,26 +310,57 @@ fn warm_forward_block_follows_a_trajectory_and_matches_the_separate_calls() {
         );
         ThreeRpr::active(&q_c_at(&pose))
     };
-    let (dt, steps) = (1e-3, 500);
-    let state_at = |k: usize| {
-        let t = k as f64 * dt;
-        let (before, now, after) = (actuators(t - dt), actuators(t), actuators(t + dt));
-        JointState {
-            q: now,
-            q_dot: (after - before) / (2.0 * dt),
-            q_ddot: (after - 2.0 * now + before) / (dt * dt),
-        }
-    };
-    let first = state_at(0);
-    let mut previous = ThreeRpr::forward_block(
-        &first,
-        &q_c_at(&PlanarPose::new(1.5, 1.3, 0.3)),
+    let dt = 1e-3;
+    let t = k as f64 * dt;
+    let (before, now, after) = (actuators(t - dt), actuators(t), actuators(t + dt));
+    JointState {
+        q: now,
+        q_dot: (after - before) / (2.0 * dt),
+        q_ddot: (after - 2.0 * now + before) / (dt * dt),
+    }
+}
+
+type Block = kinematics::control::ForwardBlock<f64, PlanarPose<f64>, 3, 9, 3, 6>;
+
+/// `block` is forward kinematics at `state` followed by the differential
+/// there, to the tolerances a controller can tell apart.
+fn assert_matches_separate_calls(block: &Block, previous: &Block, state: &JointState<f64, 3>) {
+    let (params, options) = (params(), FkOptions::default());
+    let fk = ThreeRpr::forward_kinematics(
+        &state.q,
+        &ThreeRpr::passive(&previous.fk.q_c),
         &params,
         &options,
     )
     .unwrap();
-    for k in 1..steps {
-        let state = state_at(k);
+    assert!((fk.q_c - block.fk.q_c).amax() < 1e-10);
+    let d = ThreeRpr::differential(&block.fk.q_c, Some(&state.q_dot), &params, 1e-8).unwrap();
+    assert!((d.jacobian - block.differential.jacobian).amax() < 1e-12);
+    assert!((d.jacobian_dot - block.differential.jacobian_dot).amax() < 1e-12);
+    assert!((d.dqp_dqa - block.differential.dqp_dqa).amax() < 1e-12);
+    let acceleration = d.jacobian * state.q_ddot + d.jacobian_dot * state.q_dot;
+    assert!((acceleration - block.state.acceleration).amax() < 1e-9);
+}
+
+fn first_block() -> Block {
+    ThreeRpr::forward_block(
+        &trajectory_state(0),
+        &q_c_at(&PlanarPose::new(1.5, 1.3, 0.3)),
+        &params(),
+        &FkOptions::default(),
+    )
+    .unwrap()
+}
+
+#[test]
+fn warm_forward_block_follows_a_trajectory_and_matches_the_separate_calls() {
+    // A controller's loop: each cycle N1 warm-started from the last cycle's
+    // output. Every cycle must equal forward kinematics followed by the
+    // differential at the answer, and take at most two Newton steps.
+    let (params, options) = (params(), FkOptions::default());
+    let mut previous = first_block();
+    for k in 1..500 {
+        let state = trajectory_state(k);
         let warm = ThreeRpr::forward_block_warm(&state, &previous, &params, &options).unwrap();
         assert_eq!(warm.fk.status, kinematics::FkStatus::Converged);
         assert!(
@@ -340,20 +368,107 @@ fn warm_forward_block_follows_a_trajectory_and_matches_the_separate_calls() {
             "cycle {k}: {} iterations",
             warm.fk.iterations
         );
-        let fk = ThreeRpr::forward_kinematics(
-            &state.q,
-            &ThreeRpr::passive(&previous.fk.q_c),
-            &params,
-            &options,
-        )
-        .unwrap();
-        assert!((fk.q_c - warm.fk.q_c).amax() < 1e-10);
-        let d = ThreeRpr::differential(&warm.fk.q_c, Some(&state.q_dot), &params, 1e-8).unwrap();
-        assert!((d.jacobian - warm.differential.jacobian).amax() < 1e-12);
-        assert!((d.jacobian_dot - warm.differential.jacobian_dot).amax() < 1e-12);
-        assert!((d.dqp_dqa - warm.differential.dqp_dqa).amax() < 1e-12);
-        let acceleration = d.jacobian * state.q_ddot + d.jacobian_dot * state.q_dot;
-        assert!((acceleration - warm.state.acceleration).amax() < 1e-9);
+        assert_matches_separate_calls(&warm, &previous, &state);
         previous = warm;
     }
+}
+
+#[test]
+fn tracker_follows_a_trajectory_like_the_warm_forward_block() {
+    // The same loop through a tracker, which keeps its workspace between
+    // cycles: every cycle the answer of `forward_block_warm` from the last
+    // one, bit for bit, and so the separate calls'.
+    let (params, options) = (params(), FkOptions::default());
+    let first = trajectory_state(0);
+    let mut tracker = ThreeRpr::tracker(
+        &first,
+        &q_c_at(&PlanarPose::new(1.5, 1.3, 0.3)),
+        &params,
+        &options,
+    )
+    .unwrap();
+    assert_eq!(tracker.block(), &first_block());
+    for k in 1..500 {
+        let state = trajectory_state(k);
+        let previous = *tracker.block();
+        let block = *tracker.step(&state, &params, &options).unwrap();
+        let warm = ThreeRpr::forward_block_warm(&state, &previous, &params, &options).unwrap();
+        assert_eq!(block, warm, "cycle {k}");
+        assert_eq!(tracker.block(), &block);
+        assert_eq!(block.fk.status, kinematics::FkStatus::Converged);
+        assert!(block.fk.iterations <= 2, "cycle {k}");
+        if k % 50 == 0 {
+            assert_matches_separate_calls(&block, &previous, &state);
+        }
+    }
+}
+
+#[test]
+fn tracker_converges_after_a_jump() {
+    // Actuators 0.1 m and 0.1 rad of the platform away from the last cycle,
+    // where the predictor is poor: still the answer forward kinematics
+    // finds from it.
+    let (params, options) = (params(), FkOptions::default());
+    let mut tracker = ThreeRpr::tracker(
+        &trajectory_state(0),
+        &q_c_at(&PlanarPose::new(1.5, 1.3, 0.3)),
+        &params,
+        &options,
+    )
+    .unwrap();
+    let previous = *tracker.block();
+    let state = JointState {
+        q: ThreeRpr::active(&q_c_at(&PlanarPose::new(1.6, 1.4, 0.4))),
+        ..trajectory_state(0)
+    };
+    let block = *tracker.step(&state, &params, &options).unwrap();
+    assert_eq!(block.fk.status, kinematics::FkStatus::Converged);
+    assert!(
+        block.fk.iterations > 1,
+        "{} iterations",
+        block.fk.iterations
+    );
+    assert_matches_separate_calls(&block, &previous, &state);
+    assert!((block.state.pose.x - 1.6).abs() < 1e-9);
+    assert!((block.state.pose.phi - 0.4).abs() < 1e-9);
+}
+
+#[test]
+fn tracker_keeps_the_last_answer_after_a_failed_cycle() {
+    let (params, options) = (params(), FkOptions::default());
+    let mut tracker = ThreeRpr::tracker(
+        &trajectory_state(0),
+        &q_c_at(&PlanarPose::new(1.5, 1.3, 0.3)),
+        &params,
+        &options,
+    )
+    .unwrap();
+    let last = *tracker.block();
+    // Non-finite input: refused before anything is touched.
+    let mut bad = trajectory_state(1);
+    bad.q_dot[1] = f64::NAN;
+    assert_eq!(
+        tracker.step(&bad, &params, &options).unwrap_err(),
+        KinematicsError::NonFinite {
+            input: kinematics::Input::JointRates,
+            index: 1,
+        }
+    );
+    assert_eq!(tracker.block(), &last);
+    // Geometry that is not finite: found by the legs' poses, mid-cycle.
+    let mut broken = params;
+    broken.1.px = f64::INFINITY;
+    assert!(matches!(
+        tracker.step(&trajectory_state(1), &broken, &options),
+        Err(KinematicsError::NonFinite {
+            input: kinematics::Input::Parameters,
+            ..
+        })
+    ));
+    assert_eq!(tracker.block(), &last);
+    // The next good cycle starts from the last answer.
+    let state = trajectory_state(1);
+    let block = *tracker.step(&state, &params, &options).unwrap();
+    assert_eq!(block.fk.status, kinematics::FkStatus::Converged);
+    assert_matches_separate_calls(&block, &last, &state);
 }

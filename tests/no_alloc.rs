@@ -77,6 +77,9 @@ fn no_runtime_call_allocates() {
     };
     let dt = 0.002;
     let mut worst = 0.0f64;
+    let Ok(mut tracker) = ThreeRpr::tracker(&state, &q_c, &params, &options.fk) else {
+        panic!("tracker failed to start")
+    };
     for k in 0..100_000 {
         let t = k as f64 * dt;
         let (s, c) = (t * 0.5).sin_cos();
@@ -85,10 +88,21 @@ fn no_runtime_call_allocates() {
             velocity: Vector3::new(-0.1 * s, 0.1 * c, 0.0),
             acceleration: Vector3::new(-0.05 * c, -0.05 * s, 0.0),
         };
-        let Ok(step) = ThreeRpr::control_step(&reference, &state, &q_c, &params, &options) else {
+        // N1 by the tracker, as a control loop calls it; every thousandth
+        // cycle the whole step from a guess as well.
+        if k % 1000 == 0 {
+            let Ok(cold) = ThreeRpr::control_step(&reference, &state, &q_c, &params, &options)
+            else {
+                panic!("control step {k} failed")
+            };
+            q_c = cold.forward.fk.q_c;
+        }
+        let Ok(forward) = tracker.step(&state, &params, &options.fk) else {
+            panic!("tracker step {k} failed")
+        };
+        let Ok(step) = ThreeRpr::control_step_after(&reference, forward, &options) else {
             panic!("control step {k} failed")
         };
-        q_c = step.forward.fk.q_c;
         let q_dot = state.q_dot + step.correction.dq_dot + step.correction.dq * 20.0;
         state = JointState {
             q: state.q + q_dot * dt,
@@ -129,6 +143,27 @@ fn no_runtime_call_allocates() {
         panic!("Stewart J_c failed")
     };
     let margins = stewart::Stewart::singularities(&fk.q_c, &stewart_params);
+    let stewart_state = JointState {
+        q: sik.q_a,
+        q_dot: SVector::repeat(0.01),
+        q_ddot: SVector::zeros(),
+    };
+    let Ok(mut stewart_tracker) = stewart::Stewart::tracker(
+        &stewart_state,
+        &fk.q_c,
+        &stewart_params,
+        &FkOptions::default(),
+    ) else {
+        panic!("Stewart tracker failed to start")
+    };
+    let moved = JointState {
+        q: sik.q_a.add_scalar(1e-4),
+        ..stewart_state
+    };
+    let Ok(forward) = stewart_tracker.step(&moved, &stewart_params, &FkOptions::default()) else {
+        panic!("Stewart tracker step failed")
+    };
+    let stewart_velocity = forward.state.velocity;
     let after = ALLOCATIONS.load(Ordering::Relaxed);
 
     assert_eq!(
@@ -140,6 +175,7 @@ fn no_runtime_call_allocates() {
     assert!(
         worst.is_finite()
             && d.jacobian.iter().all(|v| v.is_finite())
+            && stewart_velocity.iter().all(|v| v.is_finite())
             && margins.type_two.sigma_min > 0.0
     );
 }

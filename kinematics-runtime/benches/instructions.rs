@@ -75,7 +75,7 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
     use nalgebra::{Rotation3, Vector3};
     let opts = FkOptions::default();
     match name {
-        "3rpr/fk_warm" | "3rpr/fk_jc_jdot" | "3rpr/cycle" | "3rpr/legs" => {
+        "3rpr/fk_warm" | "3rpr/fk_jc_jdot" | "3rpr/cycle" | "3rpr/tracker" | "3rpr/legs" => {
             let params = rpr_params();
             let seed = SVector::<f64, 9>::from_column_slice(&[
                 0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7,
@@ -104,8 +104,17 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             let Ok(previous) = ThreeRpr::forward_block(&last, &q_c, &params, &opts) else {
                 return false;
             };
-            for _ in 0..n {
+            let Ok(mut tracker) = ThreeRpr::tracker(&last, &q_c, &params, &opts) else {
+                return false;
+            };
+            for i in 0..n {
                 match name {
+                    "3rpr/tracker" => {
+                        // Back and forth between the two actuator states:
+                        // every cycle the same move from the last answer.
+                        let s = if i % 2 == 0 { &state } else { &last };
+                        black_box(tracker.step(black_box(s), &params, &opts)).ok();
+                    }
                     "3rpr/cycle" => {
                         black_box(ThreeRpr::forward_block_warm(
                             black_box(&state),
@@ -148,7 +157,8 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             }
             true
         }
-        "stewart/fk_warm" | "stewart/fk_jc_jdot" | "stewart/cycle" | "stewart/legs" => {
+        "stewart/fk_warm" | "stewart/fk_jc_jdot" | "stewart/cycle" | "stewart/tracker"
+        | "stewart/legs" => {
             let params = stewart_params();
             let seed = SVector::<f64, 36>::from_fn(|i, _| if i % 6 == 2 { 1.0 } else { 0.0 });
             let pose =
@@ -182,8 +192,14 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             let Ok(previous) = Stewart::forward_block(&last, &q_c, &params, &opts) else {
                 return false;
             };
-            for _ in 0..n {
-                if name == "stewart/legs" {
+            let Ok(mut tracker) = Stewart::tracker(&last, &q_c, &params, &opts) else {
+                return false;
+            };
+            for i in 0..n {
+                if name == "stewart/tracker" {
+                    let s = if i % 2 == 0 { &state } else { &last };
+                    black_box(tracker.step(black_box(s), &params, &opts)).ok();
+                } else if name == "stewart/legs" {
                     for (j, p) in legs.iter().enumerate() {
                         let q = q_c.fixed_rows::<6>(6 * j).into_owned();
                         black_box(Ups::kinematics(black_box(&q), &rates, p));

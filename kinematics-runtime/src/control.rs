@@ -17,7 +17,8 @@ use crate::error::{Input, KinematicsError, check_finite};
 use crate::leg::SpaceKind;
 use crate::linalg::Svd;
 use crate::mechanism::{Differential, Mechanism};
-use crate::solve::{FkOptions, ForwardKinematics};
+use crate::solve::{FkOptions, ForwardKinematics, Newton};
+use crate::tracker::Tracker;
 
 /// How `J*` is formed from `J_c`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -337,8 +338,22 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
         forward_block_from::<Self, T, K, NC, NA, NP, R>(state, &guess, params, options)
     }
 
+    /// A [`Tracker`]: N1 for a control loop, which keeps the last cycle's
+    /// closure and factorisation for the next (cheaper per cycle than
+    /// [`forward_block_warm`](Control::forward_block_warm)). Starts with
+    /// [`forward_block`](Control::forward_block) at `state`.
+    fn tracker<T: RealField + Copy>(
+        state: &JointState<T, NA>,
+        q_c_guess: &SVector<T, NC>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<Tracker<Self, T, K, NC, NA, NP, R>, KinematicsError<T>> {
+        Tracker::new(state, q_c_guess, params, options)
+    }
+
     /// One control step with the clamp out of the loop (eq. 48):
     /// `Δx = clamp(x_ref ⊖ x)`, `Δẋ = ẋ_ref − ẋ`, `Δẍ = ẍ_ref − ẍ`, then N2.
+    /// N1 is [`forward_block`](Control::forward_block) from `q_c_guess`.
     fn control_step<T: RealField + Copy>(
         reference: &Reference<T, Self::Pose<T>, K>,
         state: &JointState<T, NA>,
@@ -346,13 +361,20 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
         params: &Self::Params<T>,
         options: &ControlOptions<T, K>,
     ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
-        if !Self::pose_is_finite(&reference.pose) {
-            return Err(KinematicsError::NonFinite {
-                input: Input::Target,
-                index: 0,
-            });
-        }
+        check_reference::<Self, T, K, NC, NA, NP, R>(reference)?;
         let forward = Self::forward_block(state, q_c_guess, params, &options.fk)?;
+        Self::control_step_after(reference, &forward, options)
+    }
+
+    /// The control step after N1, from its output `forward`: the clamp and
+    /// N2 of [`control_step`](Control::control_step), for a loop whose N1 is
+    /// a [`Tracker`].
+    fn control_step_after<T: RealField + Copy>(
+        reference: &Reference<T, Self::Pose<T>, K>,
+        forward: &ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>,
+        options: &ControlOptions<T, K>,
+    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
+        check_reference::<Self, T, K, NC, NA, NP, R>(reference)?;
         let dx = Self::task_error(&reference.pose, &forward.state.pose);
         let unclamped_norm = options.weights.apply(&dx).norm();
         let error = OperationalError {
@@ -372,7 +394,7 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
             correction,
             error,
             unclamped_norm,
-            forward,
+            forward: *forward,
             inverse,
         })
     }
@@ -396,6 +418,32 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
 /// N1 from a passive guess: forward kinematics, then `J_c` and `J̇_c` from
 /// the closure and factorisation it ended on.
 #[inline]
+/// A reference pose that is not finite is refused before any work.
+fn check_reference<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    reference: &Reference<T, M::Pose<T>, K>,
+) -> Result<(), KinematicsError<T>>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    if M::pose_is_finite(&reference.pose) {
+        Ok(())
+    } else {
+        Err(KinematicsError::NonFinite {
+            input: Input::Target,
+            index: 0,
+        })
+    }
+}
+
 fn forward_block_from<
     M,
     T,
@@ -421,6 +469,31 @@ where
     let mut newton =
         crate::solve::newton::<M, T, K, NC, NA, NP, R>(M::compose(&state.q, q_p_guess), params);
     let fk = newton.run(params, options)?;
+    block_at::<M, T, K, NC, NA, NP, R>(state, &newton, fk, params, options)
+}
+
+/// N1's output at the answer `fk` that `newton` ended on: `J_c`, `J̇_c` from
+/// its closure and factorisation, then `ẋ`, `ẍ`. The joint rates are
+/// checked by the caller.
+pub(crate) fn block_at<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    state: &JointState<T, NA>,
+    newton: &Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
+    fk: ForwardKinematics<T, M::Pose<T>, NC>,
+    params: &M::Params<T>,
+    options: &FkOptions<T>,
+) -> Result<ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
     let differential = M::differential_of(
         &newton.closure,
         &newton.qr,

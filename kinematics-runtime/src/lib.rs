@@ -23,6 +23,7 @@ pub mod linalg;
 mod mechanism;
 mod pose;
 mod solve;
+mod tracker;
 
 pub use closure::{Closure, ClosureRates, LegSlot};
 pub use control::Control;
@@ -36,6 +37,7 @@ pub use solve::{
     FkOptions, FkStatus, ForwardKinematics, IkOptions, IkStatus, InverseKinematics, LegIk, LegsIk,
     SVD_MARGIN,
 };
+pub use tracker::Tracker;
 
 /// Paths used by generated code. Not part of the public API.
 #[doc(hidden)]

@@ -89,6 +89,7 @@ pub struct ForwardKinematics<T, P, const NC: usize> {
 /// Newton's iteration on the closure, in place: the joints, the closure
 /// at them and its factored `B_p`. At the end it holds the closure at the
 /// answer, factored, which is what `J_c` and `J̇_c` need next.
+#[derive(Clone, Debug)]
 pub(crate) struct Newton<
     M,
     T,
@@ -130,8 +131,7 @@ where
         closure: Closure::zeroed(M::Pose::<T>::default()),
         qr: BlockQr::zeroed(),
     };
-    M::closure_into(&newton.q_c, params, &mut newton.closure);
-    newton.qr.refactor(&newton.closure.b_p);
+    newton.start(q_c, params);
     newton
 }
 
@@ -142,6 +142,13 @@ where
     T: RealField + Copy,
     P: Copy,
 {
+    /// Starts again from `q_c`: the closure there, evaluated and factored.
+    pub(crate) fn start(&mut self, q_c: SVector<T, NC>, params: &M::Params<T>) {
+        self.q_c = q_c;
+        M::closure_into(&self.q_c, params, &mut self.closure);
+        self.qr.refactor(&self.closure.b_p);
+    }
+
     /// Iterates to the answer (SPEC §3).
     pub(crate) fn run(
         &mut self,

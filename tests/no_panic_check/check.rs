@@ -82,6 +82,25 @@ fn cycle(
     }
 }
 
+#[no_panic]
+fn tracked(
+    state: &JointState<f64, 3>,
+    q_c: &SVector<f64, 9>,
+    reference: &Reference<f64, PlanarPose<f64>, 3>,
+    p: &ThreeRprParams<f64>,
+    options: &ControlOptions<f64, 3>,
+) -> f64 {
+    // A tracker started, stepped, and N2 after it.
+    let Ok(mut tracker) = ThreeRpr::tracker(state, q_c, p, &options.fk) else {
+        return f64::NAN;
+    };
+    match tracker.step(state, p, &options.fk) {
+        Ok(forward) => ThreeRpr::control_step_after(reference, forward, options)
+            .map_or(f64::NAN, |s| s.unclamped_norm),
+        Err(_) => f64::NAN,
+    }
+}
+
 fn main() {
     // Inputs the optimiser cannot see through.
     let n = std::env::args().count() as f64;
@@ -114,7 +133,7 @@ fn main() {
         q_ddot: q,
     };
     println!(
-        "{} {} {} {} {} {} {} {}",
+        "{} {} {} {} {} {} {} {} {}",
         leg(&q, &p.0),
         forward(&q, &SVector::repeat(n), &p),
         differential(&q_c, &q, &p),
@@ -122,6 +141,7 @@ fn main() {
         margins(&q_c, &p),
         step(&reference, &state, &q_c, &p, &options),
         cycle(&state, &q_c, &p, &options.fk),
+        tracked(&state, &q_c, &reference, &p, &options),
         <Rpr as Leg<3, 3>>::N_ACTIVE,
     );
 }

@@ -1,0 +1,98 @@
+//! The forward block N1 across the cycles of a control loop, keeping what
+//! one cycle leaves for the next.
+
+use nalgebra::{RealField, SVector};
+
+use crate::control::{ForwardBlock, JointState, block_at};
+use crate::error::{Input, KinematicsError, check_finite};
+use crate::mechanism::Mechanism;
+use crate::solve::{FkOptions, Newton, newton};
+
+/// N1 (eqs. 4-6), cycle after cycle: `(q_a, q̇_a, q̈_a) → (x, ẋ, ẍ)` with
+/// `J_c` and `J̇_c`, each cycle warm-started from the last.
+///
+/// What [`forward_block_warm`](crate::Control::forward_block_warm) computes
+/// (forward kinematics from the predictor `q_p + (∂q_p/∂q_a) Δq_a`, then
+/// `J_c` and `J̇_c` from the closure and factorisation it ended on), with the
+/// iteration's closure, factorisation and output kept in place from one
+/// cycle to the next instead of built, zeroed and returned by value each
+/// cycle: for a Stewart platform they are 16 KB, and moving them was a
+/// fifth of the cycle.
+///
+/// Keep one tracker per loop, in place. Nothing is allocated.
+#[derive(Clone, Debug)]
+pub struct Tracker<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+> where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    newton: Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
+    block: ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>,
+}
+
+impl<M, T, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
+    Tracker<M, T, K, NC, NA, NP, R>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    /// Starts tracking with N1 at `state`, forward kinematics from the
+    /// passive joints of `q_c_guess` (what
+    /// [`forward_block`](crate::Control::forward_block) computes).
+    pub fn new(
+        state: &JointState<T, NA>,
+        q_c_guess: &SVector<T, NC>,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<Self, KinematicsError<T>> {
+        check_state(state)?;
+        check_finite(q_c_guess.as_slice(), Input::JointValues)?;
+        let mut newton =
+            newton::<M, T, K, NC, NA, NP, R>(M::compose(&state.q, &M::passive(q_c_guess)), params);
+        let fk = newton.run(params, options)?;
+        let block = block_at::<M, T, K, NC, NA, NP, R>(state, &newton, fk, params, options)?;
+        Ok(Tracker { newton, block })
+    }
+
+    /// One control cycle: N1 at `state`, from the last cycle's answer.
+    ///
+    /// On an error the last answer stays (and [`block`](Tracker::block)
+    /// returns it): the next cycle starts from it.
+    pub fn step(
+        &mut self,
+        state: &JointState<T, NA>,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<&ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
+        check_state(state)?;
+        let last = &self.block.fk.q_c;
+        let q_p = M::passive(last) + self.block.differential.dqp_dqa * (state.q - M::active(last));
+        check_finite(q_p.as_slice(), Input::JointValues)?;
+        let guess = M::compose(&state.q, &q_p);
+        self.newton.start(guess, params);
+        let fk = self.newton.run(params, options)?;
+        self.block = block_at::<M, T, K, NC, NA, NP, R>(state, &self.newton, fk, params, options)?;
+        Ok(&self.block)
+    }
+
+    /// The last cycle's output.
+    pub fn block(&self) -> &ForwardBlock<T, M::Pose<T>, K, NC, NA, NP> {
+        &self.block
+    }
+}
+
+/// Joint values, rates and accelerations all finite.
+fn check_state<T: RealField + Copy, const NA: usize>(
+    state: &JointState<T, NA>,
+) -> Result<(), KinematicsError<T>> {
+    check_finite(state.q.as_slice(), Input::JointValues)?;
+    check_finite(state.q_dot.as_slice(), Input::JointRates)?;
+    check_finite(state.q_ddot.as_slice(), Input::JointRates)
+}
