@@ -56,6 +56,8 @@
 //! | `Rpr::jacobian_partials(&q, &params)` | `[SMatrix<T, m, n>; n]`, `∂J/∂q_k` |
 //! | `Rpr::jacobian_dot(&q, &q_dot, &params)` | `J̇ = Σ_k ∂J/∂q_k q̇_k` |
 //! | `Rpr::kinematics(&q, &q_dot, &params)` | [`LegKinematics`]: pose, `J` and `J̇` sharing every subexpression |
+//! | `Rpr::pose_and_jacobian(&q, &params)` | pose and `J` sharing every subexpression |
+//! | `Rpr::pose_and_jacobian_with(&q, &trig, &params)`, `Rpr::jacobian_dot_with(&q, &trig, &q_dot, &params)` | the same with the revolute joints' sines and cosines given ([`JointTrig`]): no `sin_cos` called, so that the functions evaluated at one configuration share them |
 //!
 //! The same functions implement [`Leg<m, n>`](Leg), so code can be generic
 //! over legs. Each function's rustdoc shows its closed form and operation
@@ -89,7 +91,12 @@
 //! | `inverse_kinematics(target, seed, params, options)` | each leg solved for the pose, typed [`IkStatus`] |
 //! | `singularities(q_c, params)` | `σ_min` and condition of `B_p` (Type II) and of the worst leg Jacobian (Type I) |
 //! | `closure(q_c, params)` | the residual `r` and `B` split into `B_a`, `B_p` (and `W_a`, `W_p`); `closure_matrix` puts `B` together |
-//! | `closure_rates(q_c, q_c_dot, dq_c, params)` | `Ḃ Q` and `Ẇ Q` for `Q = ∂q_c/∂q_a`, from the legs' `J̇` |
+//! | `closure_rates(q_c, trig, q_c_dot, dq_c, params)` | `Ḃ Q` and `Ẇ Q` for `Q = ∂q_c/∂q_a`, from the legs' `J̇` (`trig = trig(q_c)`, the joints' sines and cosines) |
+//!
+//! For a control loop, [`Control`] adds the blocks of the paper's Figures 2
+//! and 3 (N1, N2, the clamp, the control step, the torque mapping), and
+//! [`Tracker`] runs N1 cycle after cycle, each warm-started from the last,
+//! with its workspace kept in place.
 //!
 //! The active and passive joints are index maps ([`Mechanism::ACTIVE`],
 //! [`Mechanism::PASSIVE`]); `selection_active`/`selection_passive` build

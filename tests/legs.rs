@@ -5,7 +5,7 @@ mod common;
 
 use common::{Elem, Rng, TestPose, chain_pose, scale};
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_3, PI};
-use kinematics::{JointKind, Leg, PoseOf, TaskSpace};
+use kinematics::{JointKind, JointTrig, Leg, PoseOf, TaskSpace};
 use nalgebra::{SMatrix, SVector};
 
 // The paper's R-P-R leg, as the `three_rpr` example declares it.
@@ -279,7 +279,51 @@ where
         assert_eq!(fused.jacobian, jac);
         assert_eq!(fused.jacobian_dot, jac_dot);
         assert_eq!(fused.pose.iso(), pose.iso());
+
+        // With the joints' sines and cosines given: the same numbers.
+        let revolute = L::JOINTS.map(|j| j.kind == JointKind::Revolute);
+        let trig = JointTrig::of(&q, &revolute);
+        let (pose_with, jac_with) = L::pose_and_jacobian_with(&q, &trig, params);
+        assert_eq!(jac_with, jac);
+        assert_eq!(pose_with.iso(), pose.iso());
+        assert_eq!(L::jacobian_dot_with(&q, &trig, &q_dot, params), jac_dot);
     }
+}
+
+#[test]
+fn joint_trig_follows_steps_to_rounding() {
+    // Newton's steps move the sines and cosines by angle addition: after
+    // each of up to five steps, short (series) or long (`sin_cos`), they
+    // are within a few units in the last place of `sin_cos` at the new value.
+    let mut rng = Rng::new(77);
+    let mut worst = 0.0f64;
+    for _ in 0..2000 {
+        let mut q = SVector::<f64, 2>::new(rng.uniform(-PI, PI), rng.uniform(0.2, 2.0));
+        let mut trig = JointTrig::of(&q, &[true, false]);
+        assert_eq!((trig.sin[1], trig.cos[1]), (0.0, 1.0));
+        for step in 0..5 {
+            let d = match step {
+                0 => rng.uniform(-0.3, 0.3),
+                _ => rng.uniform(-1e-3, 1e-3) * 10f64.powi(-2 * step),
+            };
+            q[0] += d;
+            trig.shift(0, q[0], d);
+            let (s, c) = q[0].sin_cos();
+            worst = worst
+                .max((trig.sin[0] - s).abs())
+                .max((trig.cos[0] - c).abs());
+        }
+    }
+    assert!(worst <= 1e-15, "{worst:e}");
+    // Every step at the series' limit, both ways.
+    let mut trig = JointTrig::of(&SVector::<f64, 1>::new(0.7), &[true]);
+    let mut q = 0.7;
+    for k in 0..10 {
+        let d = if k % 2 == 0 { 1e-3 } else { -0.5e-3 };
+        q += d;
+        trig.shift(0, q, d);
+    }
+    assert!((trig.sin[0] - q.sin()).abs() <= 2e-15 && (trig.cos[0] - q.cos()).abs() <= 2e-15);
 }
 
 /// The f32 instantiation agrees with the f64 one.

@@ -11,7 +11,7 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use crate::leg::{Leg, PoseOf};
+use crate::leg::{JointTrig, Leg, PoseOf};
 use crate::pose::TaskPose;
 
 /// The assembled closure of a mechanism at `q_c`.
@@ -152,6 +152,7 @@ pub fn closure_first<
 >(
     c: &mut Closure<T, PoseOf<L, T, M, N>, K, NA, NP, R>,
     q: &SVector<T, N>,
+    trig: &JointTrig<T, N>,
     slot: LegSlot,
     params: &L::Params<T>,
     task: &[usize; K],
@@ -159,7 +160,7 @@ pub fn closure_first<
     L: Leg<M, N>,
     T: RealField + Copy,
 {
-    let (pose, jac) = L::pose_and_jacobian(q, params);
+    let (pose, jac) = L::pose_and_jacobian_with(q, trig, params);
     c.pose = pose;
     place::<L, T, M, N, K, K, NA, NP>(&mut c.w_a, &mut c.w_p, &jac, slot, task, 0, false);
     let mut first_row = 0;
@@ -187,6 +188,7 @@ pub fn closure_leg<
     c: &mut Closure<T, PoseOf<L, T, M, N>, K, NA, NP, R>,
     leg: usize,
     q: &SVector<T, N>,
+    trig: &JointTrig<T, N>,
     slot: LegSlot,
     params: &L::Params<T>,
     task: &[usize; K],
@@ -195,7 +197,7 @@ pub fn closure_leg<
     T: RealField + Copy,
     PoseOf<L, T, M, N>: TaskPose<T, M>,
 {
-    let (pose, jac) = L::pose_and_jacobian(q, params);
+    let (pose, jac) = L::pose_and_jacobian_with(q, trig, params);
     let first_row = leg.saturating_sub(1) * K;
     let e = c.pose.error(&pose);
     if let Some(block) = c.residual.as_mut_slice().get_mut(first_row..) {
@@ -220,6 +222,7 @@ pub fn leg_rates<
     const NA: usize,
 >(
     q_c: &SVector<T, NC>,
+    trig: &JointTrig<T, NC>,
     q_c_dot: &SVector<T, NC>,
     dq_c: &SMatrix<T, NC, NA>,
     offset: usize,
@@ -230,8 +233,9 @@ where
     L: Leg<M, N>,
     T: RealField + Copy,
 {
-    let jac_dot = L::jacobian_dot(
+    let jac_dot = L::jacobian_dot_with(
         &slice::<T, N, NC>(q_c, offset),
+        &slice_trig::<T, N, NC>(trig, offset),
         &slice::<T, N, NC>(q_c_dot, offset),
         params,
     );
@@ -279,6 +283,25 @@ pub fn slice<T: RealField + Copy, const N: usize, const NC: usize>(
         SVector::from_fn(|i, _| v[offset + i])
     } else {
         SVector::zeros()
+    }
+}
+
+/// The sines and cosines of `q_c[offset..offset + N]` (past the end: those
+/// of zero).
+pub fn slice_trig<T: RealField + Copy, const N: usize, const NC: usize>(
+    trig: &JointTrig<T, NC>,
+    offset: usize,
+) -> JointTrig<T, N> {
+    if offset + N <= NC {
+        JointTrig {
+            sin: SVector::from_fn(|i, _| trig.sin[offset + i]),
+            cos: SVector::from_fn(|i, _| trig.cos[offset + i]),
+        }
+    } else {
+        JointTrig {
+            sin: SVector::zeros(),
+            cos: SVector::repeat(T::one()),
+        }
     }
 }
 

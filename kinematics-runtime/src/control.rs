@@ -498,6 +498,7 @@ where
         &newton.closure,
         &newton.qr,
         &fk.q_c,
+        &newton.trig,
         Some(&state.q_dot),
         params,
         options.singular_threshold,

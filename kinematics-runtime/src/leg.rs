@@ -66,6 +66,62 @@ pub struct Joint {
     pub active: bool,
 }
 
+/// The sines and cosines of joint values: what the legs' closed forms take
+/// of their revolute joints. Computed once where a mechanism's legs are
+/// evaluated, they serve every function evaluated there (the closure and
+/// its rates), and follow the joints through a Newton step by
+/// [`shift`](JointTrig::shift) instead of new `sin_cos` calls.
+///
+/// Entries of prismatic joints are `0` and `1` and are never read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointTrig<T, const N: usize> {
+    /// `sin q_i` for each revolute joint `i`.
+    pub sin: SVector<T, N>,
+    /// `cos q_i` for each revolute joint `i`.
+    pub cos: SVector<T, N>,
+}
+
+/// Steps at most this long (radians) are taken by angle addition with a
+/// series for `sin δ` and `cos δ` (truncation under `δ⁷/5040 ≈ 2·10⁻²⁵`, far
+/// below rounding in `f64`); longer ones by `sin_cos` of the new value.
+const SERIES_STEP: f64 = 1e-3;
+
+impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
+    /// `sin q_i`, `cos q_i` of the joints flagged `revolute`.
+    pub fn of(q: &SVector<T, N>, revolute: &[bool; N]) -> Self {
+        let mut trig = JointTrig {
+            sin: SVector::<T, N>::zeros(),
+            cos: SVector::<T, N>::repeat(T::one()),
+        };
+        let slots = trig.sin.iter_mut().zip(trig.cos.iter_mut());
+        for ((s, c), (&q, _)) in slots.zip(q.iter().zip(revolute)).filter(|(_, (_, r))| **r) {
+            (*s, *c) = q.sin_cos();
+        }
+        trig
+    }
+
+    /// Joint `i` moved by `delta` to `to`: `sin(q + δ) = sin q cos δ + cos q sin δ`
+    /// and `cos(q + δ) = cos q cos δ − sin q sin δ` for a short step,
+    /// `sin_cos(to)` for a long one. Accurate to a few units in the last
+    /// place per step, and a forward kinematics solve takes few steps.
+    pub fn shift(&mut self, i: usize, to: T, delta: T) {
+        let (Some(sin), Some(cos)) = (self.sin.get_mut(i), self.cos.get_mut(i)) else {
+            return;
+        };
+        let (s, c) = (*sin, *cos);
+        (*sin, *cos) = if delta.abs() <= nalgebra::convert::<f64, T>(SERIES_STEP) {
+            let d2 = delta * delta;
+            let k = |v: f64| nalgebra::convert::<f64, T>(v);
+            let sin_d = delta * (T::one() - d2 / k(6.0) * (T::one() - d2 / k(20.0)));
+            let cos_d =
+                T::one() - d2 / k(2.0) * (T::one() - d2 / k(12.0) * (T::one() - d2 / k(30.0)));
+            (s * cos_d + c * sin_d, c * cos_d - s * sin_d)
+        } else {
+            to.sin_cos()
+        };
+    }
+}
+
 /// Pose, Jacobian and Jacobian time derivative of a leg, computed together.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LegKinematics<T, P, const M: usize, const N: usize> {
@@ -130,6 +186,30 @@ pub trait Leg<const M: usize, const N: usize> {
         q_dot: &SVector<T, N>,
         params: &Self::Params<T>,
     ) -> SMatrix<T, M, N>;
+
+    /// [`pose_and_jacobian`](Leg::pose_and_jacobian) with the sines and
+    /// cosines of the revolute joints given (`trig` must be those of `q`):
+    /// no `sin_cos` is called.
+    fn pose_and_jacobian_with<T: RealField + Copy>(
+        q: &SVector<T, N>,
+        trig: &JointTrig<T, N>,
+        params: &Self::Params<T>,
+    ) -> (PoseOf<Self, T, M, N>, SMatrix<T, M, N>) {
+        let _ = trig;
+        Self::pose_and_jacobian(q, params)
+    }
+
+    /// [`jacobian_dot`](Leg::jacobian_dot) with the sines and cosines of the
+    /// revolute joints given (`trig` must be those of `q`).
+    fn jacobian_dot_with<T: RealField + Copy>(
+        q: &SVector<T, N>,
+        trig: &JointTrig<T, N>,
+        q_dot: &SVector<T, N>,
+        params: &Self::Params<T>,
+    ) -> SMatrix<T, M, N> {
+        let _ = trig;
+        Self::jacobian_dot(q, q_dot, params)
+    }
 
     /// Pose, `J_j` and `J̇_j` in one call that shares every subexpression.
     fn kinematics<T: RealField + Copy>(

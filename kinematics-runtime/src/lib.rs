@@ -29,7 +29,7 @@ pub use closure::{Closure, ClosureRates, LegSlot};
 pub use control::Control;
 pub use error::{Input, KinematicsError};
 pub use leg::{
-    Joint, JointKind, Leg, LegKinematics, Planar, PoseOf, SpaceKind, Spatial, TaskSpace,
+    Joint, JointKind, JointTrig, Leg, LegKinematics, Planar, PoseOf, SpaceKind, Spatial, TaskSpace,
 };
 pub use mechanism::{Differential, LegConditioning, Mechanism, SingularityReport};
 pub use pose::{PlanarPose, SpatialPose, TaskPose, log_so3, wrap_angle};
@@ -42,7 +42,9 @@ pub use tracker::Tracker;
 /// Paths used by generated code. Not part of the public API.
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::closure::{assemble_rates, closure_first, closure_leg, leg_rates, slice};
+    pub use crate::closure::{
+        assemble_rates, closure_first, closure_leg, leg_rates, slice, slice_trig,
+    };
     pub use crate::solve::{leg_ik, leg_jacobian_conditioning};
     pub use nalgebra;
 

@@ -16,7 +16,7 @@ use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::closure::{Closure, ClosureRates, select};
 use crate::error::{Input, KinematicsError};
-use crate::leg::SpaceKind;
+use crate::leg::{JointTrig, SpaceKind};
 use crate::linalg::{BlockQr, Conditioning, LegBlocks, conditioning};
 use crate::solve::{self, FkOptions, ForwardKinematics, IkOptions, InverseKinematics, LegsIk};
 
@@ -83,26 +83,44 @@ pub trait Mechanism<
     /// Index in `q_c` of each leg's first joint (the maps `S_j`).
     const LEG_OFFSETS: &'static [usize];
 
+    /// Which joints of `q_c` are revolute (those whose sines and cosines
+    /// the legs take, [`JointTrig`]).
+    const REVOLUTE: [bool; NC];
+
+    /// The sines and cosines of the revolute joints of `q_c`, which every
+    /// leg function evaluated at `q_c` shares.
+    fn trig<T: RealField + Copy>(q_c: &SVector<T, NC>) -> JointTrig<T, NC> {
+        JointTrig::of(q_c, &Self::REVOLUTE)
+    }
+
     /// Evaluates every leg at `q_c` and assembles the closure: `r`, `B_a`,
     /// `B_p`, `W_a`, `W_p`.
     fn closure<T: RealField + Copy>(
         q_c: &SVector<T, NC>,
         params: &Self::Params<T>,
-    ) -> Closure<T, Self::Pose<T>, K, NA, NP, R>;
+    ) -> Closure<T, Self::Pose<T>, K, NA, NP, R> {
+        let mut c = Closure::zeroed(Self::Pose::<T>::default());
+        Self::closure_into(q_c, &Self::trig(q_c), params, &mut c);
+        c
+    }
 
-    /// [`closure`](Mechanism::closure) in place: fills the blocks that
-    /// depend on `q_c` and leaves the structural zeros of `c` as they are
-    /// (start from a closure this mechanism made).
+    /// [`closure`](Mechanism::closure) in place, from the sines and cosines
+    /// `trig` of `q_c`'s revolute joints: fills the blocks that depend on
+    /// `q_c` and leaves the structural zeros of `c` as they are (start from
+    /// a closure this mechanism made).
     fn closure_into<T: RealField + Copy>(
         q_c: &SVector<T, NC>,
+        trig: &JointTrig<T, NC>,
         params: &Self::Params<T>,
         c: &mut Closure<T, Self::Pose<T>, K, NA, NP, R>,
     );
 
     /// The closure's rates `Ḃ Q` and `Ẇ Q` along `q̇_c`, for
-    /// `Q = dq_c = ∂q_c/∂q_a`, from each leg's `J̇`.
+    /// `Q = dq_c = ∂q_c/∂q_a`, from each leg's `J̇` (`trig` the sines and
+    /// cosines of `q_c`).
     fn closure_rates<T: RealField + Copy>(
         q_c: &SVector<T, NC>,
+        trig: &JointTrig<T, NC>,
         q_c_dot: &SVector<T, NC>,
         dq_c: &SMatrix<T, NC, NA>,
         params: &Self::Params<T>,
@@ -256,19 +274,23 @@ pub trait Mechanism<
         if let Some(v) = q_a_dot {
             crate::error::check_finite(v.as_slice(), Input::JointRates)?;
         }
-        let c = Self::closure(q_c, params);
+        let trig = Self::trig(q_c);
+        let mut c = Closure::zeroed(Self::Pose::<T>::default());
+        Self::closure_into(q_c, &trig, params, &mut c);
         crate::error::check_finite(c.b_a.as_slice(), Input::Parameters)?;
         crate::error::check_finite(c.b_p.as_slice(), Input::Parameters)?;
         let qr = Self::factor(&c.b_p);
-        Self::differential_of(&c, &qr, q_c, q_a_dot, params, singular_threshold)
+        Self::differential_of(&c, &qr, q_c, &trig, q_a_dot, params, singular_threshold)
     }
 
     /// [`differential`](Mechanism::differential) from the closure at `q_c`
-    /// and its factored `B_p`, already at hand after forward kinematics.
+    /// and its factored `B_p`, already at hand after forward kinematics
+    /// (with `trig`, the sines and cosines of `q_c`).
     fn differential_of<T: RealField + Copy>(
         c: &Closure<T, Self::Pose<T>, K, NA, NP, R>,
         qr: &BlockQr<T, Self, K, R, NP>,
         q_c: &SVector<T, NC>,
+        trig: &JointTrig<T, NC>,
         q_a_dot: Option<&SVector<T, NA>>,
         params: &Self::Params<T>,
         singular_threshold: T,
@@ -294,7 +316,7 @@ pub trait Mechanism<
                 let q_p_dot = -(m * q_a_dot);
                 let q_c_dot = Self::compose(q_a_dot, &q_p_dot);
                 let dq_c = Self::compose_columns(&-m);
-                let rates = Self::closure_rates(q_c, &q_c_dot, &dq_c, params);
+                let rates = Self::closure_rates(q_c, trig, &q_c_dot, &dq_c, params);
                 // B Q = 0 along the motion: B_p Ṁ = Ḃ Q for Q̇ = [0; −Ṁ], and
                 // J̇_c = Ẇ Q − W_p Ṁ.
                 let m_dot = qr.solve(&rates.b_q);

@@ -6,7 +6,7 @@ use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::closure::{Closure, slice};
 use crate::error::{Input, KinematicsError, check_finite};
-use crate::leg::{JointKind, Leg, PoseOf};
+use crate::leg::{JointKind, JointTrig, Leg, PoseOf};
 use crate::linalg::{BlockQr, Conditioning, Qr, conditioning};
 use crate::mechanism::{LegConditioning, Mechanism};
 use crate::pose::{TaskPose, wrap_angle};
@@ -103,6 +103,8 @@ pub(crate) struct Newton<
     T: RealField + Copy,
 {
     pub(crate) q_c: SVector<T, NC>,
+    /// The sines and cosines of `q_c`'s revolute joints.
+    pub(crate) trig: JointTrig<T, NC>,
     pub(crate) closure: Closure<T, P, K, NA, NP, R>,
     pub(crate) qr: BlockQr<T, M, K, R, NP>,
 }
@@ -128,6 +130,7 @@ where
 {
     let mut newton = Newton {
         q_c,
+        trig: JointTrig::of(&q_c, &[false; NC]),
         closure: Closure::zeroed(M::Pose::<T>::default()),
         qr: BlockQr::zeroed(),
     };
@@ -145,7 +148,8 @@ where
     /// Starts again from `q_c`: the closure there, evaluated and factored.
     pub(crate) fn start(&mut self, q_c: SVector<T, NC>, params: &M::Params<T>) {
         self.q_c = q_c;
-        M::closure_into(&self.q_c, params, &mut self.closure);
+        self.trig = M::trig(&q_c);
+        M::closure_into(&self.q_c, &self.trig, params, &mut self.closure);
         self.qr.refactor(&self.closure.b_p);
     }
 
@@ -183,10 +187,13 @@ where
             for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
                 if let Some(slot) = self.q_c.get_mut(at) {
                     *slot -= d;
+                    if M::REVOLUTE.get(at) == Some(&true) {
+                        self.trig.shift(at, *slot, -d);
+                    }
                 }
             }
             iterations += 1;
-            M::closure_into(&self.q_c, params, &mut self.closure);
+            M::closure_into(&self.q_c, &self.trig, params, &mut self.closure);
             self.qr.refactor(&self.closure.b_p);
         };
         // Singular only if σ_min(B_p) < threshold; the QR diagonal bounds

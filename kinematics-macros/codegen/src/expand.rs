@@ -89,9 +89,10 @@ pub(crate) fn op_counts(
                 &f.roots,
                 model.joints.len(),
                 model.params.len(),
+                f.trig_given,
             )
             .counts;
-            let naive = emit::naive_counts(&exprs.graph, &f.roots);
+            let naive = emit::naive_counts(&exprs.graph, &f.roots, f.trig_given);
             (f.name, ops(generated), ops(naive))
         })
         .collect())

@@ -52,6 +52,29 @@ impl Body<'_> {
             });
             out.extend(quote!(let [[#(#rate_pats),*]] = q_dot.data.0;));
         }
+        if s.trig_given {
+            // The joints' sines and cosines the body reads, from `trig`.
+            let read = |sine: bool, j: usize| {
+                let (sin, cos) = s.trig_used[j];
+                if sine { sin } else { cos }
+            };
+            let n = self.model.joints.len();
+            if !(0..n).any(|j| read(true, j) || read(false, j)) {
+                out.extend(quote!(let _ = trig;));
+            }
+            for (sine, field) in [(true, quote!(sin)), (false, quote!(cos))] {
+                if (0..n).any(|j| read(sine, j)) {
+                    let pats = (0..n).map(|j| {
+                        if read(sine, j) {
+                            self.trig(sine, Stem::Joint(j)).into_token_stream()
+                        } else {
+                            quote!(_)
+                        }
+                    });
+                    out.extend(quote!(let [[#(#pats),*]] = trig.#field.data.0;));
+                }
+            }
+        }
         let used: Vec<&Ident> = self
             .model
             .params

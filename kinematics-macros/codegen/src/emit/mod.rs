@@ -27,6 +27,8 @@ pub(crate) struct Function {
     summary: &'static str,
     pub(crate) roots: Vec<ExprId>,
     rates: bool,
+    /// Takes the joints' sines and cosines (`trig: &JointTrig<T, N>`).
+    pub(crate) trig_given: bool,
     /// Formulas shown in the docs, or none for the big derivative tensors.
     formulas: Vec<(String, ExprId)>,
 }
@@ -55,11 +57,12 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     let mat_ty = quote!(#na::SMatrix<T, #m, #n>);
     let sig_q = quote!(q: &#na::SVector<T, #n>);
     let sig_qd = quote!(q_dot: &#na::SVector<T, #n>);
+    let sig_trig = quote!(trig: &#krate::JointTrig<T, #n>);
 
     let g = &exprs.graph;
     let mut fns = Vec::new();
     for f in functions(model, exprs, symbols) {
-        let schedule = Schedule::plan(g, &f.roots, n_joints, model.params.len());
+        let schedule = Schedule::plan(g, &f.roots, n_joints, model.params.len(), f.trig_given);
         let body = Body {
             graph: g,
             schedule: &schedule,
@@ -69,10 +72,10 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
         let prologue = body.prologue(f.rates);
         let (ret_ty, value) = match f.name {
             "pose" => (pose_ty.clone(), pose_value(model, &body, &exprs.pose, &na)),
-            "jacobian" | "jacobian_dot" => {
+            "jacobian" | "jacobian_dot" | "jacobian_dot_with" => {
                 (mat_ty.clone(), matrix_value(&body, &f.roots, rows, &na))
             }
-            "pose_and_jacobian" => {
+            "pose_and_jacobian" | "pose_and_jacobian_with" => {
                 let pose = pose_value(model, &body, &exprs.pose, &na);
                 let jac = matrix_value(&body, &exprs.jacobian, rows, &na);
                 (quote!((#pose_ty, #mat_ty)), quote!((#pose, #jac)))
@@ -109,10 +112,11 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
         doc.push(docs::counts(&schedule.counts));
         let doc = spaced(&doc);
         let fname = format_ident!("{}", f.name);
+        let trig = f.trig_given.then(|| quote!(#sig_trig,));
         let args = if f.rates {
-            quote!(#sig_q, #sig_qd,)
+            quote!(#sig_q, #trig #sig_qd,)
         } else {
-            quote!(#sig_q,)
+            quote!(#sig_q, #trig)
         };
         fns.push(quote! {
             #(#[doc = #doc])*
@@ -137,14 +141,20 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     });
     let n_active = model.joints.iter().filter(|j| j.active).count();
     let active_flags = model.joints.iter().map(|j| j.active);
+    let revolute_flags = model.joints.iter().map(|j| j.kind == JointKind::Revolute);
     let name_str = name.to_string();
     let leg_doc = spaced(&leg_summary(model, symbols));
     let forward = |f: &str, rates: bool, ret: TokenStream| {
+        let (trig, trig_call) = if f.ends_with("_with") {
+            (quote!(#sig_trig,), quote!(trig,))
+        } else {
+            (TokenStream::new(), TokenStream::new())
+        };
         let f = format_ident!("{}", f);
         let (args, call) = if rates {
-            (quote!(#sig_q, #sig_qd,), quote!(q, q_dot,))
+            (quote!(#sig_q, #trig #sig_qd,), quote!(q, #trig_call q_dot,))
         } else {
-            (quote!(#sig_q,), quote!(q,))
+            (quote!(#sig_q, #trig), quote!(q, #trig_call))
         };
         quote! {
             #[inline]
@@ -159,6 +169,8 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
         forward("pose_and_jacobian", false, quote!((#pose_ty, #mat_ty))),
         forward("jacobian_partials", false, quote!([#mat_ty; #n])),
         forward("jacobian_dot", true, mat_ty.clone()),
+        forward("pose_and_jacobian_with", false, quote!((#pose_ty, #mat_ty))),
+        forward("jacobian_dot_with", true, mat_ty.clone()),
         forward(
             "kinematics",
             true,
@@ -211,6 +223,8 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             pub const TASK_ROWS: usize = #m;
             /// Which joints are active, in chain order.
             pub const ACTIVE: [bool; #n] = [#(#active_flags),*];
+            /// Which joints are revolute, in chain order.
+            pub const REVOLUTE: [bool; #n] = [#(#revolute_flags),*];
 
             #(#fns)*
             #closed_form
@@ -275,6 +289,7 @@ pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Funct
             summary: "Forward kinematics `F(q)`: the pose of the leg's end frame in the base frame.",
             roots: e.pose.clone(),
             rates: false,
+            trig_given: false,
             formulas: pose_labels
                 .into_iter()
                 .zip(e.pose.iter().copied())
@@ -292,6 +307,7 @@ pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Funct
             },
             roots: e.jacobian.clone(),
             rates: false,
+            trig_given: false,
             formulas: jac_formulas,
         },
         Function {
@@ -299,6 +315,7 @@ pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Funct
             summary: "The partial derivatives `∂J/∂q_k`, one matrix per joint `k`, in joint order.",
             roots: e.partials.iter().flatten().copied().collect(),
             rates: false,
+            trig_given: false,
             formulas: Vec::new(),
         },
         Function {
@@ -306,13 +323,31 @@ pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Funct
             summary: "The time derivative `J̇(q, q̇) = Σ_k ∂J/∂q_k q̇_k`, contracted symbolically: no `∂J/∂q_k` is formed.",
             roots: e.jacobian_dot.clone(),
             rates: true,
+            trig_given: false,
             formulas: Vec::new(),
         },
         Function {
             name: "pose_and_jacobian",
             summary: "Pose and `J` in one call, sharing every subexpression (one `sin_cos` per angle, not two).",
-            roots: pose_jacobian,
+            roots: pose_jacobian.clone(),
             rates: false,
+            trig_given: false,
+            formulas: Vec::new(),
+        },
+        Function {
+            name: "pose_and_jacobian_with",
+            summary: "[`pose_and_jacobian`](Self::pose_and_jacobian) with the revolute joints' sines and cosines given in `trig` (those of `q`): no `sin_cos` of a joint is called.",
+            roots: pose_jacobian.clone(),
+            rates: false,
+            trig_given: true,
+            formulas: Vec::new(),
+        },
+        Function {
+            name: "jacobian_dot_with",
+            summary: "[`jacobian_dot`](Self::jacobian_dot) with the revolute joints' sines and cosines given in `trig` (those of `q`).",
+            roots: e.jacobian_dot.clone(),
+            rates: true,
+            trig_given: true,
             formulas: Vec::new(),
         },
         Function {
@@ -320,6 +355,7 @@ pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Funct
             summary: "Pose, `J` and `J̇` in one call, sharing every subexpression.",
             roots: fused,
             rates: true,
+            trig_given: false,
             formulas: Vec::new(),
         },
     ]

@@ -40,6 +40,7 @@ pub(crate) enum Let {
         name: String,
     },
     /// `let (sin_a, cos_a) = a.sin_cos();` (or only one of them when only one is used).
+    /// A joint's, in a function that takes them, is read from its `trig` argument instead.
     Trig {
         angle: ExprId,
         sin: bool,
@@ -70,17 +71,41 @@ pub(crate) struct Schedule {
     pub(crate) joints_used: Vec<bool>,
     pub(crate) rates_used: Vec<bool>,
     pub(crate) params_used: Vec<bool>,
+    /// Whether the joints' sines and cosines are given (the `_with`
+    /// functions): then no `sin_cos` of a joint is called, and a joint whose
+    /// value only feeds its sine and cosine is not read.
+    pub(crate) trig_given: bool,
+    /// The joints whose sine (`.0`) or cosine (`.1`) the function reads from `trig`.
+    pub(crate) trig_used: Vec<(bool, bool)>,
 }
 
 impl Schedule {
-    /// Plans the function computing `roots`.
-    pub(crate) fn plan(g: &Graph, roots: &[ExprId], n_joints: usize, n_params: usize) -> Schedule {
+    /// Plans the function computing `roots`; `trig_given` when it takes the
+    /// joints' sines and cosines as an argument.
+    pub(crate) fn plan(
+        g: &Graph,
+        roots: &[ExprId],
+        n_joints: usize,
+        n_params: usize,
+        trig_given: bool,
+    ) -> Schedule {
         let live = g.reachable(roots);
         let mut uses = vec![0usize; g.len()];
         let mut trig_arg = vec![false; g.len()];
+        // Joints read other than through a given sine or cosine.
+        let mut read = vec![false; n_joints];
+        let joint = |id: ExprId| match g.node(id) {
+            Node::Joint(j) => Some(j as usize),
+            _ => None,
+        };
         for id in g.ids().filter(|id| live[id.index()]) {
+            let given = trig_given
+                && matches!(g.node(id), Node::Sin(u) | Node::Cos(u) if joint(u).is_some());
             for c in g.children(id) {
                 uses[c.index()] += 1;
+                if let (false, Some(j)) = (given, joint(c)) {
+                    read[j] = true;
+                }
             }
             if let Node::Sin(u) | Node::Cos(u) = g.node(id) {
                 trig_arg[u.index()] = true;
@@ -88,6 +113,9 @@ impl Schedule {
         }
         for r in roots {
             uses[r.index()] += 2;
+            if let Some(j) = joint(*r) {
+                read[j] = true;
+            }
         }
 
         let mut s = Schedule {
@@ -97,6 +125,8 @@ impl Schedule {
             joints_used: vec![false; n_joints],
             rates_used: vec![false; n_joints],
             params_used: vec![false; n_params],
+            trig_given,
+            trig_used: vec![(false, false); n_joints],
         };
         let mut n_consts = 0;
         let mut n_temps = 0;
@@ -104,7 +134,7 @@ impl Schedule {
             let i = id.index();
             match g.node(id) {
                 Node::Joint(j) => {
-                    s.joints_used[j as usize] = true;
+                    s.joints_used[j as usize] = !trig_given || read[j as usize];
                     s.names[i] = Some(Name::Joint(j as usize));
                 }
                 Node::Rate(j) => {
@@ -176,6 +206,11 @@ impl Schedule {
                 self.names[id.index()] = Some(Name::Trig { sine, stem });
             }
         }
+        if let (true, Stem::Joint(j)) = (self.trig_given, stem) {
+            // Read from the `trig` argument at the top of the function.
+            self.trig_used[j] = (sin.is_some(), cos.is_some());
+            return;
+        }
         self.counts.sin_cos += 1;
         self.lets.push(Let::Trig {
             angle,
@@ -192,8 +227,9 @@ impl Schedule {
 }
 
 /// The counts of a naive expansion of `roots`: every use of a
-/// subexpression recomputed, every `sin` and `cos` a call of its own.
-pub(crate) fn naive_counts(g: &Graph, roots: &[ExprId]) -> OpCounts {
+/// subexpression recomputed, every `sin` and `cos` a call of its own
+/// (except a joint's when `trig_given`).
+pub(crate) fn naive_counts(g: &Graph, roots: &[ExprId], trig_given: bool) -> OpCounts {
     // Per node, the operations of its whole tree (saturating: trees of the
     // larger legs are astronomically big when unshared).
     let mut tree: Vec<OpCounts> = vec![OpCounts::default(); g.len()];
@@ -208,7 +244,10 @@ pub(crate) fn naive_counts(g: &Graph, roots: &[ExprId]) -> OpCounts {
             c.neg = c.neg.saturating_add(t.neg);
         }
         match g.node(id) {
-            Node::Sin(_) | Node::Cos(_) => c.sin_cos = c.sin_cos.saturating_add(1),
+            // A joint's sine and cosine are free when given.
+            Node::Sin(u) | Node::Cos(u) if !(trig_given && matches!(g.node(u), Node::Joint(_))) => {
+                c.sin_cos = c.sin_cos.saturating_add(1);
+            }
             Node::Add(..) | Node::Sub(..) => c.add = c.add.saturating_add(1),
             Node::Mul(..) => c.mul = c.mul.saturating_add(1),
             Node::Neg(_) => c.neg = c.neg.saturating_add(1),

@@ -108,6 +108,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             /// Closure equations: task rows for each leg after the first.
             pub const CLOSURE_ROWS: usize = #k * (#nl - 1);
             const ACTIVE_FLAGS: [bool; #name::N_JOINTS] = #pv::concat_flags::<{ #name::N_JOINTS }>(&[#(&#legs::ACTIVE),*]);
+            const REVOLUTE_FLAGS: [bool; #name::N_JOINTS] = #pv::concat_flags::<{ #name::N_JOINTS }>(&[#(&#legs::REVOLUTE),*]);
         }
 
         #checks
@@ -125,40 +126,34 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             const ACTIVE: [usize; #name::N_ACTIVE] = #pv::indices::<#nc, { #name::N_ACTIVE }>(&#name::ACTIVE_FLAGS, true);
             const PASSIVE: [usize; #name::N_PASSIVE] = #pv::indices::<#nc, { #name::N_PASSIVE }>(&#name::ACTIVE_FLAGS, false);
             const TASK: [usize; #name::TASK_ROWS] = [#(#task_rows),*];
+            const REVOLUTE: [bool; #name::N_JOINTS] = #name::REVOLUTE_FLAGS;
             const LEG_OFFSETS: &'static [usize] = &[#(#offsets),*];
-
-            fn closure<T: #na::RealField + Copy>(
-                q_c: &#na::SVector<T, #nc>,
-                params: &#params<T>,
-            ) -> #krate::Closure<T, #pose, #kk, #na_, #np_, #r> {
-                let mut c = #krate::Closure::zeroed(<#pose as ::core::default::Default>::default());
-                <Self as #krate::Mechanism<#sizes>>::closure_into(q_c, params, &mut c);
-                c
-            }
 
             fn closure_into<T: #na::RealField + Copy>(
                 q_c: &#na::SVector<T, #nc>,
+                trig: &#krate::JointTrig<T, #nc>,
                 params: &#params<T>,
                 c: &mut #krate::Closure<T, #pose, #kk, #na_, #np_, #r>,
             ) {
                 let task = <Self as #krate::Mechanism<#sizes>>::TASK;
                 #pv::closure_first::<#first, T, #m, #first_n, #kk, #na_, #np_, #r>(
-                    c, &#pv::slice::<T, #first_n, #nc>(q_c, #first_offset), #first_slot, &params.0, &task,
+                    c, &#pv::slice::<T, #first_n, #nc>(q_c, #first_offset), &#pv::slice_trig::<T, #first_n, #nc>(trig, #first_offset), #first_slot, &params.0, &task,
                 );
                 #(#pv::closure_leg::<#rest, T, #m, #rest_n, #kk, #na_, #np_, #r>(
-                    c, #rest_idx, &#pv::slice::<T, #rest_n, #nc>(q_c, #rest_offsets), #rest_slots, &params.#rest_idx, &task,
+                    c, #rest_idx, &#pv::slice::<T, #rest_n, #nc>(q_c, #rest_offsets), &#pv::slice_trig::<T, #rest_n, #nc>(trig, #rest_offsets), #rest_slots, &params.#rest_idx, &task,
                 );)*
             }
 
             fn closure_rates<T: #na::RealField + Copy>(
                 q_c: &#na::SVector<T, #nc>,
+                trig: &#krate::JointTrig<T, #nc>,
                 q_c_dot: &#na::SVector<T, #nc>,
                 dq_c: &#na::SMatrix<T, #nc, #na_>,
                 params: &#params<T>,
             ) -> #krate::ClosureRates<T, #kk, #na_, #r> {
                 let task = <Self as #krate::Mechanism<#sizes>>::TASK;
-                let first = #pv::leg_rates::<#first, T, #m, #first_n, #kk, #nc, #na_>(q_c, q_c_dot, dq_c, #first_offset, &params.0, &task);
-                let others = [#(#pv::leg_rates::<#rest, T, #m, #rest_n, #kk, #nc, #na_>(q_c, q_c_dot, dq_c, #rest_offsets, &params.#rest_idx, &task)),*];
+                let first = #pv::leg_rates::<#first, T, #m, #first_n, #kk, #nc, #na_>(q_c, trig, q_c_dot, dq_c, #first_offset, &params.0, &task);
+                let others = [#(#pv::leg_rates::<#rest, T, #m, #rest_n, #kk, #nc, #na_>(q_c, trig, q_c_dot, dq_c, #rest_offsets, &params.#rest_idx, &task)),*];
                 #pv::assemble_rates::<T, #kk, #na_, #r, #n_rest>(&first, &others)
             }
 

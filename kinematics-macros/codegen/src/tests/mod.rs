@@ -44,9 +44,19 @@ fn expansion_is_deterministic() {
 fn one_sin_cos_per_joint_angle() {
     let ur5 = expand(ur5());
     let functions: Vec<&str> = ur5.split("pub fn ").skip(1).collect();
-    // pose, jacobian, pose_and_jacobian, jacobian_partials, jacobian_dot, kinematics.
-    assert_eq!(functions.len(), 6);
+    // pose, jacobian, jacobian_partials, jacobian_dot, pose_and_jacobian,
+    // the two `_with` functions, kinematics.
+    assert_eq!(functions.len(), 8);
     for f in &functions {
+        if f.split('<')
+            .next()
+            .is_some_and(|name| name.ends_with("_with"))
+        {
+            // The sines and cosines come in `trig`.
+            assert!(!f.contains("sin_cos()"), "{}", &f[..30]);
+            assert!(f.contains("trig.sin.data.0") && f.contains("trig.cos.data.0"));
+            continue;
+        }
         for q in 1..=6 {
             let calls = f.matches(&format!("q{q}.sin_cos()")).count();
             assert!(
@@ -101,7 +111,7 @@ fn sharing_cuts_the_operation_count() {
         ("UR5", ur5(), 3),
     ] {
         let counts = crate::leg_op_counts(tokens).unwrap_or_default();
-        assert_eq!(counts.len(), 6);
+        assert_eq!(counts.len(), 8);
         for (function, generated, naive) in counts {
             let (g, n) = (
                 generated.arithmetic() + generated.sin_cos,
