@@ -304,7 +304,7 @@ fn joint_trig_follows_steps_to_rounding() {
         for step in 0..5 {
             let d = match step {
                 0 => rng.uniform(-0.3, 0.3),
-                _ => rng.uniform(-1e-3, 1e-3) * 10f64.powi(-2 * step),
+                _ => rng.uniform(-1e-3, 1e-3) * 10f64.powi(-step),
             };
             q[0] += d;
             trig.shift(0, q[0], d);
@@ -319,7 +319,7 @@ fn joint_trig_follows_steps_to_rounding() {
     let mut trig = JointTrig::of(&SVector::<f64, 1>::new(0.7), &[true]);
     let mut q = 0.7;
     for k in 0..10 {
-        let d = if k % 2 == 0 { 1e-3 } else { -0.5e-3 };
+        let d = if k % 2 == 0 { 1e-4 } else { -0.5e-4 };
         q += d;
         trig.shift(0, q, d);
     }

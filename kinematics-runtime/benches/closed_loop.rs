@@ -123,6 +123,20 @@ fn three_rpr(c: &mut Criterion) {
     g.bench_function("N1 warm: FK + J_c + J̇_c in one forward_block_warm", |b| {
         b.iter(|| ThreeRpr::forward_block_warm(black_box(&state), &previous, &params, &opts))
     });
+    // The same cycle through a tracker, back and forth between the two
+    // actuator states: every cycle the same move from the last answer.
+    let mut tracker =
+        ThreeRpr::tracker(&last, &q_c, &params, &opts).unwrap_or_else(|_| unreachable!());
+    let mut forth = false;
+    g.bench_function("N1 by a Tracker (workspace kept between cycles)", |b| {
+        b.iter(|| {
+            forth = !forth;
+            let s = if forth { &state } else { &last };
+            tracker
+                .step(black_box(s), &params, &opts)
+                .map(|f| f.state.velocity)
+        })
+    });
     g.bench_function("control step (N1 + clamp + N2)", |b| {
         b.iter(|| ThreeRpr::control_step(black_box(&reference), &state, &q_c, &params, &options))
     });
@@ -212,6 +226,20 @@ fn stewart(c: &mut Criterion) {
         Stewart::forward_block(&last, &q_c, &params, &opts).unwrap_or_else(|_| unreachable!());
     g.bench_function("N1 warm: FK + J_c + J̇_c in one forward_block_warm", |b| {
         b.iter(|| Stewart::forward_block_warm(black_box(&state), &previous, &params, &opts))
+    });
+    // The same cycle through a tracker, back and forth between the two
+    // actuator states: every cycle the same move from the last answer.
+    let mut tracker =
+        Stewart::tracker(&last, &q_c, &params, &opts).unwrap_or_else(|_| unreachable!());
+    let mut forth = false;
+    g.bench_function("N1 by a Tracker (workspace kept between cycles)", |b| {
+        b.iter(|| {
+            forth = !forth;
+            let s = if forth { &state } else { &last };
+            tracker
+                .step(black_box(s), &params, &opts)
+                .map(|f| f.state.velocity)
+        })
     });
     g.bench_function("control step (N1 + clamp + N2)", |b| {
         b.iter(|| Stewart::control_step(black_box(&reference), &state, &q_c, &params, &options))

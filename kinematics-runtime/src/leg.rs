@@ -81,10 +81,12 @@ pub struct JointTrig<T, const N: usize> {
     pub cos: SVector<T, N>,
 }
 
-/// Steps at most this long (radians) are taken by angle addition with a
-/// series for `sin δ` and `cos δ` (truncation under `δ⁷/5040 ≈ 2·10⁻²⁵`, far
-/// below rounding in `f64`); longer ones by `sin_cos` of the new value.
-const SERIES_STEP: f64 = 1e-3;
+/// Steps at most this long (radians) are taken by angle addition with
+/// `sin δ ≈ δ − δ³/6` and `cos δ ≈ 1 − δ²/2`, whose truncation (`δ⁵/120`
+/// and `δ⁴/24`, under `10⁻¹⁸` relative) is below rounding in `f64`;
+/// longer ones by `sin_cos` of the new value. Between control cycles
+/// Newton's steps are far shorter.
+const SERIES_STEP: f64 = 1e-4;
 
 impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
     /// `sin q_i`, `cos q_i` of the joints flagged `revolute`.
@@ -111,10 +113,8 @@ impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
         let (s, c) = (*sin, *cos);
         (*sin, *cos) = if delta.abs() <= nalgebra::convert::<f64, T>(SERIES_STEP) {
             let d2 = delta * delta;
-            let k = |v: f64| nalgebra::convert::<f64, T>(v);
-            let sin_d = delta * (T::one() - d2 / k(6.0) * (T::one() - d2 / k(20.0)));
-            let cos_d =
-                T::one() - d2 / k(2.0) * (T::one() - d2 / k(12.0) * (T::one() - d2 / k(30.0)));
+            let sin_d = delta - delta * d2 * nalgebra::convert::<f64, T>(1.0 / 6.0);
+            let cos_d = T::one() - d2 * nalgebra::convert::<f64, T>(0.5);
             (s * cos_d + c * sin_d, c * cos_d - s * sin_d)
         } else {
             to.sin_cos()
