@@ -466,8 +466,8 @@ where
     check_finite(state.q_ddot.as_slice(), Input::JointRates)?;
     check_finite(state.q.as_slice(), Input::JointValues)?;
     check_finite(q_p_guess.as_slice(), Input::JointValues)?;
-    let mut newton =
-        crate::solve::newton::<M, T, K, NC, NA, NP, R>(M::compose(&state.q, q_p_guess), params);
+    let mut newton = Newton::<M, T, _, K, NC, NA, NP, R>::zeroed();
+    newton.start(M::compose(&state.q, q_p_guess), params);
     let fk = newton.run(params, options)?;
     block_at::<M, T, K, NC, NA, NP, R>(state, &newton, fk, params, options)
 }

@@ -221,8 +221,9 @@ pub trait Mechanism<
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         crate::error::check_finite(q_a.as_slice(), Input::JointValues)?;
         crate::error::check_finite(q_p.as_slice(), Input::JointValues)?;
-        solve::newton::<Self, T, K, NC, NA, NP, R>(Self::compose(q_a, q_p), params)
-            .run(params, options)
+        let mut newton = solve::Newton::<Self, T, _, K, NC, NA, NP, R>::zeroed();
+        newton.start(Self::compose(q_a, q_p), params);
+        newton.run(params, options)
     }
 
     /// Forward kinematics warm-started from the previous cycle: the first

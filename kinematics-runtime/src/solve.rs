@@ -109,33 +109,28 @@ pub(crate) struct Newton<
     pub(crate) qr: BlockQr<T, M, K, R, NP>,
 }
 
-/// Evaluates and factors the closure of `M` at `q_c`, the first guess.
-/// Built in place: the closure and factorisation of a Stewart platform are
-/// 16 KB, not to be moved about every cycle.
-pub(crate) fn newton<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    q_c: SVector<T, NC>,
-    params: &M::Params<T>,
-) -> Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>
+impl<M, T, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
+    Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>
 where
     M: Mechanism<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
-    let mut newton = Newton {
-        q_c,
-        trig: JointTrig::of(&q_c, &[false; NC]),
-        closure: Closure::zeroed(M::Pose::<T>::default()),
-        qr: BlockQr::zeroed(),
-    };
-    newton.start(q_c, params);
-    newton
+    /// An iteration at nothing yet, all zeros, for
+    /// [`start`](Newton::start). Declared where it is used and started
+    /// there: the closure and factorisation of a Stewart platform are
+    /// 16 KB, not to be returned by value.
+    #[inline]
+    pub(crate) fn zeroed() -> Self {
+        Newton {
+            q_c: SVector::zeros(),
+            trig: JointTrig {
+                sin: SVector::zeros(),
+                cos: SVector::zeros(),
+            },
+            closure: Closure::zeroed(M::Pose::<T>::default()),
+            qr: BlockQr::zeroed(),
+        }
+    }
 }
 
 impl<M, T, P, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>

@@ -6,7 +6,7 @@ use nalgebra::{RealField, SVector};
 use crate::control::{ForwardBlock, JointState, block_at};
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::mechanism::Mechanism;
-use crate::solve::{FkOptions, Newton, newton};
+use crate::solve::{FkOptions, Newton};
 
 /// N1 (eqs. 4-6), cycle after cycle: `(q_a, q̇_a, q̈_a) → (x, ẋ, ẍ)` with
 /// `J_c` and `J̇_c`, each cycle warm-started from the last.
@@ -54,8 +54,8 @@ where
     ) -> Result<Self, KinematicsError<T>> {
         check_state(state)?;
         check_finite(q_c_guess.as_slice(), Input::JointValues)?;
-        let mut newton =
-            newton::<M, T, K, NC, NA, NP, R>(M::compose(&state.q, &M::passive(q_c_guess)), params);
+        let mut newton = Newton::zeroed();
+        newton.start(M::compose(&state.q, &M::passive(q_c_guess)), params);
         let fk = newton.run(params, options)?;
         let block = block_at::<M, T, K, NC, NA, NP, R>(state, &newton, fk, params, options)?;
         Ok(Tracker { newton, block })
