@@ -68,10 +68,19 @@ where
         q_dot: SVector::zeros(),
         q_ddot: SVector::zeros(),
     };
+    // N1 by a tracker: each cycle warm-started from the last, its
+    // workspace kept in place.
+    let mut tracker = match M::tracker(&state, &q_c, params, &setup.options.fk) {
+        Ok(tracker) => tracker,
+        Err(e) => return (samples, Some(format!("t = 0: {e}"))),
+    };
     for k in 0..steps {
         let t = k as f64 * setup.dt;
         let r = reference(t);
-        let step = match M::control_step(&r, &state, &q_c, params, &setup.options) {
+        let step = match tracker
+            .step(&state, params, &setup.options.fk)
+            .and_then(|forward| M::control_step_after(&r, forward, &setup.options))
+        {
             Ok(step) => step,
             Err(e) => return (samples, Some(format!("t = {t:.3} s: {e}"))),
         };
