@@ -26,6 +26,34 @@ fn floor<const N: usize>(q: &SVector<f64, N>, angles: &[usize]) -> f64 {
     acc
 }
 
+/// The floor with the fused call's output written too: the same `sin_cos`
+/// calls, and as many values stored as a pose, `J` and `J̇` hold (`pose`
+/// of them for the pose), each one of the sines or cosines. What any
+/// implementation pays before its first multiplication.
+fn floor_and_output<const M: usize, const N: usize>(
+    q: &SVector<f64, N>,
+    angles: &[usize],
+    pose: usize,
+) -> ([f64; 12], [[f64; M]; N], [[f64; M]; N]) {
+    let mut trig = [0.0; 12];
+    for (k, &i) in angles.iter().enumerate() {
+        let (s, c) = <f64 as nalgebra::ComplexField>::sin_cos(black_box(q[i]));
+        trig[2 * k] = s;
+        trig[2 * k + 1] = c;
+    }
+    let n = 2 * angles.len();
+    let mut out = ([0.0; 12], [[0.0; M]; N], [[0.0; M]; N]);
+    for (i, v) in out.0.iter_mut().take(pose).enumerate() {
+        *v = trig[i % n];
+    }
+    for (j, (a, b)) in out.1.iter_mut().zip(out.2.iter_mut()).enumerate() {
+        for (i, (x, y)) in a.iter_mut().zip(b.iter_mut()).enumerate() {
+            (*x, *y) = (trig[(i + j) % n], trig[(i + j + 1) % n]);
+        }
+    }
+    out
+}
+
 fn run<L: Leg<M, N, Params<f64> = ()>, const M: usize, const N: usize>(
     what: &str,
     chain: &[chains::Elem],
@@ -46,6 +74,12 @@ fn run<L: Leg<M, N, Params<f64> = ()>, const M: usize, const N: usize>(
         "floor" => (0..n).for_each(|_| {
             black_box(floor(black_box(&q), angles));
         }),
+        "floor_out" => {
+            let pose = if M == 3 { 3 } else { 12 };
+            (0..n).for_each(|_| {
+                black_box(floor_and_output::<M, N>(black_box(&q), angles, pose));
+            })
+        }
         "chain" => (0..n).for_each(|_| {
             let mut cols = [[0.0; 6]; N];
             black_box(chains::chain_eval(
