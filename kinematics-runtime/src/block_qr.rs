@@ -392,16 +392,19 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
         }
         for (y, x) in y
             .as_mut_slice()
-            .chunks_exact_mut(R)
+            .chunks_exact(R)
             .zip(x.as_mut_slice().chunks_exact_mut(C))
         {
-            self.back_substitute(y, x);
+            // Fixed-size columns: their bounds are known where they are indexed.
+            if let (Ok(y), Ok(x)) = (<&[T; R]>::try_from(y), <&mut [T; C]>::try_from(x)) {
+                self.back_substitute(y, x);
+            }
         }
         x
     }
 
     /// `x = R⁻¹ y` for one right-hand side `y = Qᵀ b`.
-    fn back_substitute(&self, y: &[T], x: &mut [T]) {
+    fn back_substitute(&self, y: &[T; R], x: &mut [T; C]) {
         let qr = self.qr.as_slice();
         let first = self.first();
         // Back-substitution, last eliminated first: leg 1's joints on the
@@ -419,7 +422,7 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
             }
         }
         // ...then each other leg's in its block, given leg 1's.
-        let (x0, rest) = x.split_at_mut(first.min(x.len()));
+        let (x0, rest) = x.split_at_mut(first.min(C));
         let mut start = 0;
         for (b, &count) in S::LEG_PASSIVE.iter().skip(1).enumerate() {
             let Some(yb) = block::<T, K, R>(y, 0, b) else {
