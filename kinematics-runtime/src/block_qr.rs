@@ -251,8 +251,14 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
                 if let (Some(d), Some(bt)) = (diag.get_mut(c), beta.get_mut(c)) {
                     (*d, *bt) = (alpha, f);
                 }
-                // The later columns of this leg, and leg 1's, in this block.
-                for other in (c + 1..start + count).chain(0..first) {
+                // The later columns of this leg, and leg 1's, in this block
+                // (two loops: a chained range was 5 % of the 3-RPR cycle).
+                for other in c + 1..start + count {
+                    if let Some(x) = block_mut::<T, K, R>(data, other, b) {
+                        reflect(f, &v, x);
+                    }
+                }
+                for other in 0..first {
                     if let Some(x) = block_mut::<T, K, R>(data, other, b) {
                         reflect(f, &v, x);
                     }
