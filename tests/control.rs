@@ -352,6 +352,17 @@ fn first_block() -> Block {
     .unwrap()
 }
 
+/// A tracker started where [`first_block`] is.
+fn started_tracker() -> kinematics::Tracker<ThreeRpr, f64, 3, 9, 3, 6, 6> {
+    ThreeRpr::tracker(
+        &trajectory_state(0),
+        &q_c_at(&PlanarPose::new(1.5, 1.3, 0.3)),
+        &params(),
+        &FkOptions::default(),
+    )
+    .unwrap()
+}
+
 #[test]
 fn warm_forward_block_follows_a_trajectory_and_matches_the_separate_calls() {
     // A controller's loop: each cycle N1 warm-started from the last cycle's
@@ -379,14 +390,7 @@ fn tracker_follows_a_trajectory_like_the_warm_forward_block() {
     // cycles: every cycle the answer of `forward_block_warm` from the last
     // one, bit for bit, and so the separate calls'.
     let (params, options) = (params(), FkOptions::default());
-    let first = trajectory_state(0);
-    let mut tracker = ThreeRpr::tracker(
-        &first,
-        &q_c_at(&PlanarPose::new(1.5, 1.3, 0.3)),
-        &params,
-        &options,
-    )
-    .unwrap();
+    let mut tracker = started_tracker();
     assert_eq!(tracker.block(), &first_block());
     for k in 1..500 {
         let state = trajectory_state(k);
@@ -409,13 +413,7 @@ fn tracker_converges_after_a_jump() {
     // where the predictor is poor: still the answer forward kinematics
     // finds from it.
     let (params, options) = (params(), FkOptions::default());
-    let mut tracker = ThreeRpr::tracker(
-        &trajectory_state(0),
-        &q_c_at(&PlanarPose::new(1.5, 1.3, 0.3)),
-        &params,
-        &options,
-    )
-    .unwrap();
+    let mut tracker = started_tracker();
     let previous = *tracker.block();
     let state = JointState {
         q: ThreeRpr::active(&q_c_at(&PlanarPose::new(1.6, 1.4, 0.4))),
@@ -436,13 +434,7 @@ fn tracker_converges_after_a_jump() {
 #[test]
 fn tracker_keeps_the_last_answer_after_a_failed_cycle() {
     let (params, options) = (params(), FkOptions::default());
-    let mut tracker = ThreeRpr::tracker(
-        &trajectory_state(0),
-        &q_c_at(&PlanarPose::new(1.5, 1.3, 0.3)),
-        &params,
-        &options,
-    )
-    .unwrap();
+    let mut tracker = started_tracker();
     let last = *tracker.block();
     // Non-finite input: refused before anything is touched.
     let mut bad = trajectory_state(1);

@@ -444,6 +444,15 @@ where
     }
 }
 
+/// Joint values, rates and accelerations all finite.
+pub(crate) fn check_state<T: RealField + Copy, const NA: usize>(
+    state: &JointState<T, NA>,
+) -> Result<(), KinematicsError<T>> {
+    check_finite(state.q.as_slice(), Input::JointValues)?;
+    check_finite(state.q_dot.as_slice(), Input::JointRates)?;
+    check_finite(state.q_ddot.as_slice(), Input::JointRates)
+}
+
 fn forward_block_from<
     M,
     T,
@@ -462,9 +471,7 @@ where
     M: Mechanism<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
-    check_finite(state.q_dot.as_slice(), Input::JointRates)?;
-    check_finite(state.q_ddot.as_slice(), Input::JointRates)?;
-    check_finite(state.q.as_slice(), Input::JointValues)?;
+    check_state(state)?;
     check_finite(q_p_guess.as_slice(), Input::JointValues)?;
     let mut newton = Newton::<M, T, _, K, NC, NA, NP, R>::zeroed();
     newton.start(M::compose(&state.q, q_p_guess), params);

@@ -3,7 +3,7 @@
 
 use nalgebra::{RealField, SVector};
 
-use crate::control::{ForwardBlock, JointState, block_at};
+use crate::control::{ForwardBlock, JointState, block_at, check_state};
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::mechanism::Mechanism;
 use crate::solve::{FkOptions, Newton};
@@ -86,13 +86,4 @@ where
     pub fn block(&self) -> &ForwardBlock<T, M::Pose<T>, K, NC, NA, NP> {
         &self.block
     }
-}
-
-/// Joint values, rates and accelerations all finite.
-fn check_state<T: RealField + Copy, const NA: usize>(
-    state: &JointState<T, NA>,
-) -> Result<(), KinematicsError<T>> {
-    check_finite(state.q.as_slice(), Input::JointValues)?;
-    check_finite(state.q_dot.as_slice(), Input::JointRates)?;
-    check_finite(state.q_ddot.as_slice(), Input::JointRates)
 }
