@@ -12,7 +12,9 @@ count() {
 }
 printf '%-24s %12s\n' workload instructions/call
 for leg in ${LEGS-rpr ups ur5}; do
-    for what in fused pose_and_jacobian partials floor floor_out chain k; do
+    extra=""
+    [ "$leg" = rpr ] && extra=by_hand
+    for what in fused pose_and_jacobian partials floor floor_out chain k $extra; do
         a=$(count "$leg/$what" 1000)
         b=$(count "$leg/$what" 3000)
         printf '%-24s %12d\n' "$leg/$what" $(( (b - a) / 2000 ))

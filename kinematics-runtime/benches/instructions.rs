@@ -54,6 +54,36 @@ fn floor_and_output<const M: usize, const N: usize>(
     out
 }
 
+/// The bench R-P-R leg's pose, `J` and `J̇` written by hand, as one would
+/// with the angle sums: `sin_cos` of `θ` and of `θ + ψ` (two calls, as the
+/// generated code makes), so that `J` and `J̇` come from the sines and
+/// cosines of the absolute angles instead of angle-addition products. What
+/// the generator could reach on planar legs.
+fn rpr_by_hand(
+    q: &SVector<f64, 3>,
+    qd: &SVector<f64, 3>,
+) -> ([f64; 3], [[f64; 3]; 3], [[f64; 3]; 3]) {
+    let (theta, rho, psi) = (q[0], q[1], q[2]);
+    let (theta_dot, rho_dot, psi_dot) = (qd[0], qd[1], qd[2]);
+    let (s1, c1) = theta.sin_cos();
+    let phi = theta + psi;
+    let (s12, c12) = phi.sin_cos();
+    let l = 1.0 + rho;
+    let (x, y) = (c1 * l + c12, s1 * l + s12);
+    let w12 = theta_dot + psi_dot;
+    let (c1w, s1w, c12w, s12w) = (c1 * theta_dot, s1 * theta_dot, c12 * w12, s12 * w12);
+    let jd0 = [
+        -(c1w * l + s1 * rho_dot + c12w),
+        c1 * rho_dot - s1w * l - s12w,
+        0.0,
+    ];
+    (
+        [x, y, phi],
+        [[-y, x, 1.0], [c1, s1, 0.0], [-s12, c12, 1.0]],
+        [jd0, [-s1w, c1w, 0.0], [-c12w, -s12w, 0.0]],
+    )
+}
+
 fn run<L: Leg<M, N, Params<f64> = ()>, const M: usize, const N: usize>(
     what: &str,
     chain: &[chains::Elem],
@@ -74,6 +104,28 @@ fn run<L: Leg<M, N, Params<f64> = ()>, const M: usize, const N: usize>(
         "floor" => (0..n).for_each(|_| {
             black_box(floor(black_box(&q), angles));
         }),
+        "by_hand" if N == 3 => {
+            let (q3, qd3) = (
+                SVector::<f64, 3>::from_fn(|i, _| q[i]),
+                SVector::<f64, 3>::from_fn(|i, _| qd[i]),
+            );
+            // The same numbers as the generated call, or the figure is void.
+            let (pose, j, jd) = rpr_by_hand(&q3, &qd3);
+            let k = Rpr::kinematics(&q3, &qd3, &());
+            let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+            let same = [k.pose.x, k.pose.y, k.pose.phi]
+                .iter()
+                .zip(&pose)
+                .all(|(a, b)| close(*a, *b))
+                && (0..9).all(|i| close(k.jacobian[i], j[i / 3][i % 3]))
+                && (0..9).all(|i| close(k.jacobian_dot[i], jd[i / 3][i % 3]));
+            if !same {
+                return false;
+            }
+            (0..n).for_each(|_| {
+                black_box(rpr_by_hand(black_box(&q3), black_box(&qd3)));
+            })
+        }
         "floor_out" => {
             let pose = if M == 3 { 3 } else { 12 };
             (0..n).for_each(|_| {
