@@ -28,9 +28,10 @@ pub(crate) fn leg(input: TokenStream) -> TokenStream {
 /// The items of a checked leg, with its `SOURCE` constant, and that source.
 pub(crate) fn generate(model: &model::Model) -> syn::Result<(TokenStream, String)> {
     let symbols = Symbols::new(model.joints.iter().map(|j| &j.name), &model.params);
-    let exprs = kin::build(model, &symbols);
-    emit::check_constants(&exprs.graph, model)?;
-    let items = emit::items(model, &exprs, &symbols);
+    let kin = kin::build(model, &symbols);
+    emit::check_constants(&kin.plain.graph, model)?;
+    emit::check_constants(&kin.with().graph, model)?;
+    let items = emit::items(model, &kin, &symbols);
     let file: syn::File = syn::parse2(items.clone()).map_err(|e| {
         syn::Error::new_spanned(
             &model.name,
@@ -74,16 +75,17 @@ pub(crate) fn op_counts(
 ) -> Result<Vec<(&'static str, crate::Ops, crate::Ops)>, String> {
     let model = checked(input)?;
     let symbols = Symbols::new(model.joints.iter().map(|j| &j.name), &model.params);
-    let exprs = kin::build(&model, &symbols);
+    let kin = kin::build(&model, &symbols);
     let ops = |c: emit::OpCounts| crate::Ops {
         sin_cos: c.sin_cos,
         mul: c.mul,
         add: c.add,
         neg: c.neg,
     };
-    Ok(emit::functions(&model, &exprs, &symbols)
+    Ok(emit::functions(&model, &kin, &symbols)
         .into_iter()
         .map(|f| {
+            let exprs = f.exprs(&kin);
             let generated = emit::Schedule::plan(
                 &exprs.graph,
                 &f.roots,

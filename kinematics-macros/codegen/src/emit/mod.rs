@@ -17,7 +17,7 @@ use quote::{format_ident, quote};
 
 use crate::expr::print::Symbols;
 use crate::expr::{ExprId, Graph};
-use crate::kin::LegExprs;
+use crate::kin::{Kinematics, LegExprs};
 use crate::model::{JointKind, Model, Space};
 use body::{Body, params_type};
 
@@ -34,7 +34,7 @@ pub(crate) struct Function {
 }
 
 /// All items for one leg (without its `SOURCE` constant).
-pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> TokenStream {
+pub(crate) fn items(model: &Model, kin: &Kinematics, symbols: &Symbols) -> TokenStream {
     let krate = &model.krate;
     let na = quote!(#krate::__private::nalgebra);
     let name = &model.name;
@@ -59,9 +59,10 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     let sig_qd = quote!(q_dot: &#na::SVector<T, #n>);
     let sig_trig = quote!(trig: &#krate::JointTrig<T, #n>);
 
-    let g = &exprs.graph;
     let mut fns = Vec::new();
-    for f in functions(model, exprs, symbols) {
+    for f in functions(model, kin, symbols) {
+        let exprs = f.exprs(kin);
+        let g = &exprs.graph;
         let schedule = Schedule::plan(g, &f.roots, n_joints, model.params.len(), f.trig_given);
         let body = Body {
             graph: g,
@@ -242,8 +243,21 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     }
 }
 
-/// The five functions of a leg, with their roots and doc formulas.
-pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Function> {
+impl Function {
+    /// The expressions it is made of: the `_with` functions' take each
+    /// joint's sine and cosine.
+    pub(crate) fn exprs<'k>(&self, kin: &'k Kinematics) -> &'k LegExprs {
+        if self.trig_given {
+            kin.with()
+        } else {
+            &kin.plain
+        }
+    }
+}
+
+/// The functions of a leg, with their roots and doc formulas.
+pub(crate) fn functions(model: &Model, kin: &Kinematics, sym: &Symbols) -> Vec<Function> {
+    let (e, w) = (&kin.plain, kin.with());
     let pose_labels: Vec<String> = match model.space {
         Space::Planar => vec!["x".into(), "y".into(), "φ".into()],
         Space::Spatial => {
@@ -337,7 +351,7 @@ pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Funct
         Function {
             name: "pose_and_jacobian_with",
             summary: "[`pose_and_jacobian`](Self::pose_and_jacobian) with the revolute joints' sines and cosines given in `trig` (those of `q`): no `sin_cos` of a joint is called.",
-            roots: pose_jacobian.clone(),
+            roots: w.pose.iter().chain(&w.jacobian).copied().collect(),
             rates: false,
             trig_given: true,
             formulas: Vec::new(),
@@ -345,7 +359,7 @@ pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Funct
         Function {
             name: "jacobian_dot_with",
             summary: "[`jacobian_dot`](Self::jacobian_dot) with the revolute joints' sines and cosines given in `trig` (those of `q`).",
-            roots: e.jacobian_dot.clone(),
+            roots: w.jacobian_dot.clone(),
             rates: true,
             trig_given: true,
             formulas: Vec::new(),

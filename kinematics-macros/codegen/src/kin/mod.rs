@@ -31,8 +31,37 @@ pub(crate) struct LegExprs {
     pub(crate) labels: HashMap<ExprId, String>,
 }
 
+/// The expressions of a leg: those its functions of `q` alone are made of,
+/// and, for planar legs, those of its `_with` functions, which take each
+/// joint's sine and cosine (spatial legs use one graph for both).
+pub(crate) struct Kinematics {
+    pub(crate) plain: LegExprs,
+    pub(crate) with: Option<LegExprs>,
+}
+
+impl Kinematics {
+    /// The expressions of the `_with` functions.
+    pub(crate) fn with(&self) -> &LegExprs {
+        self.with.as_ref().unwrap_or(&self.plain)
+    }
+}
+
 /// Builds every expression of the leg.
-pub(crate) fn build(model: &Model, symbols: &Symbols) -> LegExprs {
+pub(crate) fn build(model: &Model, symbols: &Symbols) -> Kinematics {
+    match model.space {
+        Space::Planar => Kinematics {
+            plain: build_one(model, symbols, planar::Angles::Absolute),
+            with: Some(build_one(model, symbols, planar::Angles::Joint)),
+        },
+        Space::Spatial => Kinematics {
+            plain: build_one(model, symbols, planar::Angles::Joint),
+            with: None,
+        },
+    }
+}
+
+/// One graph of the leg's expressions; `angles` matters to planar legs.
+fn build_one(model: &Model, symbols: &Symbols, angles: planar::Angles) -> LegExprs {
     let mut graph = Graph::default();
     let mut labels = HashMap::new();
     let (pose, candidates) = match model.space {
@@ -41,7 +70,7 @@ pub(crate) fn build(model: &Model, symbols: &Symbols) -> LegExprs {
                 names: &mut labels,
                 symbols,
             };
-            let (pose, jacobian) = planar::walk(model, &mut graph, &mut l);
+            let (pose, jacobian) = planar::walk(model, &mut graph, &mut l, angles);
             (pose, vec![jacobian])
         }
         Space::Spatial => {

@@ -3,9 +3,17 @@
 //!
 //! Consecutive translations in one frame are summed before they are rotated
 //! into the base frame, so `translate(a); prismatic ρ; translate(b)` costs
-//! one rotation of `a + ρ + b`. Each joint angle enters only through its own
-//! `sin`/`cos`: the cosine of an angle sum is built as `c₁c₂ − s₁s₂`, and the
-//! docs label that node `cos(θ₁ + θ₂)`.
+//! one rotation of `a + ρ + b`. Two ways with the angles, one `sin_cos` per
+//! revolute joint either way:
+//!
+//! - [`Angles::Absolute`]: at each revolute joint the `sin`/`cos` of the
+//!   frame's absolute angle `φ = θ₁ + … + θ_k` (constant rotations folded
+//!   in), whose derivatives are short: `d sin φ = cos φ dφ`. What the
+//!   functions of `q` alone use.
+//! - [`Angles::Joint`]: each joint angle enters only through its own
+//!   `sin`/`cos`, the cosine of an angle sum built as `c₁c₂ − s₁s₂` (the
+//!   docs label that node `cos(θ₁ + θ₂)`): what the `_with` functions use,
+//!   whose caller hands them each joint's sine and cosine.
 
 use std::collections::HashMap;
 
@@ -19,6 +27,15 @@ use crate::model::{Element, JointKind, Model};
 pub(super) struct Labels<'a> {
     pub(super) names: &'a mut HashMap<ExprId, String>,
     pub(super) symbols: &'a Symbols,
+}
+
+/// Whose sines and cosines the chain takes.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum Angles {
+    /// Of the frame's absolute angle at each revolute joint.
+    Absolute,
+    /// Of each joint's own angle.
+    Joint,
 }
 
 struct Frame {
@@ -39,6 +56,14 @@ impl Frame {
         let dy = g.add(stx, cty);
         self.position = [g.add(self.position[0], dx), g.add(self.position[1], dy)];
         self.pending = [g.zero(), g.zero()];
+    }
+
+    /// Turns the frame by a joint's `angle` to the absolute angle `φ`, and
+    /// takes the `sin`/`cos` of `φ` itself.
+    fn rotate_to(&mut self, g: &mut Graph, angle: ExprId) {
+        self.flush(g);
+        self.phi = g.add(self.phi, angle);
+        (self.cos, self.sin) = (g.cos(self.phi), g.sin(self.phi));
     }
 
     /// Turns the frame by `angle` (a graph node), keeping one `sin`/`cos`
@@ -68,6 +93,7 @@ pub(super) fn walk(
     model: &Model,
     g: &mut Graph,
     labels: &mut Labels<'_>,
+    angles: Angles,
 ) -> (Vec<ExprId>, Vec<ExprId>) {
     let zero = g.zero();
     let one = g.one();
@@ -91,7 +117,10 @@ pub(super) fn walk(
                 match model.joints[*index].kind {
                     JointKind::Revolute => {
                         let signed = if axis[2] < 0.0 { g.neg(q) } else { q };
-                        f.rotate(g, signed, labels);
+                        match angles {
+                            Angles::Absolute => f.rotate_to(g, signed),
+                            Angles::Joint => f.rotate(g, signed, labels),
+                        }
                     }
                     JointKind::Prismatic => {
                         slide_pending(g, &mut f.pending, axis, q);
