@@ -1,7 +1,7 @@
 //! No runtime call allocates: a counting global allocator around 100,000
 //! control steps of the 3-RPR and every closed-loop entry point of the
-//! Stewart platform. The only test in this binary, so nothing else
-//! allocates while it counts.
+//! Stewart platform. It counts on the test's own thread only: the test
+//! harness's threads allocate when they please.
 
 #[path = "../examples/three_rpr/legs.rs"]
 #[allow(dead_code)]
@@ -11,6 +11,7 @@ mod legs;
 mod stewart;
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
@@ -22,12 +23,24 @@ struct Counting;
 
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Whether allocations on this thread are counted.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Counts one allocation if this thread counts.
+fn count() {
+    if COUNTING.try_with(Cell::get).unwrap_or(false) {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+    }
+}
+
 // SAFETY: forwards every call to the system allocator unchanged; it only
 // counts.
 #[allow(unsafe_code)]
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         // SAFETY: the caller upholds `GlobalAlloc::alloc`'s contract.
         unsafe { System.alloc(layout) }
     }
@@ -36,7 +49,7 @@ unsafe impl GlobalAlloc for Counting {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         // SAFETY: the caller upholds `GlobalAlloc::realloc`'s contract.
         unsafe { System.realloc(ptr, layout, new_size) }
     }
@@ -61,6 +74,7 @@ fn no_runtime_call_allocates() {
     let stewart_params = stewart::params();
     let stewart_target = stewart::pose([0.6, 0.4, 0.5, 0.7, 0.3, 0.5]);
 
+    COUNTING.with(|c| c.set(true));
     let before = ALLOCATIONS.load(Ordering::Relaxed);
     let ik = ThreeRpr::inverse_kinematics(
         &PlanarPose::new(1.5, 1.2, 0.3),
@@ -165,6 +179,7 @@ fn no_runtime_call_allocates() {
     };
     let stewart_velocity = forward.state.velocity;
     let after = ALLOCATIONS.load(Ordering::Relaxed);
+    COUNTING.with(|c| c.set(false));
 
     assert_eq!(
         after - before,
