@@ -145,6 +145,18 @@ impl Graph {
             _ if self.is_const(b, 0.0) => a,
             (_, Node::Neg(y)) => self.sub(a, y),
             (Node::Neg(x), _) => self.sub(b, x),
+            // Constants gather: (c₁ + x) + c₂ = (c₁ + c₂) + x, so that
+            // `translate(a); prismatic ρ; translate(b)` is `(a + b) + ρ`.
+            (Node::Const(c), Node::Add(p, r)) | (Node::Add(p, r), Node::Const(c))
+                if self.constant(p).is_some() || self.constant(r).is_some() =>
+            {
+                let (k, x) = match self.constant(p) {
+                    Some(k) => (k, r),
+                    None => (self.constant(r).unwrap_or(0.0), p),
+                };
+                let sum = self.num(f64::from_bits(c) + k);
+                self.add(sum, x)
+            }
             (_, Node::Const(y)) if f64::from_bits(y) < 0.0 => {
                 let m = self.num(-f64::from_bits(y));
                 self.sub(a, m)
