@@ -501,27 +501,62 @@ where
     M: Mechanism<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
-    let differential = M::differential_of(
+    let differential = differential_at::<M, T, K, NC, NA, NP, R>(state, newton, params, options)?;
+    Ok(ForwardBlock {
+        state: operational(fk.pose, &differential, state),
+        fk,
+        differential,
+    })
+}
+
+/// `∂q_p/∂q_a`, `J_c` and `J̇_c` from the closure and factorisation
+/// `newton` ended on, along the joint rates of `state`.
+pub(crate) fn differential_at<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    state: &JointState<T, NA>,
+    newton: &Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
+    params: &M::Params<T>,
+    options: &FkOptions<T>,
+) -> Result<Differential<T, K, NA, NP>, KinematicsError<T>>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    M::differential_of(
         &newton.closure,
         &newton.qr,
-        &fk.q_c,
+        &newton.q_c,
         &newton.trig,
         Some(&state.q_dot),
         params,
         options.singular_threshold,
-    )?;
-    let velocity = differential.jacobian * state.q_dot;
-    let acceleration =
-        differential.jacobian * state.q_ddot + differential.jacobian_dot * state.q_dot;
-    Ok(ForwardBlock {
-        state: OperationalState {
-            pose: fk.pose,
-            velocity,
-            acceleration,
-        },
-        fk,
-        differential,
-    })
+    )
+}
+
+/// `(x, ẋ, ẍ)` at `pose`: `ẋ = J_c q̇_a`, `ẍ = J_c q̈_a + J̇_c q̇_a`.
+pub(crate) fn operational<
+    T: RealField + Copy,
+    P,
+    const K: usize,
+    const NA: usize,
+    const NP: usize,
+>(
+    pose: P,
+    d: &Differential<T, K, NA, NP>,
+    state: &JointState<T, NA>,
+) -> OperationalState<T, P, K> {
+    OperationalState {
+        pose,
+        velocity: d.jacobian * state.q_dot,
+        acceleration: d.jacobian * state.q_ddot + d.jacobian_dot * state.q_dot,
+    }
 }
 
 impl<M, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>

@@ -3,7 +3,9 @@
 
 use nalgebra::{RealField, SVector};
 
-use crate::control::{ForwardBlock, JointState, block_at, check_state};
+use crate::control::{
+    ForwardBlock, JointState, block_at, check_state, differential_at, operational,
+};
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::mechanism::Mechanism;
 use crate::solve::{FkOptions, Newton};
@@ -78,7 +80,12 @@ where
         let guess = M::compose(&state.q, &q_p);
         self.newton.start(guess, params);
         let fk = self.newton.run(params, options)?;
-        self.block = block_at::<M, T, K, NC, NA, NP, R>(state, &self.newton, fk, params, options)?;
+        let differential =
+            differential_at::<M, T, K, NC, NA, NP, R>(state, &self.newton, params, options)?;
+        // Field by field, not built and then moved in: the block is large.
+        self.block.state = operational(fk.pose, &differential, state);
+        self.block.fk = fk;
+        self.block.differential = differential;
         Ok(&self.block)
     }
 
