@@ -17,9 +17,9 @@ use crate::solve::{FkOptions, Newton};
 /// (forward kinematics from the predictor `q_p + (∂q_p/∂q_a) Δq_a`, then
 /// `J_c` and `J̇_c` from the closure and factorisation it ended on), with the
 /// iteration's closure, factorisation and output kept in place from one
-/// cycle to the next instead of built, zeroed and returned by value each
-/// cycle: for a Stewart platform they are 16 KB, and moving them was a
-/// fifth of the cycle.
+/// cycle to the next instead of zeroed and built each cycle: for a Stewart
+/// platform they are 16 KB, and the tracker's cycle takes 13 % fewer
+/// instructions (`benches/README.md`).
 ///
 /// Keep one tracker per loop, in place. Nothing is allocated.
 #[derive(Clone, Debug)]
