@@ -95,11 +95,17 @@ impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
             sin: SVector::<T, N>::zeros(),
             cos: SVector::<T, N>::repeat(T::one()),
         };
-        let slots = trig.sin.iter_mut().zip(trig.cos.iter_mut());
+        trig.set(q, revolute);
+        trig
+    }
+
+    /// [`of`](JointTrig::of) in place: the entries of the joints flagged
+    /// `revolute` from `q`, the others left as they are.
+    pub fn set(&mut self, q: &SVector<T, N>, revolute: &[bool; N]) {
+        let slots = self.sin.iter_mut().zip(self.cos.iter_mut());
         for ((s, c), (&q, _)) in slots.zip(q.iter().zip(revolute)).filter(|(_, (_, r))| **r) {
             (*s, *c) = q.sin_cos();
         }
-        trig
     }
 
     /// Joint `i` moved by `delta` to `to`: `sin(q + δ) = sin q cos δ + cos q sin δ`

@@ -125,7 +125,7 @@ where
             q_c: SVector::zeros(),
             trig: JointTrig {
                 sin: SVector::zeros(),
-                cos: SVector::zeros(),
+                cos: SVector::repeat(T::one()),
             },
             closure: Closure::zeroed(M::Pose::<T>::default()),
             qr: BlockQr::zeroed(),
@@ -143,7 +143,7 @@ where
     /// Starts again from `q_c`: the closure there, evaluated and factored.
     pub(crate) fn start(&mut self, q_c: SVector<T, NC>, params: &M::Params<T>) {
         self.q_c = q_c;
-        self.trig = M::trig(&q_c);
+        self.trig.set(&q_c, &M::REVOLUTE);
         M::closure_into(&self.q_c, &self.trig, params, &mut self.closure);
         self.qr.refactor(&self.closure.b_p);
     }
