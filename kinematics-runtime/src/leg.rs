@@ -66,8 +66,8 @@ pub struct Joint {
     pub active: bool,
 }
 
-/// The sines and cosines of joint values: what the legs' closed forms take
-/// of their revolute joints. Computed once where a mechanism's legs are
+/// The sines and cosines of joint values: what the legs' `_with` functions
+/// take of their revolute joints. Computed once where a mechanism's legs are
 /// evaluated, they serve every function evaluated there (the closure and
 /// its rates), and follow the joints through a Newton step by
 /// [`shift`](JointTrig::shift) instead of new `sin_cos` calls.
