@@ -471,18 +471,47 @@ where
     M: Mechanism<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
+    forward_block_in::<M, T, K, NC, NA, NP, R>(
+        &mut Newton::zeroed(),
+        state,
+        q_p_guess,
+        params,
+        options,
+    )
+}
+
+/// N1 from the passive guess `q_p_guess`, iterating in `newton`, which
+/// holds the closure and factorisation at the answer afterwards.
+pub(crate) fn forward_block_in<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    newton: &mut Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
+    state: &JointState<T, NA>,
+    q_p_guess: &SVector<T, NP>,
+    params: &M::Params<T>,
+    options: &FkOptions<T>,
+) -> Result<ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
     check_state(state)?;
     check_finite(q_p_guess.as_slice(), Input::JointValues)?;
-    let mut newton = Newton::<M, T, _, K, NC, NA, NP, R>::zeroed();
     newton.start(M::compose(&state.q, q_p_guess), params);
     let fk = newton.run(params, options)?;
-    block_at::<M, T, K, NC, NA, NP, R>(state, &newton, fk, params, options)
+    block_at::<M, T, K, NC, NA, NP, R>(state, newton, fk, params, options)
 }
 
 /// N1's output at the answer `fk` that `newton` ended on: `J_c`, `J̇_c` from
 /// its closure and factorisation, then `ẋ`, `ẍ`. The joint rates are
 /// checked by the caller.
-pub(crate) fn block_at<
+fn block_at<
     M,
     T,
     const K: usize,

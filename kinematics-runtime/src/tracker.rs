@@ -4,7 +4,7 @@
 use nalgebra::{RealField, SVector};
 
 use crate::control::{
-    ForwardBlock, JointState, block_at, check_state, differential_at, operational,
+    ForwardBlock, JointState, check_state, differential_at, forward_block_in, operational,
 };
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::mechanism::Mechanism;
@@ -57,9 +57,7 @@ where
         check_state(state)?;
         check_finite(q_c_guess.as_slice(), Input::JointValues)?;
         let mut newton = Newton::zeroed();
-        newton.start(M::compose(&state.q, &M::passive(q_c_guess)), params);
-        let fk = newton.run(params, options)?;
-        let block = block_at::<M, T, K, NC, NA, NP, R>(state, &newton, fk, params, options)?;
+        let block = forward_block_in(&mut newton, state, &M::passive(q_c_guess), params, options)?;
         Ok(Tracker { newton, block })
     }
 
