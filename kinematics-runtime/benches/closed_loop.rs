@@ -28,6 +28,41 @@ fn group<'a>(
     g
 }
 
+/// The per-cycle N1 of mechanism `M`: `forward_block_warm` from the last
+/// cycle's output at `last`, and the same cycle through a tracker, back and
+/// forth between `last` and `state` so that every cycle is the same move
+/// from the last answer.
+fn n1_cycle<M, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    state: &JointState<f64, NA>,
+    q_c: &SVector<f64, NC>,
+    params: &M::Params<f64>,
+    opts: &FkOptions<f64>,
+) where
+    M: Control<K, NC, NA, NP, R>,
+{
+    // The last cycle's N1, at q_c: this cycle moves the actuators to state.q.
+    let last = JointState {
+        q: M::active(q_c),
+        ..*state
+    };
+    let previous = M::forward_block(&last, q_c, params, opts).unwrap_or_else(|_| unreachable!());
+    g.bench_function("N1 warm: FK + J_c + J̇_c in one forward_block_warm", |b| {
+        b.iter(|| M::forward_block_warm(black_box(state), &previous, params, opts))
+    });
+    let mut tracker = M::tracker(&last, q_c, params, opts).unwrap_or_else(|_| unreachable!());
+    let mut forth = false;
+    g.bench_function("N1 by a Tracker (workspace kept between cycles)", |b| {
+        b.iter(|| {
+            forth = !forth;
+            let s = if forth { state } else { &last };
+            tracker
+                .step(black_box(s), params, opts)
+                .map(|f| f.state.velocity)
+        })
+    });
+}
+
 fn three_rpr(c: &mut Criterion) {
     let params = rpr_params();
     let opts = FkOptions::default();
@@ -113,30 +148,7 @@ fn three_rpr(c: &mut Criterion) {
             fk.map(|fk| ThreeRpr::differential(&fk.q_c, Some(&q_dot), &params, 1e-8))
         })
     });
-    // The last cycle's N1, at q_c: this cycle moves the actuators to q_a_next.
-    let last = JointState {
-        q: ThreeRpr::active(&q_c),
-        ..state
-    };
-    let previous =
-        ThreeRpr::forward_block(&last, &q_c, &params, &opts).unwrap_or_else(|_| unreachable!());
-    g.bench_function("N1 warm: FK + J_c + J̇_c in one forward_block_warm", |b| {
-        b.iter(|| ThreeRpr::forward_block_warm(black_box(&state), &previous, &params, &opts))
-    });
-    // The same cycle through a tracker, back and forth between the two
-    // actuator states: every cycle the same move from the last answer.
-    let mut tracker =
-        ThreeRpr::tracker(&last, &q_c, &params, &opts).unwrap_or_else(|_| unreachable!());
-    let mut forth = false;
-    g.bench_function("N1 by a Tracker (workspace kept between cycles)", |b| {
-        b.iter(|| {
-            forth = !forth;
-            let s = if forth { &state } else { &last };
-            tracker
-                .step(black_box(s), &params, &opts)
-                .map(|f| f.state.velocity)
-        })
-    });
+    n1_cycle::<ThreeRpr, _, _, _, _, _>(&mut g, &state, &q_c, &params, &opts);
     g.bench_function("control step (N1 + clamp + N2)", |b| {
         b.iter(|| ThreeRpr::control_step(black_box(&reference), &state, &q_c, &params, &options))
     });
@@ -218,29 +230,7 @@ fn stewart(c: &mut Criterion) {
     g.bench_function("J_c + J̇_c", |b| {
         b.iter(|| Stewart::differential(black_box(&q_c), Some(&q_dot), &params, 1e-8))
     });
-    let last = JointState {
-        q: Stewart::active(&q_c),
-        ..state
-    };
-    let previous =
-        Stewart::forward_block(&last, &q_c, &params, &opts).unwrap_or_else(|_| unreachable!());
-    g.bench_function("N1 warm: FK + J_c + J̇_c in one forward_block_warm", |b| {
-        b.iter(|| Stewart::forward_block_warm(black_box(&state), &previous, &params, &opts))
-    });
-    // The same cycle through a tracker, back and forth between the two
-    // actuator states: every cycle the same move from the last answer.
-    let mut tracker =
-        Stewart::tracker(&last, &q_c, &params, &opts).unwrap_or_else(|_| unreachable!());
-    let mut forth = false;
-    g.bench_function("N1 by a Tracker (workspace kept between cycles)", |b| {
-        b.iter(|| {
-            forth = !forth;
-            let s = if forth { &state } else { &last };
-            tracker
-                .step(black_box(s), &params, &opts)
-                .map(|f| f.state.velocity)
-        })
-    });
+    n1_cycle::<Stewart, _, _, _, _, _>(&mut g, &state, &q_c, &params, &opts);
     g.bench_function("control step (N1 + clamp + N2)", |b| {
         b.iter(|| Stewart::control_step(black_box(&reference), &state, &q_c, &params, &options))
     });
