@@ -71,33 +71,47 @@ fn build_one(model: &Model, symbols: &Symbols, angles: planar::Angles) -> LegExp
                 symbols,
             };
             let (pose, jacobian) = planar::walk(model, &mut graph, &mut l, angles);
-            (pose, vec![jacobian])
+            let form = spatial::Form {
+                jacobian,
+                screw: None,
+            };
+            (pose, vec![form])
         }
         Space::Spatial => {
             let (pose, forms) = spatial::walk(model, &mut graph);
-            (pose, forms.to_vec())
+            (pose, forms.into_iter().collect())
         }
     };
-    // Of equal Jacobians, keep the one whose fused pose + J + J̇ costs least;
-    // the nodes of the other stay in the graph but are never emitted.
-    let mut best: Option<(usize, Vec<ExprId>, Vec<ExprId>)> = None;
-    for jacobian in candidates {
-        let jacobian_dot = graph.derivatives(&jacobian, Var::AlongRates);
-        let fused: Vec<ExprId> = pose
-            .iter()
-            .chain(&jacobian)
-            .chain(&jacobian_dot)
-            .copied()
-            .collect();
-        let cost = graph.live_operations(&fused);
-        if best.as_ref().is_none_or(|(c, ..)| cost < *c) {
-            best = Some((cost, jacobian, jacobian_dot));
+    // Every form gives the same `J`, `J̇` and `∂J/∂q_k` up to rounding, at
+    // different costs. Keep the `J` and `J̇` whose fused pose + J + J̇ costs
+    // least, and, for the partials (a function of their own), the cheapest
+    // set whichever form it comes from. The nodes of the others stay in the
+    // graph but are never emitted.
+    let n = model.joints.len();
+    let mut rates = Vec::new();
+    let mut partial_sets = Vec::new();
+    for form in candidates {
+        let along = graph.derivatives(&form.jacobian, Var::AlongRates);
+        rates.push((form.jacobian.clone(), along));
+        let each = (0..n).map(|k| graph.derivatives(&form.jacobian, Var::Joint(k)));
+        partial_sets.push(each.collect::<Vec<_>>());
+        if let Some((jacobian_dot, partials)) = form.screw {
+            rates.push((form.jacobian, jacobian_dot));
+            partial_sets.push(partials);
         }
     }
-    let (_, jacobian, jacobian_dot) = best.unwrap_or_default();
-    let partials = (0..model.joints.len())
-        .map(|k| graph.derivatives(&jacobian, Var::Joint(k)))
-        .collect();
+    let fused_cost = |(jacobian, jacobian_dot): &(Vec<ExprId>, Vec<ExprId>)| {
+        graph.live_operations(&[pose.as_slice(), jacobian, jacobian_dot].concat())
+    };
+    let (jacobian, jacobian_dot) = rates
+        .iter()
+        .min_by_key(|r| fused_cost(r))
+        .cloned()
+        .unwrap_or_default();
+    let partials = partial_sets
+        .into_iter()
+        .min_by_key(|p| graph.live_operations(&p.concat()))
+        .unwrap_or_default();
     LegExprs {
         graph,
         pose,
