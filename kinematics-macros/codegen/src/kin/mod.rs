@@ -6,6 +6,7 @@
 //! share subexpressions. Knows the kinematics, not the Rust that is emitted.
 
 mod planar;
+mod screw;
 mod spatial;
 
 use std::collections::HashMap;
@@ -13,7 +14,7 @@ use std::collections::HashMap;
 use crate::expr::diff::Var;
 use crate::expr::print::Symbols;
 use crate::expr::{ExprId, Graph};
-use crate::model::{Const, Model, Space};
+use crate::model::{Const, JointKind, Model, Space};
 
 /// The expressions of one leg, all in [`LegExprs::graph`].
 pub(crate) struct LegExprs {
@@ -71,34 +72,37 @@ fn build_one(model: &Model, symbols: &Symbols, angles: planar::Angles) -> LegExp
                 symbols,
             };
             let (pose, jacobian) = planar::walk(model, &mut graph, &mut l, angles);
-            let form = spatial::Form {
-                jacobian,
-                screw: None,
-            };
-            (pose, vec![form])
+            (pose, vec![jacobian])
         }
         Space::Spatial => {
             let (pose, forms) = spatial::walk(model, &mut graph);
-            (pose, forms.into_iter().collect())
+            (pose, forms.to_vec())
         }
     };
     // Every form gives the same `J`, `J̇` and `∂J/∂q_k` up to rounding, at
-    // different costs. Keep the `J` and `J̇` whose fused pose + J + J̇ costs
-    // least, and, for the partials (a function of their own), the cheapest
-    // set whichever form it comes from. The nodes of the others stay in the
-    // graph but are never emitted.
+    // different costs: `J̇` and the partials by differentiating `J`'s
+    // entries or from its columns by the chain's identities ([`screw`]).
+    // Keep the `J` and `J̇` whose fused pose + J + J̇ costs least, and, for
+    // the partials (a function of their own), the cheapest set whichever
+    // `J` it comes from. The nodes of the others stay in the graph but are
+    // never emitted.
     let n = model.joints.len();
+    let rows = model.space.task_rows();
+    let revolute: Vec<bool> = model
+        .joints
+        .iter()
+        .map(|j| j.kind == JointKind::Revolute)
+        .collect();
     let mut rates = Vec::new();
     let mut partial_sets = Vec::new();
-    for form in candidates {
-        let along = graph.derivatives(&form.jacobian, Var::AlongRates);
-        rates.push((form.jacobian.clone(), along));
-        let each = (0..n).map(|k| graph.derivatives(&form.jacobian, Var::Joint(k)));
+    for jacobian in candidates {
+        let along = graph.derivatives(&jacobian, Var::AlongRates);
+        let each = (0..n).map(|k| graph.derivatives(&jacobian, Var::Joint(k)));
         partial_sets.push(each.collect::<Vec<_>>());
-        if let Some((jacobian_dot, partials)) = form.screw {
-            rates.push((form.jacobian, jacobian_dot));
-            partial_sets.push(partials);
-        }
+        let (jacobian_dot, partials) = screw::rates(&mut graph, &jacobian, rows, &revolute);
+        partial_sets.push(partials);
+        rates.push((jacobian.clone(), along));
+        rates.push((jacobian, jacobian_dot));
     }
     let fused_cost = |(jacobian, jacobian_dot): &(Vec<ExprId>, Vec<ExprId>)| {
         graph.live_operations(&[pose.as_slice(), jacobian, jacobian_dot].concat())

@@ -89,7 +89,7 @@ fn rodrigues(g: &mut Graph, a: &Axis, angle: ExprId) -> Mat {
 /// over the world-frame angular velocity `R_{k−1} a_k` of revolute joints).
 /// The axis of joint `k` is `R_{k−1} a_k`, with `R_{k−1}` the rotation the
 /// chain has reached just before it.
-pub(super) fn walk(model: &Model, g: &mut Graph) -> (Vec<ExprId>, [Form; 2]) {
+pub(super) fn walk(model: &Model, g: &mut Graph) -> (Vec<ExprId>, [Vec<ExprId>; 2]) {
     let zero = g.zero();
     let one = g.one();
     let identity = [[one, zero, zero], [zero, one, zero], [zero, zero, one]];
@@ -158,118 +158,5 @@ pub(super) fn walk(model: &Model, g: &mut Graph) -> (Vec<ExprId>, [Form; 2]) {
             }
         }
     }
-    let screw = screw_rates(g, &axes, &jacobian);
-    (
-        pose,
-        [
-            Form {
-                jacobian: symbolic,
-                screw: None,
-            },
-            Form {
-                jacobian,
-                screw: Some(screw),
-            },
-        ],
-    )
-}
-
-/// `a × b`.
-fn cross(g: &mut Graph, a: [ExprId; 3], b: [ExprId; 3]) -> [ExprId; 3] {
-    let mut term = |i: usize, j: usize| {
-        let x = g.mul(a[i], b[j]);
-        let y = g.mul(a[j], b[i]);
-        g.sub(x, y)
-    };
-    [term(1, 2), term(2, 0), term(0, 1)]
-}
-
-fn add3(g: &mut Graph, a: [ExprId; 3], b: [ExprId; 3]) -> [ExprId; 3] {
-    [0, 1, 2].map(|i| g.add(a[i], b[i]))
-}
-
-fn scale3(g: &mut Graph, a: [ExprId; 3], s: ExprId) -> [ExprId; 3] {
-    a.map(|x| g.mul(x, s))
-}
-
-/// `J̇` and every `∂J/∂q_k` of the geometric Jacobian from its own columns,
-/// by the identities of a serial chain (no differentiation of expressions).
-///
-/// Column `i` is `[ω_i × r_i; ω_i]` for a revolute joint (`r_i = p − o_i`)
-/// and `[a_i; 0]` for a prismatic one, `ω_i` and `a_i` being fixed in the
-/// link before joint `i`. Joint `k < i` turns that link, `ω_i`, `a_i` and
-/// `r_i` with it, so `∂J_i/∂q_k = [ω_k × J_i,lin; ω_k × ω_i]` when `k` is
-/// revolute (for `ω_i × r_i` by the Jacobi identity) and `0` when it
-/// slides. Joint `k ≥ i` moves only `p`: `∂J_i/∂q_k = [ω_i × J_k,lin; 0]`
-/// for revolute `i`, `0` for prismatic `i`. Summed along the rates, with
-/// `Ω_i = Σ_{k<i} ω_k q̇_k` and `V_i = Σ_{k≥i} J_k,lin q̇_k`:
-/// `J̇_i = [Ω_i × J_i,lin + ω_i × V_i; Ω_i × ω_i]`, or `[Ω_i × a_i; 0]`.
-/// Equal to the derivatives of the entries of `J`, at a fraction of the
-/// operations when the chain is long.
-fn screw_rates(
-    g: &mut Graph,
-    axes: &[([ExprId; 3], Option<[ExprId; 3]>)],
-    jacobian: &[ExprId],
-) -> (Vec<ExprId>, Vec<Vec<ExprId>>) {
-    let n = axes.len();
-    let zero = g.zero();
-    let lin = |k: usize| [jacobian[6 * k], jacobian[6 * k + 1], jacobian[6 * k + 2]];
-    let revolute = |k: usize| axes[k].1.is_some();
-    // V_i, from the last joint back.
-    let mut v_from = vec![[zero; 3]; n + 1];
-    for k in (0..n).rev() {
-        let rate = g.rate(k);
-        let v = scale3(g, lin(k), rate);
-        v_from[k] = add3(g, v_from[k + 1], v);
-    }
-    let mut omega = [zero; 3];
-    let mut jacobian_dot = Vec::with_capacity(6 * n);
-    for (i, &(axis, _)) in axes.iter().enumerate() {
-        let turned = cross(g, omega, axis);
-        if revolute(i) {
-            let a = cross(g, omega, lin(i));
-            let b = cross(g, axis, v_from[i]);
-            jacobian_dot.extend(add3(g, a, b));
-            jacobian_dot.extend(turned);
-            let rate = g.rate(i);
-            let w = scale3(g, axis, rate);
-            omega = add3(g, omega, w);
-        } else {
-            jacobian_dot.extend(turned);
-            jacobian_dot.extend([zero; 3]);
-        }
-    }
-    let partials = (0..n)
-        .map(|k| {
-            let mut d = Vec::with_capacity(6 * n);
-            for (i, &(axis, _)) in axes.iter().enumerate() {
-                let (lin_part, angular) = if k < i && revolute(k) {
-                    let w = axes[k].0;
-                    let angular = if revolute(i) {
-                        cross(g, w, axis)
-                    } else {
-                        [zero; 3]
-                    };
-                    (cross(g, w, lin(i)), angular)
-                } else if k >= i && revolute(i) {
-                    (cross(g, axis, lin(k)), [zero; 3])
-                } else {
-                    ([zero; 3], [zero; 3])
-                };
-                d.extend(lin_part);
-                d.extend(angular);
-            }
-            d
-        })
-        .collect();
-    (jacobian_dot, partials)
-}
-
-/// One form of a spatial leg's Jacobian, with its derivatives in closed
-/// form when the chain's identities give them.
-pub(super) struct Form {
-    /// Column-major, 6 rows.
-    pub(super) jacobian: Vec<ExprId>,
-    /// `J̇` and each `∂J/∂q_k`, from [`screw_rates`].
-    pub(super) screw: Option<(Vec<ExprId>, Vec<Vec<ExprId>>)>,
+    (pose, [symbolic, jacobian])
 }
