@@ -388,16 +388,50 @@ fn warm_forward_block_follows_a_trajectory_and_matches_the_separate_calls() {
 fn tracker_follows_a_trajectory_like_the_warm_forward_block() {
     // The same loop through a tracker, which keeps its workspace between
     // cycles: every cycle the answer of `forward_block_warm` from the last
-    // one, bit for bit, and so the separate calls'.
+    // one, to rounding (the tracker moves the joints' sines and cosines by
+    // angle addition), and bit for bit on the cycles that compute them
+    // afresh; and so the separate calls'.
     let (params, options) = (params(), FkOptions::default());
     let mut tracker = started_tracker();
     assert_eq!(tracker.block(), &first_block());
-    for k in 1..500 {
+    let fresh = kinematics::Tracker::<ThreeRpr, f64, 3, 9, 3, 6, 6>::FRESH_EVERY as usize;
+    let mut worst = 0.0f64;
+    for k in 1..2000 {
         let state = trajectory_state(k);
         let previous = *tracker.block();
         let block = *tracker.step(&state, &params, &options).unwrap();
         let warm = ThreeRpr::forward_block_warm(&state, &previous, &params, &options).unwrap();
-        assert_eq!(block, warm, "cycle {k}");
+        if k % fresh == 1 && k > 1 {
+            assert_eq!(block, warm, "cycle {k}, sines and cosines afresh");
+        }
+        let (b, w) = (&block.differential, &warm.differential);
+        // Each quantity's largest difference, relative to its size.
+        let off = |a: &[f64], b: &[f64]| {
+            let (d, size) = a.iter().zip(b).fold((0.0f64, 1.0f64), |(d, s), (x, y)| {
+                (d.max((x - y).abs()), s.max(y.abs()))
+            });
+            d / size
+        };
+        let deviation = [
+            off(block.fk.q_c.as_slice(), warm.fk.q_c.as_slice()),
+            off(b.jacobian.as_slice(), w.jacobian.as_slice()),
+            off(b.jacobian_dot.as_slice(), w.jacobian_dot.as_slice()),
+            off(b.dqp_dqa.as_slice(), w.dqp_dqa.as_slice()),
+            off(
+                block.state.velocity.as_slice(),
+                warm.state.velocity.as_slice(),
+            ),
+            off(
+                block.state.acceleration.as_slice(),
+                warm.state.acceleration.as_slice(),
+            ),
+        ]
+        .into_iter()
+        .fold(0.0, f64::max);
+        worst = worst.max(deviation);
+        assert!(deviation <= 1e-13, "cycle {k}: {deviation:e}");
+        assert_eq!(block.fk.status, warm.fk.status);
+        assert_eq!(block.fk.branch, warm.fk.branch);
         assert_eq!(tracker.block(), &block);
         assert_eq!(block.fk.status, kinematics::FkStatus::Converged);
         assert!(block.fk.iterations <= 2, "cycle {k}");
@@ -405,6 +439,7 @@ fn tracker_follows_a_trajectory_like_the_warm_forward_block() {
             assert_matches_separate_calls(&block, &previous, &state);
         }
     }
+    eprintln!("tracker against forward_block_warm: {worst:e} at most, relative");
 }
 
 #[test]

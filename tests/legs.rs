@@ -308,9 +308,10 @@ where
 
 #[test]
 fn joint_trig_follows_steps_to_rounding() {
-    // Newton's steps move the sines and cosines by angle addition: after
-    // each of up to five steps, short (series) or long (`sin_cos`), they
-    // are within a few units in the last place of `sin_cos` at the new value.
+    // Newton's steps, and the tracker's moves from one cycle to the next,
+    // move the sines and cosines by angle addition: after each of up to
+    // five steps, short (series, up to 1e-2) or long (`sin_cos`), they are
+    // within a few units in the last place of `sin_cos` at the new value.
     let mut rng = Rng::new(77);
     let mut worst = 0.0f64;
     for _ in 0..2000 {
@@ -320,10 +321,11 @@ fn joint_trig_follows_steps_to_rounding() {
         for step in 0..5 {
             let d = match step {
                 0 => rng.uniform(-0.3, 0.3),
-                _ => rng.uniform(-1e-3, 1e-3) * 10f64.powi(-step),
+                _ => rng.uniform(-1e-2, 1e-2) * 10f64.powi(1 - step),
             };
+            let from = q[0];
             q[0] += d;
-            trig.shift(0, q[0], d);
+            trig.shift(0, q[0], q[0] - from);
             let (s, c) = q[0].sin_cos();
             worst = worst
                 .max((trig.sin[0] - s).abs())
@@ -331,15 +333,19 @@ fn joint_trig_follows_steps_to_rounding() {
         }
     }
     assert!(worst <= 1e-15, "{worst:e}");
-    // Every step at the series' limit, both ways.
+    // Thirty-two steps at the series' limit, both ways: what a tracker's
+    // sines and cosines go through at most between two fresh ones.
     let mut trig = JointTrig::of(&SVector::<f64, 1>::new(0.7), &[true]);
-    let mut q = 0.7;
-    for k in 0..10 {
-        let d = if k % 2 == 0 { 1e-4 } else { -0.5e-4 };
-        q += d;
-        trig.shift(0, q, d);
+    let mut q = 0.7f64;
+    for k in 0..32 {
+        let from = q;
+        q += if k % 2 == 0 { 1e-2 } else { -0.5e-2 };
+        trig.shift(0, q, q - from);
     }
-    assert!((trig.sin[0] - q.sin()).abs() <= 2e-15 && (trig.cos[0] - q.cos()).abs() <= 2e-15);
+    let drift = (trig.sin[0] - q.sin())
+        .abs()
+        .max((trig.cos[0] - q.cos()).abs());
+    assert!(drift <= 4e-15, "{drift:e}");
 }
 
 /// The f32 instantiation agrees with the f64 one.

@@ -82,11 +82,12 @@ pub struct JointTrig<T, const N: usize> {
 }
 
 /// Steps at most this long (radians) are taken by angle addition with
-/// `sin δ ≈ δ − δ³/6` and `cos δ ≈ 1 − δ²/2`, whose truncation (`δ⁵/120`
-/// and `δ⁴/24`, under `10⁻¹⁸` relative) is below rounding in `f64`;
-/// longer ones by `sin_cos` of the new value. Between control cycles
-/// Newton's steps are far shorter.
-const SERIES_STEP: f64 = 1e-4;
+/// `sin δ ≈ δ − δ³/6 + δ⁵/120` and `1 − cos δ ≈ δ²/2 − δ⁴/24 + δ⁶/720`,
+/// whose truncation (`δ⁷/5040` and `δ⁸/40320`, under `3·10⁻¹⁸`) is below
+/// rounding in `f64`; longer ones by `sin_cos` of the new value. Newton's
+/// steps, and a joint's motion over one cycle of a fast control loop, are
+/// shorter.
+pub(crate) const SERIES_STEP: f64 = 1e-2;
 
 impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
     /// `sin q_i`, `cos q_i` of the joints flagged `revolute`.
@@ -108,23 +109,48 @@ impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
         }
     }
 
-    /// Joint `i` moved by `delta` to `to`: `sin(q + δ) = sin q cos δ + cos q sin δ`
-    /// and `cos(q + δ) = cos q cos δ − sin q sin δ` for a short step,
-    /// `sin_cos(to)` for a long one. Accurate to a few units in the last
-    /// place per step, and a forward kinematics solve takes few steps.
+    /// Joint `i` moved by `delta` to `to`: `sin(q + δ) = sin q + (cos q sin δ
+    /// − sin q (1 − cos δ))` and `cos(q + δ) = cos q − (sin q sin δ + cos q
+    /// (1 − cos δ))` for a short step (the corrections are small, so their
+    /// rounding is too), `sin_cos(to)` for a long one. Accurate to a unit or
+    /// two in the last place per step. `delta` should be `to` minus the
+    /// value the entry is of, as stored (exact for short steps), so that the
+    /// entry follows the stored joint value and not its rounding.
     pub fn shift(&mut self, i: usize, to: T, delta: T) {
-        let (Some(sin), Some(cos)) = (self.sin.get_mut(i), self.cos.get_mut(i)) else {
-            return;
-        };
-        let (s, c) = (*sin, *cos);
-        (*sin, *cos) = if delta.abs() <= nalgebra::convert::<f64, T>(SERIES_STEP) {
-            let d2 = delta * delta;
-            let sin_d = delta - delta * d2 * nalgebra::convert::<f64, T>(1.0 / 6.0);
-            let cos_d = T::one() - d2 * nalgebra::convert::<f64, T>(0.5);
-            (s * cos_d + c * sin_d, c * cos_d - s * sin_d)
-        } else {
-            to.sin_cos()
-        };
+        if let (Some(sin), Some(cos)) = (self.sin.get_mut(i), self.cos.get_mut(i)) {
+            (*sin, *cos) = shifted(*sin, *cos, to, delta);
+        }
+    }
+
+    /// [`shift`](JointTrig::shift) of every joint flagged `revolute`, from the
+    /// values `from` the entries are of to `to`.
+    pub fn shift_all(&mut self, from: &SVector<T, N>, to: &SVector<T, N>, revolute: &[bool; N]) {
+        let slots = self
+            .sin
+            .as_mut_slice()
+            .iter_mut()
+            .zip(self.cos.as_mut_slice());
+        let moves = from.as_slice().iter().zip(to.as_slice()).zip(revolute);
+        for ((s, c), ((&from, &to), &revolute)) in slots.zip(moves) {
+            if revolute {
+                (*s, *c) = shifted(*s, *c, to, to - from);
+            }
+        }
+    }
+}
+
+/// `(sin, cos)` of an angle whose sine and cosine are `(s, c)`, moved by
+/// `delta` to `to` (see [`JointTrig::shift`]).
+#[inline]
+fn shifted<T: RealField + Copy>(s: T, c: T, to: T, delta: T) -> (T, T) {
+    let k = |v: f64| nalgebra::convert::<f64, T>(v);
+    if delta.abs() <= k(SERIES_STEP) {
+        let d2 = delta * delta;
+        let sin_d = delta - delta * d2 * (k(1.0 / 6.0) - d2 * k(1.0 / 120.0));
+        let versine = d2 * (k(0.5) - d2 * (k(1.0 / 24.0) - d2 * k(1.0 / 720.0)));
+        (s + (c * sin_d - s * versine), c - (s * sin_d + c * versine))
+    } else {
+        to.sin_cos()
     }
 }
 

@@ -144,6 +144,22 @@ where
     pub(crate) fn start(&mut self, q_c: SVector<T, NC>, params: &M::Params<T>) {
         self.q_c = q_c;
         self.trig.set(&q_c, &M::REVOLUTE);
+        self.evaluate(params);
+    }
+
+    /// [`start`](Newton::start) from the joints it holds, moved to `q_c`:
+    /// the sines and cosines follow by [`JointTrig::shift`] (angle addition
+    /// for short moves) instead of `sin_cos`. Each move adds a unit or two
+    /// in the last place to them, so a caller that moves on many times
+    /// starts afresh now and then.
+    pub(crate) fn move_to(&mut self, q_c: SVector<T, NC>, params: &M::Params<T>) {
+        self.trig.shift_all(&self.q_c, &q_c, &M::REVOLUTE);
+        self.q_c = q_c;
+        self.evaluate(params);
+    }
+
+    /// The closure at the joints held, evaluated and factored.
+    fn evaluate(&mut self, params: &M::Params<T>) {
         M::closure_into(&self.q_c, &self.trig, params, &mut self.closure);
         self.qr.refactor(&self.closure.b_p);
     }
@@ -181,9 +197,10 @@ where
             }
             for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
                 if let Some(slot) = self.q_c.get_mut(at) {
+                    let from = *slot;
                     *slot -= d;
                     if M::REVOLUTE.get(at) == Some(&true) {
-                        self.trig.shift(at, *slot, -d);
+                        self.trig.shift(at, *slot, *slot - from);
                     }
                 }
             }

@@ -19,7 +19,12 @@ use crate::solve::{FkOptions, Newton};
 /// iteration's closure, factorisation and output kept in place from one
 /// cycle to the next instead of zeroed and built each cycle: for a Stewart
 /// platform they are 16 KB, and the tracker's cycle takes 13 % fewer
-/// instructions (`benches/README.md`).
+/// instructions (`benches/README.md`). The joints' sines and cosines are
+/// kept too, and moved to each cycle's guess by angle addition, with a
+/// fresh `sin_cos` of every joint each [`Tracker::FRESH_EVERY`] cycles and
+/// after a failed one: the answer is `forward_block_warm`'s to rounding
+/// (within `10⁻¹³` over those cycles), and the 3-RPR cycle makes 6 calls
+/// to `sin_cos` fewer.
 ///
 /// Keep one tracker per loop, in place. Nothing is allocated.
 #[derive(Clone, Debug)]
@@ -37,6 +42,8 @@ pub struct Tracker<
 {
     newton: Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
     block: ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>,
+    /// Cycles since the sines and cosines were last computed afresh.
+    moved: u32,
 }
 
 impl<M, T, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
@@ -45,6 +52,11 @@ where
     M: Mechanism<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
+    /// At most this many cycles in a row move the joints' sines and cosines
+    /// by angle addition before one computes them afresh: a unit or two in
+    /// the last place per move, so at most a few `10⁻¹⁵` in between.
+    pub const FRESH_EVERY: u32 = 32;
+
     /// Starts tracking with N1 at `state`, forward kinematics from the
     /// passive joints of `q_c_guess` (what
     /// [`forward_block`](crate::Control::forward_block) computes).
@@ -58,7 +70,11 @@ where
         check_finite(q_c_guess.as_slice(), Input::JointValues)?;
         let mut newton = Newton::zeroed();
         let block = forward_block_in(&mut newton, state, &M::passive(q_c_guess), params, options)?;
-        Ok(Tracker { newton, block })
+        Ok(Tracker {
+            newton,
+            block,
+            moved: 0,
+        })
     }
 
     /// One control cycle: N1 at `state`, from the last cycle's answer.
@@ -76,7 +92,14 @@ where
         let q_p = M::passive(last) + self.block.differential.dqp_dqa * (state.q - M::active(last));
         check_finite(q_p.as_slice(), Input::JointValues)?;
         let guess = M::compose(&state.q, &q_p);
-        self.newton.start(guess, params);
+        let moved = self.moved;
+        // Until this cycle succeeds, the next starts afresh.
+        self.moved = Self::FRESH_EVERY;
+        if moved < Self::FRESH_EVERY {
+            self.newton.move_to(guess, params);
+        } else {
+            self.newton.start(guess, params);
+        }
         let fk = self.newton.run(params, options)?;
         let differential =
             differential_at::<M, T, K, NC, NA, NP, R>(state, &self.newton, params, options)?;
@@ -84,6 +107,11 @@ where
         self.block.state = operational(fk.pose, &differential, state);
         self.block.fk = fk;
         self.block.differential = differential;
+        self.moved = if moved < Self::FRESH_EVERY {
+            moved + 1
+        } else {
+            1
+        };
         Ok(&self.block)
     }
 
