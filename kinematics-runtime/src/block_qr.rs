@@ -327,23 +327,17 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
         if R != C {
             return 0;
         }
-        let mut sign = 1i8;
-        for (d, b) in self.diag.iter().zip(self.beta.iter()) {
-            if *d == T::zero() {
-                return 0;
-            }
-            if *b != T::zero() {
-                sign = -sign;
-            }
-            if *d < T::zero() {
-                sign = -sign;
-            }
-        }
         // Column c's diagonal sits in row pivot[c]: that permutation's parity.
-        if Self::PLAN.odd {
-            sign = -sign;
+        let (mut zero, mut odd) = (false, Self::PLAN.odd);
+        for (d, b) in self.diag.iter().zip(self.beta.iter()) {
+            zero |= *d == T::zero();
+            odd ^= (*b != T::zero()) ^ (*d < T::zero());
         }
-        sign
+        match (zero, odd) {
+            (true, _) => 0,
+            (false, true) => -1,
+            (false, false) => 1,
+        }
     }
 
     /// The least-squares solution `X` of `B_p X = B` (the exact one for a

@@ -54,11 +54,21 @@ impl<T: fmt::Display> fmt::Display for KinematicsError<T> {
     }
 }
 
+/// Whether every value is finite. Each is tested, with no early exit, so
+/// that the loop vectorises: it runs on every closure of every cycle.
+#[inline]
+pub(crate) fn all_finite<T: nalgebra::RealField + Copy>(values: &[T]) -> bool {
+    values.iter().fold(true, |finite, v| finite & v.is_finite())
+}
+
 /// `Err(NonFinite)` at the first non-finite entry of `values`.
 pub(crate) fn check_finite<T: nalgebra::RealField + Copy>(
     values: &[T],
     input: Input,
 ) -> Result<(), KinematicsError<T>> {
+    if all_finite(values) {
+        return Ok(());
+    }
     match values.iter().position(|v| !v.is_finite()) {
         Some(index) => Err(KinematicsError::NonFinite { input, index }),
         None => Ok(()),

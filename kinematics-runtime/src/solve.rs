@@ -5,7 +5,7 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::closure::{Closure, slice};
-use crate::error::{Input, KinematicsError, check_finite};
+use crate::error::{Input, KinematicsError, all_finite, check_finite};
 use crate::leg::{JointKind, JointTrig, Leg, PoseOf};
 use crate::linalg::{BlockQr, Conditioning, Qr, conditioning};
 use crate::mechanism::{LegConditioning, Mechanism};
@@ -189,7 +189,7 @@ where
                     + SMatrix::<T, NP, NP>::identity() * (options.damping * options.damping);
                 Qr::new(normal).solve(&(bt * c.residual))
             };
-            if step.iter().any(|v| !v.is_finite()) {
+            if !all_finite(step.as_slice()) {
                 // Either B_p is not finite, or it is exactly singular and no
                 // Newton step exists.
                 check_finite(c.b_p.as_slice(), Input::Parameters)?;
@@ -451,7 +451,7 @@ where
         }
         let jjt = jac * jac.transpose() + SMatrix::<T, K, K>::identity() * lambda2;
         let mut step = jac.transpose() * Qr::new(jjt).solve(&e);
-        if step.iter().any(|v| !v.is_finite()) {
+        if !all_finite(step.as_slice()) {
             break (false, residual, jac);
         }
         let largest = step.amax();
