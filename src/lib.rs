@@ -57,7 +57,8 @@
 //! | `Rpr::jacobian_dot(&q, &q_dot, &params)` | `J̇ = Σ_k ∂J/∂q_k q̇_k` |
 //! | `Rpr::kinematics(&q, &q_dot, &params)` | [`LegKinematics`]: pose, `J` and `J̇` sharing every subexpression |
 //! | `Rpr::pose_and_jacobian(&q, &params)` | pose and `J` sharing every subexpression |
-//! | `Rpr::pose_and_jacobian_with(&q, &trig, &params)`, `Rpr::jacobian_dot_with(&q, &trig, &q_dot, &params)` | the same with the revolute joints' sines and cosines given ([`JointTrig`]): no `sin_cos` called, so that the functions evaluated at one configuration share them |
+//! | `Rpr::angles(&q, &params)` | the angle at each revolute joint whose sine and cosine the functions take: the joint's own value in space, the frame's absolute angle (`θ + ψ`) in the plane |
+//! | `Rpr::pose_and_jacobian_with(&q, &trig, &params)`, `Rpr::jacobian_dot_with(&q, &trig, &q_dot, &params)` | the same, bit for bit, with those angles' sines and cosines given ([`JointTrig`], `Leg::trig(&q, &params)`): no `sin_cos` called, so that the functions evaluated at one configuration share them |
 //!
 //! The same functions implement [`Leg<m, n>`](Leg), so code can be generic
 //! over legs. Each function's rustdoc shows its closed form and operation
@@ -91,7 +92,7 @@
 //! | `inverse_kinematics(target, seed, params, options)` | each leg solved for the pose, typed [`IkStatus`] |
 //! | `singularities(q_c, params)` | `σ_min` and condition of `B_p` (Type II) and of the worst leg Jacobian (Type I) |
 //! | `closure(q_c, params)` | the residual `r` and `B` split into `B_a`, `B_p` (and `W_a`, `W_p`); `closure_matrix` puts `B` together |
-//! | `closure_rates(q_c, trig, q_c_dot, dq_c, params)` | `Ḃ Q` and `Ẇ Q` for `Q = ∂q_c/∂q_a`, from the legs' `J̇` (`trig = trig(q_c)`, the joints' sines and cosines) |
+//! | `closure_rates(q_c, trig, q_c_dot, dq_c, params)` | `Ḃ Q` and `Ẇ Q` for `Q = ∂q_c/∂q_a`, from the legs' `J̇` (`trig = trig(q_c, params)`, the sines and cosines of the legs' `angles`) |
 //!
 //! For a control loop, [`Control`] adds the blocks of the paper's Figures 2
 //! and 3 (N1, N2, the clamp, the control step, the torque mapping), and

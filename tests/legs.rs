@@ -280,29 +280,24 @@ where
         assert_eq!(fused.jacobian_dot, jac_dot);
         assert_eq!(fused.pose.iso(), pose.iso());
 
-        // With the joints' sines and cosines given: the same numbers, to
-        // rounding (a planar leg's plain functions take the sines and
-        // cosines of its absolute angles instead of forming them from the
-        // joints').
-        let revolute = L::JOINTS.map(|j| j.kind == JointKind::Revolute);
-        let trig = JointTrig::of(&q, &revolute);
+        // With the sines and cosines of the leg's angles given: the same
+        // numbers, to the last bit; and the angles are the ones the leg
+        // takes (a planar leg's absolute angles).
+        let trig = L::trig(&q, params);
         let (pose_with, jac_with) = L::pose_and_jacobian_with(&q, &trig, params);
-        let close = |a: f64, b: f64| a <= 1e-14 * scale(b);
-        assert!(
-            close(max_abs(&(jac_with - jac)), max_abs(&jac)),
-            "J with trig"
-        );
-        let ((p_with, r_with), (p, r)) = (pose_with.iso(), pose.iso());
-        assert!(close((p_with - p).amax(), p.amax()), "pose with trig");
-        assert!(
-            close((r_with.matrix() - r.matrix()).amax(), 1.0),
-            "rotation with trig"
-        );
+        assert_eq!(jac_with, jac, "J with trig");
+        assert_eq!(pose_with.iso(), pose.iso(), "pose with trig");
         let jd_with = L::jacobian_dot_with(&q, &trig, &q_dot, params);
-        assert!(
-            close(max_abs(&(jd_with - jac_dot)), max_abs(&jac_dot)),
-            "J̇ with trig"
-        );
+        assert_eq!(jd_with, jac_dot, "J̇ with trig");
+        let angles = L::angles(&q, params);
+        for (i, joint) in L::JOINTS.iter().enumerate() {
+            match joint.kind {
+                JointKind::Revolute => {
+                    assert_eq!((trig.sin[i], trig.cos[i]), angles[i].sin_cos());
+                }
+                JointKind::Prismatic => assert_eq!(angles[i], 0.0),
+            }
+        }
     }
 }
 

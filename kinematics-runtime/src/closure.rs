@@ -286,7 +286,21 @@ pub fn slice<T: RealField + Copy, const N: usize, const NC: usize>(
     }
 }
 
-/// The sines and cosines of `q_c[offset..offset + N]` (past the end: those
+/// Writes `v` into `out[offset..offset + N]` (what falls past the end is
+/// dropped).
+pub fn put<T: RealField + Copy, const N: usize, const NC: usize>(
+    out: &mut SVector<T, NC>,
+    offset: usize,
+    v: &SVector<T, N>,
+) {
+    if let Some(dst) = out.as_mut_slice().get_mut(offset..) {
+        for (d, s) in dst.iter_mut().zip(v.iter()) {
+            *d = *s;
+        }
+    }
+}
+
+/// The entries of `trig` at `q_c[offset..offset + N]` (past the end: those
 /// of zero).
 pub fn slice_trig<T: RealField + Copy, const N: usize, const NC: usize>(
     trig: &JointTrig<T, NC>,

@@ -66,18 +66,20 @@ pub struct Joint {
     pub active: bool,
 }
 
-/// The sines and cosines of joint values: what the legs' `_with` functions
-/// take of their revolute joints. Computed once where a mechanism's legs are
-/// evaluated, they serve every function evaluated there (the closure and
-/// its rates), and follow the joints through a Newton step by
-/// [`shift`](JointTrig::shift) instead of new `sin_cos` calls.
+/// The sines and cosines of the angles at a leg's (or a mechanism's)
+/// revolute joints ([`Leg::angles`]: the joints' own values in space, the
+/// frames' absolute angles in the plane): what the legs' `_with` functions
+/// take. Computed once where a mechanism's legs are evaluated, they serve
+/// every function evaluated there (the closure and its rates), and follow
+/// the angles through a Newton step by [`shift`](JointTrig::shift) instead
+/// of new `sin_cos` calls.
 ///
 /// Entries of prismatic joints are `0` and `1` and are never read.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointTrig<T, const N: usize> {
-    /// `sin q_i` for each revolute joint `i`.
+    /// `sin φ_i` for each revolute joint `i`.
     pub sin: SVector<T, N>,
-    /// `cos q_i` for each revolute joint `i`.
+    /// `cos φ_i` for each revolute joint `i`.
     pub cos: SVector<T, N>,
 }
 
@@ -89,8 +91,13 @@ pub struct JointTrig<T, const N: usize> {
 /// shorter.
 pub(crate) const SERIES_STEP: f64 = 1e-2;
 
+/// Steps at most this long take the series' first terms only,
+/// `sin δ ≈ δ − δ³/6` and `1 − cos δ ≈ δ²/2` (truncation under `5·10⁻¹⁸`):
+/// a Newton iteration's last steps, and most cycles' moves.
+const SHORT_STEP: f64 = 1e-4;
+
 impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
-    /// `sin q_i`, `cos q_i` of the joints flagged `revolute`.
+    /// `sin φ_i`, `cos φ_i` of the angles `φ` at the joints flagged `revolute`.
     pub fn of(q: &SVector<T, N>, revolute: &[bool; N]) -> Self {
         let mut trig = JointTrig {
             sin: SVector::<T, N>::zeros(),
@@ -144,14 +151,18 @@ impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
 #[inline]
 fn shifted<T: RealField + Copy>(s: T, c: T, to: T, delta: T) -> (T, T) {
     let k = |v: f64| nalgebra::convert::<f64, T>(v);
-    if delta.abs() <= k(SERIES_STEP) {
-        let d2 = delta * delta;
-        let sin_d = delta - delta * d2 * (k(1.0 / 6.0) - d2 * k(1.0 / 120.0));
-        let versine = d2 * (k(0.5) - d2 * (k(1.0 / 24.0) - d2 * k(1.0 / 720.0)));
-        (s + (c * sin_d - s * versine), c - (s * sin_d + c * versine))
+    let d2 = delta * delta;
+    let (sin_d, versine) = if delta.abs() <= k(SHORT_STEP) {
+        (delta - delta * d2 * k(1.0 / 6.0), d2 * k(0.5))
+    } else if delta.abs() <= k(SERIES_STEP) {
+        (
+            delta - delta * d2 * (k(1.0 / 6.0) - d2 * k(1.0 / 120.0)),
+            d2 * (k(0.5) - d2 * (k(1.0 / 24.0) - d2 * k(1.0 / 720.0))),
+        )
     } else {
-        to.sin_cos()
-    }
+        return to.sin_cos();
+    };
+    (s + (c * sin_d - s * versine), c - (s * sin_d + c * versine))
 }
 
 /// Pose, Jacobian and Jacobian time derivative of a leg, computed together.
@@ -219,9 +230,29 @@ pub trait Leg<const M: usize, const N: usize> {
         params: &Self::Params<T>,
     ) -> SMatrix<T, M, N>;
 
+    /// The angle at each revolute joint whose sine and cosine the leg's
+    /// functions take (`0` at a prismatic joint): the joint's own value for
+    /// a spatial leg, the absolute angle of the frame the joint turns for a
+    /// planar one. This default is the joints' own values.
+    fn angles<T: RealField + Copy>(q: &SVector<T, N>, params: &Self::Params<T>) -> SVector<T, N> {
+        let _ = params;
+        SVector::from_fn(|i, _| match (Self::JOINTS.get(i), q.get(i)) {
+            (Some(j), Some(&v)) if j.kind == JointKind::Revolute => v,
+            _ => T::zero(),
+        })
+    }
+
+    /// The sines and cosines of the leg's [`angles`](Leg::angles) at `q`:
+    /// what the `_with` functions take.
+    fn trig<T: RealField + Copy>(q: &SVector<T, N>, params: &Self::Params<T>) -> JointTrig<T, N> {
+        let revolute = Self::JOINTS.map(|j| j.kind == JointKind::Revolute);
+        JointTrig::of(&Self::angles(q, params), &revolute)
+    }
+
     /// [`pose_and_jacobian`](Leg::pose_and_jacobian) with the sines and
-    /// cosines of the revolute joints given (`trig` must be those of `q`):
-    /// no `sin_cos` is called.
+    /// cosines of the leg's [`angles`](Leg::angles) given (`trig` must be
+    /// [`trig`](Leg::trig) of `q`): no `sin_cos` of them is called, and the
+    /// result is the same to the last bit.
     fn pose_and_jacobian_with<T: RealField + Copy>(
         q: &SVector<T, N>,
         trig: &JointTrig<T, N>,
@@ -232,7 +263,8 @@ pub trait Leg<const M: usize, const N: usize> {
     }
 
     /// [`jacobian_dot`](Leg::jacobian_dot) with the sines and cosines of the
-    /// revolute joints given (`trig` must be those of `q`).
+    /// leg's [`angles`](Leg::angles) given (`trig` must be
+    /// [`trig`](Leg::trig) of `q`).
     fn jacobian_dot_with<T: RealField + Copy>(
         q: &SVector<T, N>,
         trig: &JointTrig<T, N>,

@@ -43,7 +43,7 @@ pub use tracker::Tracker;
 #[doc(hidden)]
 pub mod __private {
     pub use crate::closure::{
-        assemble_rates, closure_first, closure_leg, leg_rates, slice, slice_trig,
+        assemble_rates, closure_first, closure_leg, leg_rates, put, slice, slice_trig,
     };
     pub use crate::solve::{leg_ik, leg_jacobian_conditioning};
     pub use nalgebra;

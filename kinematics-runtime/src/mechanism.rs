@@ -83,14 +83,24 @@ pub trait Mechanism<
     /// Index in `q_c` of each leg's first joint (the maps `S_j`).
     const LEG_OFFSETS: &'static [usize];
 
-    /// Which joints of `q_c` are revolute (those whose sines and cosines
-    /// the legs take, [`JointTrig`]).
+    /// Which joints of `q_c` are revolute (those at which the legs take
+    /// sines and cosines, [`JointTrig`]).
     const REVOLUTE: [bool; NC];
 
-    /// The sines and cosines of the revolute joints of `q_c`, which every
-    /// leg function evaluated at `q_c` shares.
-    fn trig<T: RealField + Copy>(q_c: &SVector<T, NC>) -> JointTrig<T, NC> {
-        JointTrig::of(q_c, &Self::REVOLUTE)
+    /// Each leg's [`angles`](crate::Leg::angles) at its joints of `q_c`:
+    /// the angles whose sines and cosines the legs take.
+    fn angles<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        params: &Self::Params<T>,
+    ) -> SVector<T, NC>;
+
+    /// The sines and cosines of the legs' angles at `q_c`, which every leg
+    /// function evaluated at `q_c` shares.
+    fn trig<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        params: &Self::Params<T>,
+    ) -> JointTrig<T, NC> {
+        JointTrig::of(&Self::angles(q_c, params), &Self::REVOLUTE)
     }
 
     /// Evaluates every leg at `q_c` and assembles the closure: `r`, `B_a`,
@@ -100,12 +110,12 @@ pub trait Mechanism<
         params: &Self::Params<T>,
     ) -> Closure<T, Self::Pose<T>, K, NA, NP, R> {
         let mut c = Closure::zeroed(Self::Pose::<T>::default());
-        Self::closure_into(q_c, &Self::trig(q_c), params, &mut c);
+        Self::closure_into(q_c, &Self::trig(q_c, params), params, &mut c);
         c
     }
 
-    /// [`closure`](Mechanism::closure) in place, from the sines and cosines
-    /// `trig` of `q_c`'s revolute joints: fills the blocks that depend on
+    /// [`closure`](Mechanism::closure) in place, from `trig`, the
+    /// [`trig`](Mechanism::trig) of `q_c`: fills the blocks that depend on
     /// `q_c` and leaves the structural zeros of `c` as they are (start from
     /// a closure this mechanism made).
     fn closure_into<T: RealField + Copy>(
@@ -116,8 +126,8 @@ pub trait Mechanism<
     );
 
     /// The closure's rates `Ḃ Q` and `Ẇ Q` along `q̇_c`, for
-    /// `Q = dq_c = ∂q_c/∂q_a`, from each leg's `J̇` (`trig` the sines and
-    /// cosines of `q_c`).
+    /// `Q = dq_c = ∂q_c/∂q_a`, from each leg's `J̇` (`trig` the
+    /// [`trig`](Mechanism::trig) of `q_c`).
     fn closure_rates<T: RealField + Copy>(
         q_c: &SVector<T, NC>,
         trig: &JointTrig<T, NC>,
@@ -275,7 +285,7 @@ pub trait Mechanism<
         if let Some(v) = q_a_dot {
             crate::error::check_finite(v.as_slice(), Input::JointRates)?;
         }
-        let trig = Self::trig(q_c);
+        let trig = Self::trig(q_c, params);
         let mut c = Closure::zeroed(Self::Pose::<T>::default());
         Self::closure_into(q_c, &trig, params, &mut c);
         crate::error::check_finite(c.b_a.as_slice(), Input::Parameters)?;
@@ -286,7 +296,7 @@ pub trait Mechanism<
 
     /// [`differential`](Mechanism::differential) from the closure at `q_c`
     /// and its factored `B_p`, already at hand after forward kinematics
-    /// (with `trig`, the sines and cosines of `q_c`).
+    /// (with `trig`, the [`trig`](Mechanism::trig) of `q_c`).
     fn differential_of<T: RealField + Copy>(
         c: &Closure<T, Self::Pose<T>, K, NA, NP, R>,
         qr: &BlockQr<T, Self, K, R, NP>,

@@ -103,7 +103,9 @@ pub(crate) struct Newton<
     T: RealField + Copy,
 {
     pub(crate) q_c: SVector<T, NC>,
-    /// The sines and cosines of `q_c`'s revolute joints.
+    /// The legs' angles at `q_c` ([`Mechanism::angles`]), and their sines
+    /// and cosines.
+    pub(crate) angles: SVector<T, NC>,
     pub(crate) trig: JointTrig<T, NC>,
     pub(crate) closure: Closure<T, P, K, NA, NP, R>,
     pub(crate) qr: BlockQr<T, M, K, R, NP>,
@@ -123,6 +125,7 @@ where
     pub(crate) fn zeroed() -> Self {
         Newton {
             q_c: SVector::zeros(),
+            angles: SVector::zeros(),
             trig: JointTrig {
                 sin: SVector::zeros(),
                 cos: SVector::repeat(T::one()),
@@ -143,7 +146,8 @@ where
     /// Starts again from `q_c`: the closure there, evaluated and factored.
     pub(crate) fn start(&mut self, q_c: SVector<T, NC>, params: &M::Params<T>) {
         self.q_c = q_c;
-        self.trig.set(&q_c, &M::REVOLUTE);
+        self.angles = M::angles(&q_c, params);
+        self.trig.set(&self.angles, &M::REVOLUTE);
         self.evaluate(params);
     }
 
@@ -153,9 +157,17 @@ where
     /// in the last place to them, so a caller that moves on many times
     /// starts afresh now and then.
     pub(crate) fn move_to(&mut self, q_c: SVector<T, NC>, params: &M::Params<T>) {
-        self.trig.shift_all(&self.q_c, &q_c, &M::REVOLUTE);
         self.q_c = q_c;
+        self.follow(params);
         self.evaluate(params);
+    }
+
+    /// The angles, and by [`JointTrig::shift`] their sines and cosines, moved
+    /// to the joints held.
+    fn follow(&mut self, params: &M::Params<T>) {
+        let angles = M::angles(&self.q_c, params);
+        self.trig.shift_all(&self.angles, &angles, &M::REVOLUTE);
+        self.angles = angles;
     }
 
     /// The closure at the joints held, evaluated and factored.
@@ -197,16 +209,12 @@ where
             }
             for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
                 if let Some(slot) = self.q_c.get_mut(at) {
-                    let from = *slot;
                     *slot -= d;
-                    if M::REVOLUTE.get(at) == Some(&true) {
-                        self.trig.shift(at, *slot, *slot - from);
-                    }
                 }
             }
             iterations += 1;
-            M::closure_into(&self.q_c, &self.trig, params, &mut self.closure);
-            self.qr.refactor(&self.closure.b_p);
+            self.follow(params);
+            self.evaluate(params);
         };
         // Singular only if σ_min(B_p) < threshold; the QR diagonal bounds
         // σ_min from above, so the SVD is needed only when that bound is small.

@@ -28,10 +28,9 @@ pub(crate) fn leg(input: TokenStream) -> TokenStream {
 /// The items of a checked leg, with its `SOURCE` constant, and that source.
 pub(crate) fn generate(model: &model::Model) -> syn::Result<(TokenStream, String)> {
     let symbols = Symbols::new(model.joints.iter().map(|j| &j.name), &model.params);
-    let kin = kin::build(model, &symbols);
-    emit::check_constants(&kin.plain.graph, model)?;
-    emit::check_constants(&kin.with().graph, model)?;
-    let items = emit::items(model, &kin, &symbols);
+    let exprs = kin::build(model, &symbols);
+    emit::check_constants(&exprs.graph, model)?;
+    let items = emit::items(model, &exprs, &symbols);
     let file: syn::File = syn::parse2(items.clone()).map_err(|e| {
         syn::Error::new_spanned(
             &model.name,
@@ -75,26 +74,27 @@ pub(crate) fn op_counts(
 ) -> Result<Vec<(&'static str, crate::Ops, crate::Ops)>, String> {
     let model = checked(input)?;
     let symbols = Symbols::new(model.joints.iter().map(|j| &j.name), &model.params);
-    let kin = kin::build(&model, &symbols);
+    let exprs = kin::build(&model, &symbols);
     let ops = |c: emit::OpCounts| crate::Ops {
         sin_cos: c.sin_cos,
         mul: c.mul,
         add: c.add,
         neg: c.neg,
     };
-    Ok(emit::functions(&model, &kin, &symbols)
+    Ok(emit::functions(&model, &exprs, &symbols)
         .into_iter()
         .map(|f| {
-            let exprs = f.exprs(&kin);
             let generated = emit::Schedule::plan(
                 &exprs.graph,
                 &f.roots,
                 model.joints.len(),
                 model.params.len(),
+                &exprs.angles,
                 f.trig_given,
             )
             .counts;
-            let naive = emit::naive_counts(&exprs.graph, &f.roots, f.trig_given);
+            let given: &[Option<_>] = if f.trig_given { &exprs.angles } else { &[] };
+            let naive = emit::naive_counts(&exprs.graph, &f.roots, given);
             (f.name, ops(generated), ops(naive))
         })
         .collect())

@@ -53,7 +53,8 @@ impl Body<'_> {
             out.extend(quote!(let [[#(#rate_pats),*]] = q_dot.data.0;));
         }
         if s.trig_given {
-            // The joints' sines and cosines the body reads, from `trig`.
+            // The sines and cosines given at the joints that the body reads,
+            // from `trig`.
             let read = |sine: bool, j: usize| {
                 let (sin, cos) = s.trig_used[j];
                 if sine { sin } else { cos }
@@ -66,7 +67,7 @@ impl Body<'_> {
                 if (0..n).any(|j| read(sine, j)) {
                     let pats = (0..n).map(|j| {
                         if read(sine, j) {
-                            self.trig(sine, Stem::Joint(j)).into_token_stream()
+                            self.trig(sine, s.trig_stems[j]).into_token_stream()
                         } else {
                             quote!(_)
                         }
@@ -199,6 +200,7 @@ impl Body<'_> {
             Stem::Joint(j) => format_ident!("{}_{}", f, self.model.joints[j].name),
             Stem::Param(p) => format_ident!("{}_{}", f, self.model.params[p]),
             Stem::Temp(t) => format_ident!("{}_t{}", f, t),
+            Stem::Given(j) => format_ident!("{}_phi_{}", f, self.model.joints[j].name),
         }
     }
 }

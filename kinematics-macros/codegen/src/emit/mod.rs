@@ -17,7 +17,7 @@ use quote::{format_ident, quote};
 
 use crate::expr::print::Symbols;
 use crate::expr::{ExprId, Graph};
-use crate::kin::{Kinematics, LegExprs};
+use crate::kin::LegExprs;
 use crate::model::{JointKind, Model, Space};
 use body::{Body, params_type};
 
@@ -34,7 +34,7 @@ pub(crate) struct Function {
 }
 
 /// All items for one leg (without its `SOURCE` constant).
-pub(crate) fn items(model: &Model, kin: &Kinematics, symbols: &Symbols) -> TokenStream {
+pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> TokenStream {
     let krate = &model.krate;
     let na = quote!(#krate::__private::nalgebra);
     let name = &model.name;
@@ -60,10 +60,16 @@ pub(crate) fn items(model: &Model, kin: &Kinematics, symbols: &Symbols) -> Token
     let sig_trig = quote!(trig: &#krate::JointTrig<T, #n>);
 
     let mut fns = Vec::new();
-    for f in functions(model, kin, symbols) {
-        let exprs = f.exprs(kin);
+    for f in functions(model, exprs, symbols) {
         let g = &exprs.graph;
-        let schedule = Schedule::plan(g, &f.roots, n_joints, model.params.len(), f.trig_given);
+        let schedule = Schedule::plan(
+            g,
+            &f.roots,
+            n_joints,
+            model.params.len(),
+            &exprs.angles,
+            f.trig_given,
+        );
         let body = Body {
             graph: g,
             schedule: &schedule,
@@ -73,6 +79,10 @@ pub(crate) fn items(model: &Model, kin: &Kinematics, symbols: &Symbols) -> Token
         let prologue = body.prologue(f.rates);
         let (ret_ty, value) = match f.name {
             "pose" => (pose_ty.clone(), pose_value(model, &body, &exprs.pose, &na)),
+            "angles" => (
+                quote!(#na::SVector<T, #n>),
+                matrix_value(&body, &f.roots, n_joints, &na),
+            ),
             "jacobian" | "jacobian_dot" | "jacobian_dot_with" => {
                 (mat_ty.clone(), matrix_value(&body, &f.roots, rows, &na))
             }
@@ -170,6 +180,7 @@ pub(crate) fn items(model: &Model, kin: &Kinematics, symbols: &Symbols) -> Token
         forward("pose_and_jacobian", false, quote!((#pose_ty, #mat_ty))),
         forward("jacobian_partials", false, quote!([#mat_ty; #n])),
         forward("jacobian_dot", true, mat_ty.clone()),
+        forward("angles", false, quote!(#na::SVector<T, #n>)),
         forward("pose_and_jacobian_with", false, quote!((#pose_ty, #mat_ty))),
         forward("jacobian_dot_with", true, mat_ty.clone()),
         forward(
@@ -243,21 +254,8 @@ pub(crate) fn items(model: &Model, kin: &Kinematics, symbols: &Symbols) -> Token
     }
 }
 
-impl Function {
-    /// The expressions it is made of: the `_with` functions' take each
-    /// joint's sine and cosine.
-    pub(crate) fn exprs<'k>(&self, kin: &'k Kinematics) -> &'k LegExprs {
-        if self.trig_given {
-            kin.with()
-        } else {
-            &kin.plain
-        }
-    }
-}
-
 /// The functions of a leg, with their roots and doc formulas.
-pub(crate) fn functions(model: &Model, kin: &Kinematics, sym: &Symbols) -> Vec<Function> {
-    let (e, w) = (&kin.plain, kin.with());
+pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Function> {
     let pose_labels: Vec<String> = match model.space {
         Space::Planar => vec!["x".into(), "y".into(), "φ".into()],
         Space::Spatial => {
@@ -349,17 +347,37 @@ pub(crate) fn functions(model: &Model, kin: &Kinematics, sym: &Symbols) -> Vec<F
             formulas: Vec::new(),
         },
         Function {
+            name: "angles",
+            summary: match model.space {
+                Space::Planar => {
+                    "The angle at each revolute joint whose sine and cosine the leg's functions take: the absolute angle of the frame the joint turns, constant rotations included (`0` at a prismatic joint). What the `_with` functions are given the sines and cosines of."
+                }
+                Space::Spatial => {
+                    "The angle at each revolute joint whose sine and cosine the leg's functions take: the joint's own value (`0` at a prismatic joint). What the `_with` functions are given the sines and cosines of."
+                }
+            },
+            roots: e.angle_values.clone(),
+            rates: false,
+            trig_given: false,
+            formulas: e
+                .angles
+                .iter()
+                .zip(&sym.joints)
+                .filter_map(|(a, joint)| a.map(|a| (format!("φ[{joint}]"), a)))
+                .collect(),
+        },
+        Function {
             name: "pose_and_jacobian_with",
-            summary: "[`pose_and_jacobian`](Self::pose_and_jacobian) with the revolute joints' sines and cosines given in `trig` (those of `q`): no `sin_cos` of a joint is called.",
-            roots: w.pose.iter().chain(&w.jacobian).copied().collect(),
+            summary: "[`pose_and_jacobian`](Self::pose_and_jacobian) with the sines and cosines of the leg's [`angles`](Self::angles) given in `trig`: no `sin_cos` of them is called.",
+            roots: pose_jacobian.clone(),
             rates: false,
             trig_given: true,
             formulas: Vec::new(),
         },
         Function {
             name: "jacobian_dot_with",
-            summary: "[`jacobian_dot`](Self::jacobian_dot) with the revolute joints' sines and cosines given in `trig` (those of `q`).",
-            roots: w.jacobian_dot.clone(),
+            summary: "[`jacobian_dot`](Self::jacobian_dot) with the sines and cosines of the leg's [`angles`](Self::angles) given in `trig`.",
+            roots: e.jacobian_dot.clone(),
             rates: true,
             trig_given: true,
             formulas: Vec::new(),

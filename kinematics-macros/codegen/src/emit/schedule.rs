@@ -31,6 +31,9 @@ pub(crate) enum Stem {
     Joint(usize),
     Param(usize),
     Temp(usize),
+    /// The angle given at a joint that is not the joint's own value (a
+    /// planar frame's absolute angle): `sin_phi_<joint>`.
+    Given(usize),
 }
 
 /// One `let` of the function, in order.
@@ -40,7 +43,7 @@ pub(crate) enum Let {
         name: String,
     },
     /// `let (sin_a, cos_a) = a.sin_cos();` (or only one of them when only one is used).
-    /// A joint's, in a function that takes them, is read from its `trig` argument instead.
+    /// A given angle's, in a function that takes them, is read from its `trig` argument instead.
     Trig {
         angle: ExprId,
         sin: bool,
@@ -71,41 +74,55 @@ pub(crate) struct Schedule {
     pub(crate) joints_used: Vec<bool>,
     pub(crate) rates_used: Vec<bool>,
     pub(crate) params_used: Vec<bool>,
-    /// Whether the joints' sines and cosines are given (the `_with`
-    /// functions): then no `sin_cos` of a joint is called, and a joint whose
-    /// value only feeds its sine and cosine is not read.
+    /// Whether the angles' sines and cosines are given (the `_with`
+    /// functions): then no `sin_cos` of a given angle is called, and what
+    /// only feeds a given sine or cosine is not computed.
     pub(crate) trig_given: bool,
-    /// The joints whose sine (`.0`) or cosine (`.1`) the function reads from `trig`.
+    /// Per joint: whether the function reads the sine (`.0`) and cosine
+    /// (`.1`) given at it from `trig`, and under which name.
     pub(crate) trig_used: Vec<(bool, bool)>,
+    pub(crate) trig_stems: Vec<Stem>,
 }
 
 impl Schedule {
-    /// Plans the function computing `roots`; `trig_given` when it takes the
-    /// joints' sines and cosines as an argument.
+    /// Plans the function computing `roots`. `angles` is the angle the leg
+    /// takes the sine and cosine of at each joint
+    /// ([`LegExprs::angles`](crate::kin::LegExprs), named `sin_phi_<joint>`
+    /// when not the joint's own value); `trig_given` when the function is
+    /// given those sines and cosines.
     pub(crate) fn plan(
         g: &Graph,
         roots: &[ExprId],
         n_joints: usize,
         n_params: usize,
+        angles: &[Option<ExprId>],
         trig_given: bool,
     ) -> Schedule {
-        let live = g.reachable(roots);
+        let angle_at = |u: ExprId| angles.iter().position(|a| *a == Some(u));
+        let given_at = |u: ExprId| angle_at(u).filter(|_| trig_given);
+        let is_given =
+            |id: ExprId| matches!(g.node(id), Node::Sin(u) | Node::Cos(u) if given_at(u).is_some());
+        // Live: reachable from the roots, except through a given sine or
+        // cosine, whose angle is not computed.
+        let mut live = vec![false; g.len()];
+        for r in roots {
+            live[r.index()] = true;
+        }
+        for id in g.ids().rev() {
+            if live[id.index()] && !is_given(id) {
+                for c in g.children(id) {
+                    live[c.index()] = true;
+                }
+            }
+        }
         let mut uses = vec![0usize; g.len()];
         let mut trig_arg = vec![false; g.len()];
-        // Joints read other than through a given sine or cosine.
-        let mut read = vec![false; n_joints];
-        let joint = |id: ExprId| match g.node(id) {
-            Node::Joint(j) => Some(j as usize),
-            _ => None,
-        };
         for id in g.ids().filter(|id| live[id.index()]) {
-            let given = trig_given
-                && matches!(g.node(id), Node::Sin(u) | Node::Cos(u) if joint(u).is_some());
+            if is_given(id) {
+                continue;
+            }
             for c in g.children(id) {
                 uses[c.index()] += 1;
-                if let (false, Some(j)) = (given, joint(c)) {
-                    read[j] = true;
-                }
             }
             if let Node::Sin(u) | Node::Cos(u) = g.node(id) {
                 trig_arg[u.index()] = true;
@@ -113,9 +130,6 @@ impl Schedule {
         }
         for r in roots {
             uses[r.index()] += 2;
-            if let Some(j) = joint(*r) {
-                read[j] = true;
-            }
         }
 
         let mut s = Schedule {
@@ -127,6 +141,14 @@ impl Schedule {
             params_used: vec![false; n_params],
             trig_given,
             trig_used: vec![(false, false); n_joints],
+            trig_stems: (0..n_joints)
+                .map(
+                    |j| match angles.get(j).copied().flatten().map(|a| g.node(a)) {
+                        Some(Node::Joint(i)) if i as usize == j => Stem::Joint(j),
+                        _ => Stem::Given(j),
+                    },
+                )
+                .collect(),
         };
         let mut n_consts = 0;
         let mut n_temps = 0;
@@ -134,7 +156,7 @@ impl Schedule {
             let i = id.index();
             match g.node(id) {
                 Node::Joint(j) => {
-                    s.joints_used[j as usize] = !trig_given || read[j as usize];
+                    s.joints_used[j as usize] = true;
                     s.names[i] = Some(Name::Joint(j as usize));
                 }
                 Node::Rate(j) => {
@@ -160,7 +182,7 @@ impl Schedule {
                 }
                 Node::Sin(u) | Node::Cos(u) => {
                     if s.names[i].is_none() {
-                        s.trig(g, u, &live);
+                        s.trig(g, u, &live, angle_at(u), trig_given);
                     }
                 }
                 Node::Add(..) | Node::Sub(..) => s.counts.add += 1,
@@ -180,8 +202,10 @@ impl Schedule {
         s
     }
 
-    /// Binds the `sin` and `cos` of `angle` (whichever are live) together.
-    fn trig(&mut self, g: &Graph, angle: ExprId, live: &[bool]) {
+    /// Binds the `sin` and `cos` of `angle` (whichever are live) together,
+    /// or, when `given`, reads them from `trig`; `at` is the joint it is
+    /// the leg's angle at.
+    fn trig(&mut self, g: &Graph, angle: ExprId, live: &[bool], at: Option<usize>, given: bool) {
         let find = |want_sin: bool| {
             g.ids().find(|&id| {
                 live[id.index()]
@@ -193,10 +217,11 @@ impl Schedule {
             })
         };
         let (sin, cos) = (find(true), find(false));
-        let stem = match self.names[angle.index()] {
-            Some(Name::Joint(j)) => Stem::Joint(j),
-            Some(Name::Param(p)) => Stem::Param(p),
-            Some(Name::Temp(t)) => Stem::Temp(t),
+        let stem = match (at, &self.names[angle.index()]) {
+            (Some(j), _) => self.trig_stems[j],
+            (None, Some(Name::Joint(j))) => Stem::Joint(*j),
+            (None, Some(Name::Param(p))) => Stem::Param(*p),
+            (None, Some(Name::Temp(t))) => Stem::Temp(*t),
             // Constant angles are folded and other leaves are never angles;
             // name it after the node so the code still compiles.
             _ => Stem::Temp(angle.index()),
@@ -206,7 +231,7 @@ impl Schedule {
                 self.names[id.index()] = Some(Name::Trig { sine, stem });
             }
         }
-        if let (true, Stem::Joint(j)) = (self.trig_given, stem) {
+        if let (Some(j), true) = (at, given) {
             // Read from the `trig` argument at the top of the function.
             self.trig_used[j] = (sin.is_some(), cos.is_some());
             return;
@@ -228,8 +253,8 @@ impl Schedule {
 
 /// The counts of a naive expansion of `roots`: every use of a
 /// subexpression recomputed, every `sin` and `cos` a call of its own
-/// (except a joint's when `trig_given`).
-pub(crate) fn naive_counts(g: &Graph, roots: &[ExprId], trig_given: bool) -> OpCounts {
+/// (except those of the angles `given`, as in [`Schedule::plan`]).
+pub(crate) fn naive_counts(g: &Graph, roots: &[ExprId], given: &[Option<ExprId>]) -> OpCounts {
     // Per node, the operations of its whole tree (saturating: trees of the
     // larger legs are astronomically big when unshared).
     let mut tree: Vec<OpCounts> = vec![OpCounts::default(); g.len()];
@@ -245,9 +270,9 @@ pub(crate) fn naive_counts(g: &Graph, roots: &[ExprId], trig_given: bool) -> OpC
         }
         match g.node(id) {
             // A joint's sine and cosine are free when given.
-            Node::Sin(u) | Node::Cos(u) if !(trig_given && matches!(g.node(u), Node::Joint(_))) => {
-                c.sin_cos = c.sin_cos.saturating_add(1);
-            }
+            // A given sine or cosine is read, not computed, nor its angle.
+            Node::Sin(u) | Node::Cos(u) if given.contains(&Some(u)) => c = OpCounts::default(),
+            Node::Sin(_) | Node::Cos(_) => c.sin_cos = c.sin_cos.saturating_add(1),
             Node::Add(..) | Node::Sub(..) => c.add = c.add.saturating_add(1),
             Node::Mul(..) => c.mul = c.mul.saturating_add(1),
             Node::Neg(_) => c.neg = c.neg.saturating_add(1),

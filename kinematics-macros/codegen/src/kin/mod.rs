@@ -27,56 +27,37 @@ pub(crate) struct LegExprs {
     pub(crate) partials: Vec<Vec<ExprId>>,
     /// `J̇`, column-major.
     pub(crate) jacobian_dot: Vec<ExprId>,
-    /// Readable names for nodes in the docs, e.g. `cos(θ + ψ)` for the
-    /// expanded cosine of a planar angle sum.
+    /// For each revolute joint, the angle whose `sin`/`cos` the leg's
+    /// functions take there: the joint's own value in space, the frame's
+    /// absolute angle in the plane. What the `_with` functions are given
+    /// the sines and cosines of.
+    pub(crate) angles: Vec<Option<ExprId>>,
+    /// `angles` as a vector of the leg's joints, `0` at a prismatic one.
+    pub(crate) angle_values: Vec<ExprId>,
+    /// Readable names for nodes in the docs, e.g. `cos(θ + 0.3)` for the
+    /// cosine of an angle turned by a constant rotation.
     pub(crate) labels: HashMap<ExprId, String>,
 }
 
-/// The expressions of a leg: those its functions of `q` alone are made of,
-/// and, for planar legs, those of its `_with` functions, which take each
-/// joint's sine and cosine (spatial legs use one graph for both).
-pub(crate) struct Kinematics {
-    pub(crate) plain: LegExprs,
-    pub(crate) with: Option<LegExprs>,
-}
-
-impl Kinematics {
-    /// The expressions of the `_with` functions.
-    pub(crate) fn with(&self) -> &LegExprs {
-        self.with.as_ref().unwrap_or(&self.plain)
-    }
-}
-
-/// Builds every expression of the leg.
-pub(crate) fn build(model: &Model, symbols: &Symbols) -> Kinematics {
-    match model.space {
-        Space::Planar => Kinematics {
-            plain: build_one(model, symbols, planar::Angles::Absolute),
-            with: Some(build_one(model, symbols, planar::Angles::Joint)),
-        },
-        Space::Spatial => Kinematics {
-            plain: build_one(model, symbols, planar::Angles::Joint),
-            with: None,
-        },
-    }
-}
-
-/// One graph of the leg's expressions; `angles` matters to planar legs.
-fn build_one(model: &Model, symbols: &Symbols, angles: planar::Angles) -> LegExprs {
+/// Builds every expression of the leg, in one graph.
+pub(crate) fn build(model: &Model, symbols: &Symbols) -> LegExprs {
     let mut graph = Graph::default();
     let mut labels = HashMap::new();
-    let (pose, candidates) = match model.space {
+    let (pose, candidates, angles) = match model.space {
         Space::Planar => {
             let mut l = planar::Labels {
                 names: &mut labels,
                 symbols,
             };
-            let (pose, jacobian) = planar::walk(model, &mut graph, &mut l, angles);
-            (pose, vec![jacobian])
+            let (pose, jacobian, angles) = planar::walk(model, &mut graph, &mut l);
+            (pose, vec![jacobian], angles)
         }
         Space::Spatial => {
             let (pose, forms) = spatial::walk(model, &mut graph);
-            (pose, forms.to_vec())
+            let angles = (0..model.joints.len())
+                .map(|j| (model.joints[j].kind == JointKind::Revolute).then(|| graph.joint(j)))
+                .collect();
+            (pose, forms.to_vec(), angles)
         }
     };
     // Every form gives the same `J`, `J̇` and `∂J/∂q_k` up to rounding, at
@@ -116,12 +97,16 @@ fn build_one(model: &Model, symbols: &Symbols, angles: planar::Angles) -> LegExp
         .into_iter()
         .min_by_key(|p| graph.live_operations(&p.concat()))
         .unwrap_or_default();
+    let zero = graph.zero();
+    let angle_values = angles.iter().map(|a| a.unwrap_or(zero)).collect();
     LegExprs {
         graph,
         pose,
         jacobian,
         partials,
         jacobian_dot,
+        angles,
+        angle_values,
         labels,
     }
 }

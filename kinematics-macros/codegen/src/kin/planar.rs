@@ -3,17 +3,12 @@
 //!
 //! Consecutive translations in one frame are summed before they are rotated
 //! into the base frame, so `translate(a); prismatic ρ; translate(b)` costs
-//! one rotation of `a + ρ + b`. Two ways with the angles, one `sin_cos` per
-//! revolute joint either way:
-//!
-//! - [`Angles::Absolute`]: at each revolute joint the `sin`/`cos` of the
-//!   frame's absolute angle `φ = θ₁ + … + θ_k` (constant rotations folded
-//!   in), whose derivatives are short: `d sin φ = cos φ dφ`. What the
-//!   functions of `q` alone use.
-//! - [`Angles::Joint`]: each joint angle enters only through its own
-//!   `sin`/`cos`, the cosine of an angle sum built as `c₁c₂ − s₁s₂` (the
-//!   docs label that node `cos(θ₁ + θ₂)`): what the `_with` functions use,
-//!   whose caller hands them each joint's sine and cosine.
+//! one rotation of `a + ρ + b`. At each revolute joint the chain takes the
+//! `sin`/`cos` of the frame's absolute angle `φ = θ₁ + … + θ_k` (constant
+//! rotations folded in), one `sin_cos` per joint, whose derivatives are
+//! short: `d sin φ = cos φ dφ`. A constant rotation turns `(cos φ, sin φ)`
+//! by angle addition with folded constants (the docs label such a node
+//! `cos(θ + 0.3)`).
 
 use std::collections::HashMap;
 
@@ -27,15 +22,6 @@ use crate::model::{Element, JointKind, Model};
 pub(super) struct Labels<'a> {
     pub(super) names: &'a mut HashMap<ExprId, String>,
     pub(super) symbols: &'a Symbols,
-}
-
-/// Whose sines and cosines the chain takes.
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-pub(crate) enum Angles {
-    /// Of the frame's absolute angle at each revolute joint.
-    Absolute,
-    /// Of each joint's own angle.
-    Joint,
 }
 
 struct Frame {
@@ -59,15 +45,20 @@ impl Frame {
     }
 
     /// Turns the frame by a joint's `angle` to the absolute angle `φ`, and
-    /// takes the `sin`/`cos` of `φ` itself.
-    fn rotate_to(&mut self, g: &mut Graph, angle: ExprId) {
+    /// takes the `sin`/`cos` of `φ` itself. Returns what they are of: `φ`,
+    /// or `ψ` when `φ = −ψ` (the graph takes `sin(−ψ) = −sin ψ`).
+    fn rotate_to(&mut self, g: &mut Graph, angle: ExprId) -> ExprId {
         self.flush(g);
         self.phi = g.add(self.phi, angle);
         (self.cos, self.sin) = (g.cos(self.phi), g.sin(self.phi));
+        match g.node(self.phi) {
+            Node::Neg(x) => x,
+            _ => self.phi,
+        }
     }
 
-    /// Turns the frame by `angle` (a graph node), keeping one `sin`/`cos`
-    /// per angle.
+    /// Turns the frame by a constant `angle` (a graph node) by angle
+    /// addition.
     fn rotate(&mut self, g: &mut Graph, angle: ExprId, labels: &mut Labels<'_>) {
         self.flush(g);
         let (ca, sa) = (g.cos(angle), g.sin(angle));
@@ -88,13 +79,13 @@ impl Frame {
     }
 }
 
-/// Pose `[x, y, φ]` and the Jacobian (column-major, 3 rows).
+/// Pose `[x, y, φ]`, the Jacobian (column-major, 3 rows), and for each
+/// revolute joint the angle whose `sin`/`cos` the chain takes there.
 pub(super) fn walk(
     model: &Model,
     g: &mut Graph,
     labels: &mut Labels<'_>,
-    angles: Angles,
-) -> (Vec<ExprId>, Vec<ExprId>) {
+) -> (Vec<ExprId>, Vec<ExprId>, Vec<Option<ExprId>>) {
     let zero = g.zero();
     let one = g.one();
     let mut f = Frame {
@@ -104,6 +95,7 @@ pub(super) fn walk(
         position: [zero; 2],
         pending: [zero; 2],
     };
+    let mut angles = vec![None; model.joints.len()];
     for element in &model.chain {
         match element {
             Element::Translate(t) => translate_pending(g, &mut f.pending, t),
@@ -117,10 +109,7 @@ pub(super) fn walk(
                 match model.joints[*index].kind {
                     JointKind::Revolute => {
                         let signed = if axis[2] < 0.0 { g.neg(q) } else { q };
-                        match angles {
-                            Angles::Absolute => f.rotate_to(g, signed),
-                            Angles::Joint => f.rotate(g, signed, labels),
-                        }
+                        angles[*index] = Some(f.rotate_to(g, signed));
                     }
                     JointKind::Prismatic => {
                         slide_pending(g, &mut f.pending, axis, q);
@@ -135,5 +124,5 @@ pub(super) fn walk(
     for k in 0..model.joints.len() {
         jacobian.extend(g.derivatives(&pose, Var::Joint(k)));
     }
-    (pose, jacobian)
+    (pose, jacobian, angles)
 }

@@ -157,6 +157,17 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 #pv::assemble_rates::<T, #kk, #na_, #r, #n_rest>(&first, &others)
             }
 
+            fn angles<T: #na::RealField + Copy>(
+                q_c: &#na::SVector<T, #nc>,
+                params: &#params<T>,
+            ) -> #na::SVector<T, #nc> {
+                let mut angles = #na::SVector::<T, #nc>::zeros();
+                #(#pv::put::<T, #leg_n, #nc>(
+                    &mut angles, #offsets, &<#legs as #krate::Leg<#m, #leg_n>>::angles(&#pv::slice::<T, #leg_n, #nc>(q_c, #offsets), &params.#idx),
+                );)*
+                angles
+            }
+
             fn task_error<T: #na::RealField + Copy>(target: &#pose, actual: &#pose) -> #na::SVector<T, #kk> {
                 let e = <#pose as #krate::TaskPose<T, #m>>::error(target, actual);
                 let task = <Self as #krate::Mechanism<#sizes>>::TASK;

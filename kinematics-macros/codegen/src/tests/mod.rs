@@ -45,8 +45,8 @@ fn one_sin_cos_per_joint_angle() {
     let ur5 = expand(ur5());
     let functions: Vec<&str> = ur5.split("pub fn ").skip(1).collect();
     // pose, jacobian, jacobian_partials, jacobian_dot, pose_and_jacobian,
-    // the two `_with` functions, kinematics.
-    assert_eq!(functions.len(), 8);
+    // angles, the two `_with` functions, kinematics.
+    assert_eq!(functions.len(), 9);
     for f in &functions {
         if f.split('<')
             .next()
@@ -111,7 +111,7 @@ fn sharing_cuts_the_operation_count() {
         ("UR5", ur5(), 3),
     ] {
         let counts = crate::leg_op_counts(tokens).unwrap_or_default();
-        assert_eq!(counts.len(), 8);
+        assert_eq!(counts.len(), 9);
         for (function, generated, naive) in counts {
             let (g, n) = (
                 generated.arithmetic() + generated.sin_cos,
