@@ -131,6 +131,7 @@ impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
 
     /// [`shift`](JointTrig::shift) of every joint flagged `revolute`, from the
     /// values `from` the entries are of to `to`.
+    #[inline]
     pub fn shift_all(&mut self, from: &SVector<T, N>, to: &SVector<T, N>, revolute: &[bool; N]) {
         let slots = self
             .sin
@@ -139,8 +140,11 @@ impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
             .zip(self.cos.as_mut_slice());
         let moves = from.as_slice().iter().zip(to.as_slice()).zip(revolute);
         for ((s, c), ((&from, &to), &revolute)) in slots.zip(moves) {
+            // Shifted whatever the joint, kept if revolute: the compiler
+            // makes a select of it, not a branch around the shift.
+            let moved = shifted(*s, *c, to, to - from);
             if revolute {
-                (*s, *c) = shifted(*s, *c, to, to - from);
+                (*s, *c) = moved;
             }
         }
     }

@@ -164,6 +164,7 @@ where
 
     /// The angles, and by [`JointTrig::shift`] their sines and cosines, moved
     /// to the joints held.
+    #[inline]
     fn follow(&mut self, params: &M::Params<T>) {
         let angles = M::angles(&self.q_c, params);
         self.trig.shift_all(&self.angles, &angles, &M::REVOLUTE);
