@@ -17,14 +17,15 @@ use crate::solve::{FkOptions, Newton};
 /// (forward kinematics from the predictor `q_p + (∂q_p/∂q_a) Δq_a`, then
 /// `J_c` and `J̇_c` from the closure and factorisation it ended on), with the
 /// iteration's closure, factorisation and output kept in place from one
-/// cycle to the next instead of zeroed and built each cycle: for a Stewart
-/// platform they are 16 KB, and the tracker's cycle takes 13 % fewer
-/// instructions (`benches/README.md`). The joints' sines and cosines are
+/// cycle to the next instead of zeroed and built each cycle (for a Stewart
+/// platform they are 16 KB). The sines and cosines of the legs' angles are
 /// kept too, and moved to each cycle's guess by angle addition, with a
-/// fresh `sin_cos` of every joint each [`Tracker::FRESH_EVERY`] cycles and
+/// fresh `sin_cos` of every angle each [`Tracker::FRESH_EVERY`] cycles and
 /// after a failed one: the answer is `forward_block_warm`'s to rounding
-/// (within `10⁻¹³` over those cycles), and the 3-RPR cycle makes 6 calls
-/// to `sin_cos` fewer.
+/// (within `10⁻¹³` relative), and bit for bit on the fresh cycles. The
+/// tracker's cycle takes 12 % fewer instructions than `forward_block_warm`
+/// for the 3-RPR and 17 % fewer for the Stewart platform
+/// (`benches/README.md`).
 ///
 /// Keep one tracker per loop, in place. Nothing is allocated.
 #[derive(Clone, Debug)]

@@ -117,11 +117,14 @@ fn sharing_cuts_the_operation_count() {
                 generated.arithmetic() + generated.sin_cos,
                 naive.arithmetic() + naive.sin_cos,
             );
+            let ratio_text = if g == 0 {
+                "-".to_string()
+            } else {
+                format!("{:.1}", n as f64 / g as f64)
+            };
             println!(
-                "{leg:12} {function:18} generated {g:5} ({} sin_cos), naive {n:6} ({} sin/cos), ratio {:.1}",
-                generated.sin_cos,
-                naive.sin_cos,
-                n as f64 / g as f64
+                "{leg:12} {function:18} generated {g:5} ({} sin_cos), naive {n:6} ({} sin/cos), ratio {ratio_text}",
+                generated.sin_cos, naive.sin_cos,
             );
             assert!(
                 ratio * g <= n,
