@@ -189,6 +189,11 @@ pub type PoseOf<L, T, const M: usize, const N: usize> =
 ///
 /// Every method is allocation-free and cannot panic; the scalar is any
 /// `T: RealField + Copy` (`f32`, `f64`).
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` is not a leg of {N} joints with {M} task rows",
+    label = "not a leg with {M} task rows",
+    note = "a planar leg has 3 task rows and a spatial one 6; a planar mechanism takes planar legs, a spatial one spatial legs"
+)]
 pub trait Leg<const M: usize, const N: usize> {
     /// The task space: [`Planar`] (`M = 3`) or [`Spatial`] (`M = 6`).
     type Space: TaskSpace<M>;

@@ -81,6 +81,13 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             const _: () = assert!(#leg::TASK_ROWS == #m, #msg_space);
         });
     }
+    // Each leg's parameter type, spanned at the leg's name in `legs:`, so
+    // that a leg of the wrong space is reported there.
+    let param_fields = legs.iter().zip(&leg_n).map(|(leg, n)| {
+        quote_spanned! {syn::spanned::Spanned::span(leg)=>
+            pub <#leg as #krate::Leg<#m, #n>>::Params<T>
+        }
+    });
     let params_doc =
         format!(" Run-time geometry of [`{name}`]: each leg's parameters, in leg order.");
     quote! {
@@ -91,7 +98,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
         #[doc = #params_doc]
         #[derive(Clone, Copy, Debug, PartialEq)]
         #vis struct #params<T: #na::RealField + Copy>(
-            #(pub <#legs as #krate::Leg<#m, #leg_n>>::Params<T>),*
+            #(#param_fields),*
         );
 
         impl #name {
