@@ -68,8 +68,20 @@ fn bench_leg<L: Leg<M, N>, const M: usize, const N: usize>(
     let mut g = c.benchmark_group(name);
     g.warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(2));
+    // Each ratio's two sides run one after the other (floor and fused,
+    // pose + J and k), so that the machine's drift over the group's run
+    // weighs on them least.
+    g.bench_function("trigonometry floor", |b| {
+        b.iter(|| floor(black_box(&q), angles))
+    });
     g.bench_function("generated: pose + J + J̇ (fused)", |b| {
         b.iter(|| L::kinematics(black_box(&q), black_box(&q_dot), black_box(params)))
+    });
+    g.bench_function("generated: pose + J", |b| {
+        b.iter(|| L::pose_and_jacobian(black_box(&q), black_box(params)))
+    });
+    g.bench_function("k: pose + J", |b| {
+        b.iter(|| k_eval(&k, black_box(q.as_slice())))
     });
     g.bench_function("generated: pose", |b| {
         b.iter(|| L::pose(black_box(&q), black_box(params)))
@@ -83,21 +95,12 @@ fn bench_leg<L: Leg<M, N>, const M: usize, const N: usize>(
     g.bench_function("generated: J̇", |b| {
         b.iter(|| L::jacobian_dot(black_box(&q), black_box(&q_dot), black_box(params)))
     });
-    g.bench_function("generated: pose + J", |b| {
-        b.iter(|| L::pose_and_jacobian(black_box(&q), black_box(params)))
-    });
-    g.bench_function("trigonometry floor", |b| {
-        b.iter(|| floor(black_box(&q), angles))
-    });
     g.bench_function("chain evaluator: pose + J", |b| {
         b.iter(|| {
             let mut cols = [[0.0; 6]; N];
             let pose = chain_eval(chain, black_box(q.as_slice()), &mut cols);
             (pose, cols)
         })
-    });
-    g.bench_function("k: pose + J", |b| {
-        b.iter(|| k_eval(&k, black_box(q.as_slice())))
     });
     g.finish();
 }
