@@ -493,9 +493,15 @@ fn tracker_keeps_the_last_answer_after_a_failed_cycle() {
         })
     ));
     assert_eq!(tracker.block(), &last);
-    // The next good cycle starts from the last answer.
+    // The next good cycle starts from the last answer, its sines and
+    // cosines computed afresh (the failed cycle left the workspace at
+    // non-finite geometry): `forward_block_warm`'s answer, bit for bit.
     let state = trajectory_state(1);
     let block = *tracker.step(&state, &params, &options).unwrap();
     assert_eq!(block.fk.status, kinematics::FkStatus::Converged);
+    assert_eq!(
+        block,
+        ThreeRpr::forward_block_warm(&state, &last, &params, &options).unwrap()
+    );
     assert_matches_separate_calls(&block, &last, &state);
 }
