@@ -505,3 +505,43 @@ fn tracker_keeps_the_last_answer_after_a_failed_cycle() {
     );
     assert_matches_separate_calls(&block, &last, &state);
 }
+
+#[test]
+fn tracker_in_f32_follows_the_f64_one() {
+    // The tracker in `f32`, past many fresh starts of its sines and
+    // cosines: the same joints and `J_c` as in `f64`, to `f32` precision.
+    // (A cycle whose predictor already meets the tolerance, `100 ε`, takes
+    // no Newton step, so the `f32` joints wander within it: up to a few
+    // 1e-5 over these cycles.)
+    let p64 = params();
+    let leg = |p: &legs::RprParams<f64>| legs::RprParams {
+        bx: p.bx as f32,
+        by: p.by as f32,
+        px: p.px as f32,
+        py: p.py as f32,
+    };
+    let p32 = legs::ThreeRprParams(leg(&p64.0), leg(&p64.1), leg(&p64.2));
+    let cast = |s: &JointState<f64, 3>| JointState {
+        q: s.q.cast::<f32>(),
+        q_dot: s.q_dot.cast::<f32>(),
+        q_ddot: s.q_ddot.cast::<f32>(),
+    };
+    let guess = q_c_at(&PlanarPose::new(1.5, 1.3, 0.3));
+    let (o32, o64) = (FkOptions::<f32>::default(), FkOptions::<f64>::default());
+    let mut t32 =
+        ThreeRpr::tracker(&cast(&trajectory_state(0)), &guess.cast(), &p32, &o32).unwrap();
+    let mut t64 = started_tracker();
+    for k in 1..2000 {
+        let state = trajectory_state(k);
+        let b32 = *t32.step(&cast(&state), &p32, &o32).unwrap();
+        let b64 = *t64.step(&state, &p64, &o64).unwrap();
+        assert_eq!(b32.fk.status, kinematics::FkStatus::Converged, "cycle {k}");
+        let dq = (b32.fk.q_c.cast::<f64>() - b64.fk.q_c).amax();
+        assert!(dq < 1e-4, "cycle {k}: q_c off by {dq}");
+        let dj = (b32.differential.jacobian.cast::<f64>() - b64.differential.jacobian).amax();
+        assert!(
+            dj < 1e-3 * b64.differential.jacobian.amax(),
+            "cycle {k}: J_c off by {dj}"
+        );
+    }
+}
