@@ -312,10 +312,7 @@ pub fn slice_trig<T: RealField + Copy, const N: usize, const NC: usize>(
             cos: SVector::from_fn(|i, _| trig.cos[offset + i]),
         }
     } else {
-        JointTrig {
-            sin: SVector::zeros(),
-            cos: SVector::repeat(T::one()),
-        }
+        JointTrig::zeroed()
     }
 }
 

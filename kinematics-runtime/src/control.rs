@@ -505,31 +505,6 @@ where
     check_finite(q_p_guess.as_slice(), Input::JointValues)?;
     newton.start(M::compose(&state.q, q_p_guess), params);
     let fk = newton.run(params, options)?;
-    block_at::<M, T, K, NC, NA, NP, R>(state, newton, fk, params, options)
-}
-
-/// N1's output at the answer `fk` that `newton` ended on: `J_c`, `J̇_c` from
-/// its closure and factorisation, then `ẋ`, `ẍ`. The joint rates are
-/// checked by the caller.
-fn block_at<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    state: &JointState<T, NA>,
-    newton: &Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
-    fk: ForwardKinematics<T, M::Pose<T>, NC>,
-    params: &M::Params<T>,
-    options: &FkOptions<T>,
-) -> Result<ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>>
-where
-    M: Mechanism<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
     let differential = differential_at::<M, T, K, NC, NA, NP, R>(state, newton, params, options)?;
     Ok(ForwardBlock {
         state: operational(fk.pose, &differential, state),

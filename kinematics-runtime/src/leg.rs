@@ -97,12 +97,17 @@ pub(crate) const SERIES_STEP: f64 = 1e-2;
 const SHORT_STEP: f64 = 1e-4;
 
 impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
+    /// The sines (`0`) and cosines (`1`) of zero angles.
+    pub fn zeroed() -> Self {
+        JointTrig {
+            sin: SVector::zeros(),
+            cos: SVector::repeat(T::one()),
+        }
+    }
+
     /// `sin φ_i`, `cos φ_i` of the angles `φ` at the joints flagged `revolute`.
     pub fn of(q: &SVector<T, N>, revolute: &[bool; N]) -> Self {
-        let mut trig = JointTrig {
-            sin: SVector::<T, N>::zeros(),
-            cos: SVector::<T, N>::repeat(T::one()),
-        };
+        let mut trig = Self::zeroed();
         trig.set(q, revolute);
         trig
     }

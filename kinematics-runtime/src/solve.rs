@@ -126,10 +126,7 @@ where
         Newton {
             q_c: SVector::zeros(),
             angles: SVector::zeros(),
-            trig: JointTrig {
-                sin: SVector::zeros(),
-                cos: SVector::repeat(T::one()),
-            },
+            trig: JointTrig::zeroed(),
             closure: Closure::zeroed(M::Pose::<T>::default()),
             qr: BlockQr::zeroed(),
         }

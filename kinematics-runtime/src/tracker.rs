@@ -93,13 +93,14 @@ where
         let q_p = M::passive(last) + self.block.differential.dqp_dqa * (state.q - M::active(last));
         check_finite(q_p.as_slice(), Input::JointValues)?;
         let guess = M::compose(&state.q, &q_p);
-        let moved = self.moved;
+        let fresh = self.moved >= Self::FRESH_EVERY;
+        let moved = if fresh { 0 } else { self.moved };
         // Until this cycle succeeds, the next starts afresh.
         self.moved = Self::FRESH_EVERY;
-        if moved < Self::FRESH_EVERY {
-            self.newton.move_to(guess, params);
-        } else {
+        if fresh {
             self.newton.start(guess, params);
+        } else {
+            self.newton.move_to(guess, params);
         }
         let fk = self.newton.run(params, options)?;
         let differential =
@@ -108,11 +109,7 @@ where
         self.block.state = operational(fk.pose, &differential, state);
         self.block.fk = fk;
         self.block.differential = differential;
-        self.moved = if moved < Self::FRESH_EVERY {
-            moved + 1
-        } else {
-            1
-        };
+        self.moved = moved + 1;
         Ok(&self.block)
     }
 

@@ -59,9 +59,9 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     let sig_qd = quote!(q_dot: &#na::SVector<T, #n>);
     let sig_trig = quote!(trig: &#krate::JointTrig<T, #n>);
 
+    let g = &exprs.graph;
     let mut fns = Vec::new();
     for f in functions(model, exprs, symbols) {
-        let g = &exprs.graph;
         let schedule = Schedule::plan(
             g,
             &f.roots,
