@@ -9,7 +9,7 @@
 #[allow(dead_code)]
 mod legs;
 
-use kinematics::{IkOptions, IkStatus, Mechanism, PlanarPose};
+use kinematics::{IkOptions, IkStatus, Kinematics, PlanarPose};
 use legs::ThreeRpr;
 use plotters::prelude::*;
 

@@ -162,7 +162,7 @@
 //! A five-bar: two arms closing on the position of their common joint.
 //!
 //! ```
-//! use kinematics::{FkOptions, FkStatus, IkOptions, Mechanism, PlanarPose};
+//! use kinematics::{FkOptions, FkStatus, IkOptions, Kinematics, PlanarPose};
 //!
 //! kinematics::leg! {
 //!     planar leg Arm {

@@ -9,7 +9,9 @@ use kinematics::control::{
     ControlOptions, Damping, JointState, OperationalError, Reference, TaskWeights, clamp,
     damped_inverse, inverse_block,
 };
-use kinematics::{Control, FkOptions, IkOptions, IkStatus, KinematicsError, Mechanism, PlanarPose};
+use kinematics::{
+    Control, FkOptions, IkOptions, IkStatus, Kinematics, KinematicsError, PlanarPose,
+};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 #[path = "../examples/three_rpr/legs.rs"]

@@ -14,7 +14,7 @@ mod stewart;
 mod three_rrr;
 
 use common::{Rng, TestPose};
-use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Mechanism};
+use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Kinematics};
 use nalgebra::{SMatrix, SVector};
 
 /// The worst relative errors seen, for the failure message.
@@ -44,7 +44,7 @@ fn check<
     params32: &M::Params<f32>,
 ) -> Worst
 where
-    M: Mechanism<K, NC, NA, NP, R>,
+    M: Kinematics<K, NC, NA, NP, R>,
     M::Pose<f64>: core::fmt::Debug + TestPose<TM>,
     M::Pose<f32>: TestPose<TM>,
 {

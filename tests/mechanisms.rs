@@ -8,7 +8,7 @@ mod common;
 mod stewart;
 
 use common::Rng;
-use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Mechanism, PlanarPose};
+use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, Mechanism, PlanarPose};
 use nalgebra::{SMatrix, SVector, Vector2};
 use stewart::{Stewart, params as stewart_params, seed as stewart_seed};
 

@@ -15,7 +15,7 @@ use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
-use kinematics::{Control, FkOptions, IkOptions, Mechanism, PlanarPose};
+use kinematics::{Control, FkOptions, IkOptions, Kinematics, PlanarPose};
 use legs::ThreeRpr;
 use nalgebra::{SVector, Vector3};
 

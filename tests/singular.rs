@@ -19,7 +19,7 @@ mod three_rrr;
 
 use kinematics::linalg::Svd;
 use kinematics::{
-    FkOptions, FkStatus, IkOptions, IkStatus, KinematicsError, Mechanism, PlanarPose, SpatialPose,
+    FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, KinematicsError, PlanarPose, SpatialPose,
 };
 use nalgebra::{Rotation3, SMatrix, SVector, Vector3};
 

@@ -6,7 +6,7 @@ mod common;
 use common::Rng;
 use core::f64::consts::{FRAC_PI_3, PI};
 use kinematics::{
-    FkOptions, FkStatus, IkOptions, IkStatus, KinematicsError, Mechanism, PlanarPose,
+    FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, KinematicsError, Mechanism, PlanarPose,
 };
 use nalgebra::{SMatrix, SVector, Vector3};
 

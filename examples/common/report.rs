@@ -3,7 +3,7 @@
 
 use core::fmt::Debug;
 
-use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Mechanism};
+use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Kinematics};
 use nalgebra::{SMatrix, SVector};
 
 /// Prints the report, or the reason it stops.
@@ -21,7 +21,7 @@ pub(crate) fn print_report<
     params: &M::Params<f64>,
     q_a_dot: &SVector<f64, NA>,
 ) where
-    M: Mechanism<K, NC, NA, NP, R>,
+    M: Kinematics<K, NC, NA, NP, R>,
     M::Pose<f64>: Debug,
 {
     println!(

@@ -4,7 +4,7 @@
 use core::f64::consts::{FRAC_PI_3, PI};
 
 use kinematics::linalg::Svd;
-use kinematics::{FkOptions, FkStatus, IkOptions, Mechanism, PlanarPose};
+use kinematics::{FkOptions, FkStatus, IkOptions, Kinematics, PlanarPose};
 use nalgebra::{Matrix3, SVector, Vector3};
 use serde_json::{Value, json};
 

@@ -3,7 +3,7 @@
 use core::f64::consts::PI;
 
 use kinematics::control::{ControlOptions, Damping, Reference};
-use kinematics::{Control, FkOptions, IkOptions, Mechanism, PlanarPose, SpatialPose};
+use kinematics::{Control, FkOptions, IkOptions, Kinematics, PlanarPose, SpatialPose};
 use nalgebra::{Rotation3, SVector, Vector3, Vector6};
 
 use super::legs::{ThreeRpr, ThreeRprParams};

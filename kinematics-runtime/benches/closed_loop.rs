@@ -10,7 +10,7 @@ use std::time::Duration;
 use criterion::{Criterion, criterion_group, criterion_main};
 use kinematics_runtime::control::{ControlOptions, Damping, JointState, Reference};
 use kinematics_runtime::{
-    Control, FkOptions, FkStatus, IkOptions, Mechanism, PlanarPose, SpatialPose,
+    Control, FkOptions, FkStatus, IkOptions, Kinematics, PlanarPose, SpatialPose,
 };
 use nalgebra::{Matrix3, Rotation3, SVector, Vector3, Vector6};
 

@@ -156,7 +156,7 @@ fn run<L: Leg<M, N, Params<f64> = ()>, const M: usize, const N: usize>(
 /// (with and without `J_c`, `J̇_c`) against the legs' fused calls.
 fn run_closed_loop(name: &str, n: usize) -> bool {
     use kinematics_runtime::control::{Control, JointState};
-    use kinematics_runtime::{FkOptions, IkOptions, Mechanism, PlanarPose, SpatialPose};
+    use kinematics_runtime::{FkOptions, IkOptions, Kinematics, PlanarPose, SpatialPose};
     use mechanisms::*;
     use nalgebra::{Rotation3, Vector3};
     let opts = FkOptions::default();

@@ -54,6 +54,8 @@ impl<T: fmt::Display> fmt::Display for KinematicsError<T> {
     }
 }
 
+impl<T: fmt::Debug + fmt::Display> core::error::Error for KinematicsError<T> {}
+
 /// Whether every value is finite. Each is tested, with no early exit, so
 /// that the loop vectorises: it runs on every closure of every cycle.
 #[inline]

@@ -1,12 +1,26 @@
 //! Runtime of the kinematics code generator.
 //!
 //! The `leg!` macro of `kinematics-macros` expands each leg declaration into
-//! closed-form code that implements [`Leg`]; `mechanism!` assembles legs into
-//! a parallel manipulator that implements [`Mechanism`], whose provided
-//! methods are the closed-loop kinematics: forward kinematics, `J_c`, `J̇_c`,
-//! inverse kinematics and the singularity report. Everything is `no_std`
-//! (nalgebra with `libm`), allocation-free, sized at compile time, and
-//! bounded: every iteration has a cap and every failure a typed outcome.
+//! closed-form code that implements [`Leg`]; `mechanism!` describes a set of
+//! legs on one platform as a [`Mechanism`]. Written once here, for every
+//! mechanism: [`Kinematics`] (forward and inverse kinematics, `J_c`, `J̇_c`,
+//! the singularity report) and [`Control`] (the operational-space control
+//! blocks). Everything is `no_std` (nalgebra with `libm`), allocation-free,
+//! sized at compile time, and bounded: every iteration has a cap and every
+//! failure a typed outcome. The math, with the paper's equation numbers and
+//! its corrections, is `docs/math.md` in the repository.
+//!
+//! The modules, each depending only on those above it in this list:
+//!
+//! | module | what |
+//! |---|---|
+//! | `error`, `pose` | typed errors; planar and spatial poses and their difference |
+//! | [`linalg`] | Householder QR, the closure's block QR, Jacobi SVD |
+//! | `leg` | the [`Leg`] trait, joint sines and cosines, a leg's own inverse kinematics |
+//! | `mechanism` | the [`Mechanism`] description, the loop closure, `J_c` and `J̇_c`, the singularity report |
+//! | `solve` | forward kinematics (Newton on the closure) and inverse kinematics |
+//! | `closed_loop` | [`Kinematics`], the solvers on every mechanism |
+//! | [`control`] | N1 and its [`Tracker`], N2, the clamp, the control step: [`Control`] |
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 #![cfg_attr(
@@ -14,8 +28,7 @@
     deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
-mod block_qr;
-mod closure;
+mod closed_loop;
 pub mod control;
 mod error;
 mod leg;
@@ -23,80 +36,33 @@ pub mod linalg;
 mod mechanism;
 mod pose;
 mod solve;
-mod tracker;
 
-pub use closure::{Closure, ClosureRates, LegSlot};
-pub use control::Control;
+pub use closed_loop::Kinematics;
+pub use control::{Control, Tracker};
 pub use error::{Input, KinematicsError};
 pub use leg::{
-    Joint, JointKind, JointTrig, Leg, LegKinematics, Planar, PoseOf, SpaceKind, Spatial, TaskSpace,
+    IkOptions, Joint, JointKind, JointTrig, Leg, LegConditioning, LegIk, LegKinematics, LegsIk,
+    Planar, PoseOf, SpaceKind, Spatial, TaskSpace,
 };
-pub use mechanism::{Differential, LegConditioning, Mechanism, SingularityReport};
+pub use linalg::SVD_MARGIN;
+pub use mechanism::{Closure, ClosureRates, Differential, Mechanism, SingularityReport};
 pub use pose::{PlanarPose, SpatialPose, TaskPose, log_so3, wrap_angle};
-pub use solve::{
-    FkOptions, FkStatus, ForwardKinematics, IkOptions, IkStatus, InverseKinematics, LegIk, LegsIk,
-    SVD_MARGIN,
-};
-pub use tracker::Tracker;
+pub use solve::{FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics};
+
+/// The traits to bring into scope to call everything on legs and
+/// mechanisms: `use kinematics::prelude::*;`.
+pub mod prelude {
+    pub use crate::{Control, Kinematics, Leg, Mechanism, TaskPose};
+}
 
 /// Paths used by generated code. Not part of the public API.
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::closure::{
-        assemble_rates, closure_first, closure_leg, leg_rates, put, slice, slice_trig,
+    pub use crate::leg::{leg_ik, leg_jacobian_conditioning, put, slice, slice_trig};
+    pub use crate::linalg::BlockColumns;
+    pub use crate::mechanism::{
+        Layout, LegSlot, assemble_rates, closure_first, closure_leg, concat_flags, indices,
+        leg_rates, worst_of,
     };
-    pub use crate::solve::{leg_ik, leg_jacobian_conditioning};
     pub use nalgebra;
-
-    /// Concatenates the joints' `active` flags of each leg, in leg order.
-    pub const fn concat_flags<const NC: usize>(legs: &[&[bool]]) -> [bool; NC] {
-        let mut out = [false; NC];
-        let mut at = 0;
-        let mut l = 0;
-        while l < legs.len() {
-            let mut j = 0;
-            while j < legs[l].len() {
-                out[at] = legs[l][j];
-                at += 1;
-                j += 1;
-            }
-            l += 1;
-        }
-        out
-    }
-
-    /// The indices where `flags` equals `want`; evaluated at compile time,
-    /// where a count mismatch is a compile error.
-    pub const fn indices<const NC: usize, const K: usize>(
-        flags: &[bool; NC],
-        want: bool,
-    ) -> [usize; K] {
-        let mut out = [0; K];
-        let mut k = 0;
-        let mut i = 0;
-        while i < NC {
-            if flags[i] == want {
-                out[k] = i;
-                k += 1;
-            }
-            i += 1;
-        }
-        out
-    }
-
-    /// The leg with the smallest `σ_min`.
-    pub fn worst_leg<T: nalgebra::RealField + Copy, const NL: usize>(
-        legs: &[crate::linalg::Conditioning<T>; NL],
-    ) -> crate::mechanism::LegConditioning<T> {
-        let mut worst = 0;
-        for (i, c) in legs.iter().enumerate() {
-            if c.sigma_min < legs[worst].sigma_min {
-                worst = i;
-            }
-        }
-        crate::mechanism::LegConditioning {
-            leg: worst,
-            conditioning: legs[worst],
-        }
-    }
 }

@@ -4,7 +4,7 @@
 
 use kinematics::__private::nalgebra::{SVector, Vector3};
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
-use kinematics::{Control, FkOptions, IkOptions, Leg, Mechanism, PlanarPose};
+use kinematics::{Control, FkOptions, IkOptions, Leg, Kinematics, PlanarPose};
 use no_panic::no_panic;
 
 kinematics::leg! {

@@ -6,7 +6,7 @@ use core::panic::PanicInfo;
 
 use kinematics::__private::nalgebra::{Vector3, Vector6};
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
-use kinematics::{Control, FkOptions, IkOptions, Leg, Mechanism, PlanarPose};
+use kinematics::{Control, FkOptions, IkOptions, Leg, Kinematics, PlanarPose};
 
 kinematics::leg! {
     /// The paper's R-P-R leg.

@@ -1,5 +1,6 @@
-//! The items of one mechanism: the struct, its parameters, its sizes and
-//! the `Mechanism` impl.
+//! The items of one mechanism: the struct, its parameters, its sizes, its
+//! `Mechanism` description and the hidden `Layout` the runtime's algorithms
+//! evaluate its legs through.
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
@@ -42,7 +43,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
     let slots: Vec<TokenStream> = (0..legs.len())
         .map(|i| {
             let before = &legs[..i];
-            quote!(#krate::LegSlot::after(0 #(+ #before::N_JOINTS)*, 0 #(+ #before::N_ACTIVE)*))
+            quote!(#pv::LegSlot::after(0 #(+ #before::N_JOINTS)*, 0 #(+ #before::N_ACTIVE)*))
         })
         .collect();
     let idx: Vec<Index> = (0..legs.len()).map(Index::from).collect();
@@ -120,8 +121,8 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
 
         #checks
 
-        impl #krate::linalg::LegBlocks for #name {
-            const LEG_PASSIVE: &'static [usize] = &[#(#legs::N_JOINTS.saturating_sub(#legs::N_ACTIVE)),*];
+        impl #pv::BlockColumns for #name {
+            const COLUMNS: &'static [usize] = &[#(#legs::N_JOINTS.saturating_sub(#legs::N_ACTIVE)),*];
         }
 
         impl #krate::Mechanism<#sizes> for #name {
@@ -135,8 +136,10 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             const TASK: [usize; #name::TASK_ROWS] = [#(#task_rows),*];
             const REVOLUTE: [bool; #name::N_JOINTS] = #name::REVOLUTE_FLAGS;
             const LEG_OFFSETS: &'static [usize] = &[#(#offsets),*];
+        }
 
-            fn closure_into<T: #na::RealField + Copy>(
+        impl #pv::Layout<#sizes> for #name {
+            fn fill_closure<T: #na::RealField + Copy>(
                 q_c: &#na::SVector<T, #nc>,
                 trig: &#krate::JointTrig<T, #nc>,
                 params: &#params<T>,
@@ -151,7 +154,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 );)*
             }
 
-            fn closure_rates<T: #na::RealField + Copy>(
+            fn fill_rates<T: #na::RealField + Copy>(
                 q_c: &#na::SVector<T, #nc>,
                 trig: &#krate::JointTrig<T, #nc>,
                 q_c_dot: &#na::SVector<T, #nc>,
@@ -164,7 +167,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 #pv::assemble_rates::<T, #kk, #na_, #r, #n_rest>(&first, &others)
             }
 
-            fn angles<T: #na::RealField + Copy>(
+            fn leg_angles<T: #na::RealField + Copy>(
                 q_c: &#na::SVector<T, #nc>,
                 params: &#params<T>,
             ) -> #na::SVector<T, #nc> {
@@ -175,17 +178,17 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 angles
             }
 
-            fn task_error<T: #na::RealField + Copy>(target: &#pose, actual: &#pose) -> #na::SVector<T, #kk> {
+            fn pose_error<T: #na::RealField + Copy>(target: &#pose, actual: &#pose) -> #na::SVector<T, #kk> {
                 let e = <#pose as #krate::TaskPose<T, #m>>::error(target, actual);
                 let task = <Self as #krate::Mechanism<#sizes>>::TASK;
                 #na::SVector::from_fn(|i, _| e[task[i]])
             }
 
-            fn pose_is_finite<T: #na::RealField + Copy>(pose: &#pose) -> bool {
+            fn pose_finite<T: #na::RealField + Copy>(pose: &#pose) -> bool {
                 <#pose as #krate::TaskPose<T, #m>>::is_finite(pose)
             }
 
-            fn solve_legs<T: #na::RealField + Copy>(
+            fn solve_each_leg<T: #na::RealField + Copy>(
                 target: &#pose,
                 q_c: &mut #na::SVector<T, #nc>,
                 params: &#params<T>,
@@ -197,13 +200,13 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 summary
             }
 
-            fn leg_conditioning<T: #na::RealField + Copy>(
+            fn worst_leg<T: #na::RealField + Copy>(
                 q_c: &#na::SVector<T, #nc>,
                 params: &#params<T>,
             ) -> #krate::LegConditioning<T> {
                 let task = <Self as #krate::Mechanism<#sizes>>::TASK;
                 let all = [#(#pv::leg_jacobian_conditioning::<#legs, T, #m, #leg_n, #nc, #kk>(q_c, #offsets, &params.#idx, &task)),*];
-                #pv::worst_leg(&all)
+                #pv::worst_of(&all)
             }
         }
     }

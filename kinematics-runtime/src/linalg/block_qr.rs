@@ -1,7 +1,7 @@
-//! A Householder QR of the closure matrix `B_p` that follows its block
-//! structure (SPEC §2): row block `j − 1` closes leg 1 on leg `j`, so leg
-//! `j > 1`'s passive columns are zero outside their own `K` rows, and only
-//! leg 1's columns are dense.
+//! A Householder QR of a closure matrix `B_p` that follows its block
+//! structure (docs/math.md, "The closure"): row block `j − 1` closes leg 1
+//! on leg `j`, so leg `j > 1`'s passive columns are zero outside their own
+//! `K` rows, and only leg 1's columns are dense.
 //!
 //! Each leg `j > 1` is factored within its row block, `Q_jᵀ B_j = [R_j; 0]`,
 //! and the same reflectors are applied to leg 1's columns in those rows.
@@ -20,17 +20,22 @@ use core::marker::PhantomData;
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-/// The column blocks of a closure matrix `B_p`: the passive joints of each
-/// leg, in leg order. A compile-time constant of each mechanism, so that
+use super::block_plan::{Plan, plan};
+use super::householder::{Gathered, Plain, Reflector};
+
+/// The column blocks of a closure matrix: how many columns each block has,
+/// in order. Block 0's columns are dense; block `b > 0`'s are zero outside
+/// row block `b − 1`. A compile-time constant of each structure, so that
 /// the factorisation and the solves are specialised to it (the loops over
-/// legs and blocks have constant bounds, and unroll).
-pub trait LegBlocks {
-    /// Passive joints of each leg, in leg order.
-    const LEG_PASSIVE: &'static [usize];
+/// blocks have constant bounds, and unroll). Every mechanism implements it
+/// with its legs' passive joints.
+pub trait BlockColumns {
+    /// Columns of each block, in order.
+    const COLUMNS: &'static [usize];
 }
 
 /// The block-structured QR of an `R × C` closure matrix `B_p` whose row
-/// blocks have `K` rows (the task rows) and whose column blocks are `S`'s.
+/// blocks have `K` rows and whose column blocks are `S`'s.
 #[derive(Debug)]
 pub struct BlockQr<T, S, const K: usize, const R: usize, const C: usize> {
     /// `R` (off its diagonal) and the Householder vectors, in `B_p`'s places.
@@ -68,136 +73,13 @@ fn block_mut<T, const K: usize, const R: usize>(
     data.get_mut(at..at + K)?.try_into().ok()
 }
 
-/// `x ← (I − β v vᵀ) x` on one block.
-#[inline]
-fn reflect<T: RealField + Copy, const K: usize>(beta: T, v: &[T; K], x: &mut [T; K]) {
-    let f = beta * dot(v, x);
-    for (xi, vi) in x.iter_mut().zip(v) {
-        *xi -= f * *vi;
-    }
-}
-
-/// `Σ aᵢ bᵢ` over one block (at most `K` entries). Not `linalg`'s
-/// four-way dot: on blocks this short its set-up costs more than it saves
-/// (3-RPR warm FK 5,406 → 6,646 instructions when tried).
-#[inline]
-fn dot<T: RealField + Copy>(a: &[T], b: &[T]) -> T {
-    a.iter().zip(b).fold(T::zero(), |s, (x, y)| s + *x * *y)
-}
-
-/// The Householder vector of `x` from entry `k` on (entries before `k`
-/// zero): `(v, α, β)` with `(I − β v vᵀ) x = α e_k` on those entries, or
-/// `None` when they are all zero.
-#[inline]
-fn householder<T: RealField + Copy, const K: usize>(x: &[T], k: usize) -> Option<([T; K], T, T)> {
-    let mut v = [T::zero(); K];
-    for (i, (vi, xi)) in v.iter_mut().zip(x).enumerate() {
-        if i >= k {
-            *vi = *xi;
-        }
-    }
-    let norm = dot(&v, &v).sqrt();
-    let head = v.get_mut(k)?;
-    if norm == T::zero() {
-        return None;
-    }
-    let alpha = if *head > T::zero() { -norm } else { norm };
-    *head -= alpha;
-    let beta = (T::one() + T::one()) / dot(&v, &v);
-    Some((v, alpha, beta))
-}
-
-/// Where the factorisation puts things, from the structure alone: the row
-/// of each column's diagonal entry, the rows of the reduced system in pivot
-/// order, and the parity of the column-to-pivot-row permutation. A
-/// compile-time constant of each mechanism.
-#[derive(Clone, Copy, Debug)]
-struct Plan<const R: usize, const C: usize> {
-    pivot: [usize; C],
-    reduced: [usize; R],
-    n_reduced: usize,
-    odd: bool,
-}
-
-/// The [`Plan`] of `counts` passive joints per leg and `K`-row blocks.
-const fn plan<const K: usize, const R: usize, const C: usize>(counts: &[usize]) -> Plan<R, C> {
-    let mut pivot = [0; C];
-    let mut reduced = [0; R];
-    let mut n_reduced = 0;
-    let first = if counts.is_empty() || counts[0] > C {
-        C
-    } else {
-        counts[0]
-    };
-    let mut start = first;
-    let mut b = 1;
-    while b < counts.len() {
-        let top = (b - 1) * K;
-        let mut k = 0;
-        while k < counts[b] {
-            if start + k < C {
-                // Columns past the block's rows have no pivot of their own:
-                // their diagonal stays zero, and the last row stands in.
-                pivot[start + k] = top + if k < K { k } else { K - 1 };
-            }
-            k += 1;
-        }
-        let mut i = counts[b];
-        while i < K {
-            if n_reduced < R {
-                reduced[n_reduced] = top + i;
-                n_reduced += 1;
-            }
-            i += 1;
-        }
-        start += counts[b];
-        b += 1;
-    }
-    if counts.len() <= 1 {
-        // One leg: the reduced system is all of B_p.
-        while n_reduced < R {
-            reduced[n_reduced] = n_reduced;
-            n_reduced += 1;
-        }
-    }
-    let mut k = 0;
-    while k < first && k < n_reduced {
-        pivot[k] = reduced[k];
-        k += 1;
-    }
-    // Parity from the cycles of c -> pivot[c] (a permutation when B_p is
-    // square and every leg fits its block; otherwise the sign is zero anyway).
-    let mut seen = [false; C];
-    let mut odd = false;
-    let mut c = 0;
-    while c < C {
-        let mut at = c;
-        let mut length = 0;
-        while at < C && !seen[at] {
-            seen[at] = true;
-            length += 1;
-            at = pivot[at];
-        }
-        if length > 0 && length % 2 == 0 {
-            odd = !odd;
-        }
-        c += 1;
-    }
-    Plan {
-        pivot,
-        reduced,
-        n_reduced,
-        odd,
-    }
-}
-
-impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C: usize>
+impl<T: RealField + Copy, S: BlockColumns, const K: usize, const R: usize, const C: usize>
     BlockQr<T, S, K, R, C>
 {
-    const PLAN: Plan<R, C> = plan::<K, R, C>(S::LEG_PASSIVE);
+    const PLAN: Plan<R, C> = plan::<K, R, C>(S::COLUMNS);
 
-    /// Factors `b_p`, whose columns are `S::LEG_PASSIVE[j]` passive joints
-    /// per leg and whose row block `j − 1` closes leg 1 on leg `j`. Never
+    /// Factors `b_p`, whose columns are `S::COLUMNS[j]` passive joints per
+    /// leg and whose row block `j − 1` closes leg 1 on leg `j`. Never
     /// fails: a rank-deficient `B_p` (including a leg with more passive
     /// joints than its block has rows) shows as a zero or small diagonal
     /// entry.
@@ -229,18 +111,26 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
 
     /// Factors `self.qr` in place.
     fn factor(&mut self) {
-        let counts = S::LEG_PASSIVE;
         let first = self.first();
         let data = self.qr.as_mut_slice();
         let (diag, beta) = (&mut self.diag, &mut self.beta);
         let mut start = first;
-        for (b, &count) in counts.iter().skip(1).enumerate() {
+        for (b, &count) in S::COLUMNS.iter().skip(1).enumerate() {
             for k in 0..count {
                 let c = start + k;
                 let Some(column) = block_mut::<T, K, R>(data, c, b) else {
                     continue;
                 };
-                let Some((v, alpha, f)) = householder::<T, K>(column, k) else {
+                // The block's entries from the pivot k on; those above it
+                // hold R and stay.
+                let mut v = [T::zero(); K];
+                for (i, (vi, xi)) in v.iter_mut().zip(column.iter()).enumerate() {
+                    if i >= k {
+                        *vi = *xi;
+                    }
+                }
+                let rows = Plain { head: k };
+                let Some(h) = Reflector::form(&rows, &mut v) else {
                     continue;
                 };
                 for (i, (x, vi)) in column.iter_mut().zip(&v).enumerate() {
@@ -249,18 +139,18 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
                     }
                 }
                 if let (Some(d), Some(bt)) = (diag.get_mut(c), beta.get_mut(c)) {
-                    (*d, *bt) = (alpha, f);
+                    (*d, *bt) = (h.alpha, h.beta);
                 }
                 // The later columns of this leg, and leg 1's, in this block
                 // (two loops: a chained range was 5 % of the 3-RPR cycle).
                 for other in c + 1..start + count {
                     if let Some(x) = block_mut::<T, K, R>(data, other, b) {
-                        reflect(f, &v, x);
+                        Reflector::apply(h.beta, &rows, &v, x);
                     }
                 }
                 for other in 0..first {
                     if let Some(x) = block_mut::<T, K, R>(data, other, b) {
-                        reflect(f, &v, x);
+                        Reflector::apply(h.beta, &rows, &v, x);
                     }
                 }
             }
@@ -270,38 +160,24 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
         let plan = &Self::PLAN;
         let rows = plan.reduced.get(..plan.n_reduced).unwrap_or(&[]);
         for k in 0..first {
-            let (Some(&row), Some(below)) = (rows.get(k), rows.get(k..)) else {
+            let Some(below) = rows.get(k..).filter(|b| !b.is_empty()) else {
                 break;
             };
             let Some(column) = data.get_mut(k * R..(k + 1) * R) else {
                 break;
             };
-            let norm = below
-                .iter()
-                .filter_map(|&i| column.get(i))
-                .fold(T::zero(), |s, &x| s + x * x)
-                .sqrt();
-            let Some(head) = column.get_mut(row) else {
+            let gathered = Gathered(below);
+            let Some(h) = Reflector::form(&gathered, column) else {
                 continue;
             };
-            if norm == T::zero() {
-                continue;
-            }
-            let alpha = if *head > T::zero() { -norm } else { norm };
-            *head -= alpha;
-            let vv = below
-                .iter()
-                .filter_map(|&i| column.get(i))
-                .fold(T::zero(), |s, &x| s + x * x);
-            let f = (T::one() + T::one()) / vv;
             if let (Some(d), Some(bt)) = (diag.get_mut(k), beta.get_mut(k)) {
-                (*d, *bt) = (alpha, f);
+                (*d, *bt) = (h.alpha, h.beta);
             }
             if let Some((head, tail)) = data.split_at_mut_checked((k + 1) * R)
                 && let Some(v) = head.get(k * R..)
             {
                 for x in tail.chunks_exact_mut(R).take(first.saturating_sub(k + 1)) {
-                    reflect_gathered(f, v, x, below);
+                    Reflector::apply(h.beta, &gathered, v, x);
                 }
             }
         }
@@ -309,15 +185,13 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
 
     /// Leg 1's passive joints: the reduced system's unknowns.
     fn first(&self) -> usize {
-        S::LEG_PASSIVE.first().copied().unwrap_or(C).min(C)
+        S::COLUMNS.first().copied().unwrap_or(C).min(C)
     }
 
     /// The smallest `|R_kk|`: zero when `B_p` is rank deficient, and an
     /// upper bound on its smallest singular value.
     pub fn min_abs_diagonal(&self) -> T {
-        self.diag
-            .iter()
-            .fold(T::max_value().unwrap_or(T::one()), |m, d| m.min(d.abs()))
+        super::min_abs(self.diag.iter())
     }
 
     /// The sign of `det B_p` (square `B_p`): `+1`, `−1`, or `0` when a
@@ -352,7 +226,7 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
         // Qᵀ, each reflector on every right-hand side: each leg's in its
         // block, then the reduced system's.
         let mut start = first;
-        for (b, &count) in S::LEG_PASSIVE.iter().skip(1).enumerate() {
+        for (b, &count) in S::COLUMNS.iter().skip(1).enumerate() {
             for k in 0..count.min(K) {
                 let c = start + k;
                 let (Some(&beta), Some(v)) = (self.beta.get(c), block::<T, K, R>(qr, c, b)) else {
@@ -362,17 +236,11 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
                     continue;
                 }
                 for column in y.as_mut_slice().chunks_exact_mut(R) {
-                    let Some(yb) = block_mut::<T, K, R>(column, 0, b) else {
-                        continue;
-                    };
                     // v is zero above its pivot k; what is stored there is R.
-                    let mut d = T::zero();
-                    for i in k..K {
-                        d += v[i] * yb[i];
-                    }
-                    let f = beta * d;
-                    for i in k..K {
-                        yb[i] -= f * v[i];
+                    if let (Some(yb), Some(v)) = (block_mut::<T, K, R>(column, 0, b), v.get(k..))
+                        && let Some(yb) = yb.get_mut(k..)
+                    {
+                        Reflector::apply(beta, &Plain { head: 0 }, v, yb);
                     }
                 }
             }
@@ -386,7 +254,7 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
             };
             if beta != T::zero() {
                 for column in y.as_mut_slice().chunks_exact_mut(R) {
-                    reflect_gathered(beta, v, column, below);
+                    Reflector::apply(beta, &Gathered(below), v, column);
                 }
             }
         }
@@ -424,7 +292,7 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
         // ...then each other leg's in its block, given leg 1's.
         let (x0, rest) = x.split_at_mut(first.min(C));
         let mut start = 0;
-        for (b, &count) in S::LEG_PASSIVE.iter().skip(1).enumerate() {
+        for (b, &count) in S::COLUMNS.iter().skip(1).enumerate() {
             let Some(yb) = block::<T, K, R>(y, 0, b) else {
                 break;
             };
@@ -457,33 +325,16 @@ impl<T: RealField + Copy, S: LegBlocks, const K: usize, const R: usize, const C:
                     *xk = s / d;
                 }
             }
-            // Columns past the block's rows have no pivot: undetermined, as
-            // a zero pivot makes them anywhere else.
+            // Columns past the block's rows have no pivot: undetermined, NaN
+            // (what a zero pivot gives anywhere else).
             for xc in rest
                 .iter_mut()
                 .skip(start + K)
                 .take(count.saturating_sub(K))
             {
-                *xc = T::zero() / T::zero();
+                *xc = nalgebra::convert::<f64, T>(f64::NAN);
             }
             start += count;
-        }
-    }
-}
-
-/// `x ← (I − β v vᵀ) x` on the entries `rows` of `v` and `x` only.
-#[inline]
-fn reflect_gathered<T: RealField + Copy>(beta: T, v: &[T], x: &mut [T], rows: &[usize]) {
-    let mut d = T::zero();
-    for &i in rows {
-        if let (Some(&vi), Some(&xi)) = (v.get(i), x.get(i)) {
-            d += vi * xi;
-        }
-    }
-    let f = beta * d;
-    for &i in rows {
-        if let (Some(&vi), Some(xi)) = (v.get(i), x.get_mut(i)) {
-            *xi -= f * vi;
         }
     }
 }
@@ -491,18 +342,7 @@ fn reflect_gathered<T: RealField + Copy>(beta: T, v: &[T], x: &mut [T], rows: &[
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::linalg::{Qr, conditioning};
-
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        }
-    }
+    use crate::linalg::{Qr, TestRng as Rng, conditioning};
 
     /// A closure-structured matrix: leg 1's columns dense, leg j's only in
     /// row block j − 1.
@@ -532,16 +372,16 @@ mod tests {
     macro_rules! structure {
         ($name:ident = $counts:expr) => {
             struct $name;
-            impl LegBlocks for $name {
-                const LEG_PASSIVE: &'static [usize] = &$counts;
+            impl BlockColumns for $name {
+                const COLUMNS: &'static [usize] = &$counts;
             }
         };
     }
 
-    fn check<S: LegBlocks, const K: usize, const R: usize, const C: usize>(seeds: u64) {
+    fn check<S: BlockColumns, const K: usize, const R: usize, const C: usize>(seeds: u64) {
         let mut rng = Rng(seeds);
         for _ in 0..200 {
-            let a = structured::<R, C>(&mut rng, K, S::LEG_PASSIVE);
+            let a = structured::<R, C>(&mut rng, K, S::COLUMNS);
             let b = SMatrix::<f64, R, 3>::from_fn(|_, _| rng.next());
             let block = BlockQr::<f64, S, K, R, C>::new(&a);
             let dense = Qr::new(a);
@@ -587,7 +427,7 @@ mod tests {
     fn a_leg_with_more_passive_joints_than_rows_is_singular() {
         let mut rng = Rng(9);
         structure!(Crowded = [1, 4, 1]);
-        let a = structured::<6, 6>(&mut rng, 3, Crowded::LEG_PASSIVE);
+        let a = structured::<6, 6>(&mut rng, 3, Crowded::COLUMNS);
         let qr = BlockQr::<f64, Crowded, 3, 6, 6>::new(&a);
         assert_eq!(qr.min_abs_diagonal(), 0.0);
         assert_eq!(qr.determinant_sign(), 0);

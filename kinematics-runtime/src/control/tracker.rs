@@ -3,12 +3,13 @@
 
 use nalgebra::{RealField, SVector};
 
-use crate::control::{
+use super::forward_block::{
     ForwardBlock, JointState, check_state, differential_at, forward_block_in, operational,
 };
 use crate::error::{Input, KinematicsError, check_finite};
-use crate::mechanism::Mechanism;
-use crate::solve::{FkOptions, Newton};
+use crate::leg::select;
+use crate::mechanism::{Layout, compose};
+use crate::solve::{FkOptions, Newton, predict_passive};
 
 /// N1 (eqs. 4-6), cycle after cycle: `(q_a, q̇_a, q̈_a) → (x, ẋ, ẍ)` with
 /// `J_c` and `J̇_c`, each cycle warm-started from the last.
@@ -22,10 +23,8 @@ use crate::solve::{FkOptions, Newton};
 /// kept too, and moved to each cycle's guess by angle addition, with a
 /// fresh `sin_cos` of every angle each [`Tracker::FRESH_EVERY`] cycles and
 /// after a failed one: the answer is `forward_block_warm`'s to rounding
-/// (within `10⁻¹³` relative), and bit for bit on the fresh cycles. The
-/// tracker's cycle takes 12 % fewer instructions than `forward_block_warm`
-/// for the 3-RPR and 17 % fewer for the Stewart platform
-/// (`benches/README.md`).
+/// (within `10⁻¹³` relative), and bit for bit on the fresh cycles. What
+/// that saves per cycle is measured in `kinematics-runtime/benches`.
 ///
 /// Keep one tracker per loop, in place. Nothing is allocated.
 #[derive(Clone, Debug)]
@@ -38,7 +37,7 @@ pub struct Tracker<
     const NP: usize,
     const R: usize,
 > where
-    M: Mechanism<K, NC, NA, NP, R>,
+    M: Layout<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
     newton: Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
@@ -50,7 +49,7 @@ pub struct Tracker<
 impl<M, T, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
     Tracker<M, T, K, NC, NA, NP, R>
 where
-    M: Mechanism<K, NC, NA, NP, R>,
+    M: Layout<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
     /// At most this many cycles in a row move the joints' sines and cosines
@@ -70,7 +69,13 @@ where
         check_state(state)?;
         check_finite(q_c_guess.as_slice(), Input::JointValues)?;
         let mut newton = Newton::zeroed();
-        let block = forward_block_in(&mut newton, state, &M::passive(q_c_guess), params, options)?;
+        let block = forward_block_in(
+            &mut newton,
+            state,
+            &select(q_c_guess, &M::PASSIVE),
+            params,
+            options,
+        )?;
         Ok(Tracker {
             newton,
             block,
@@ -89,10 +94,13 @@ where
         options: &FkOptions<T>,
     ) -> Result<&ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
         check_state(state)?;
-        let last = &self.block.fk.q_c;
-        let q_p = M::passive(last) + self.block.differential.dqp_dqa * (state.q - M::active(last));
+        let q_p = predict_passive::<M, T, K, NC, NA, NP, R>(
+            &state.q,
+            &self.block.fk.q_c,
+            &self.block.differential.dqp_dqa,
+        );
         check_finite(q_p.as_slice(), Input::JointValues)?;
-        let guess = M::compose(&state.q, &q_p);
+        let guess = compose::<M, T, K, NC, NA, NP, R>(&state.q, &q_p);
         let fresh = self.moved >= Self::FRESH_EVERY;
         let moved = if fresh { 0 } else { self.moved };
         // Until this cycle succeeds, the next starts afresh.

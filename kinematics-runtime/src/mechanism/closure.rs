@@ -1,5 +1,6 @@
-//! The closure of a loop of legs (SPEC §2): residual `r`, velocity-closure
-//! matrix `B` and its rate `Ḃ`, assembled from each leg's pose and Jacobian.
+//! The closure of a loop of legs (docs/math.md, "The closure"): residual
+//! `r`, velocity-closure matrix `B` and its rate `Ḃ`, assembled from each
+//! leg's pose and Jacobian.
 //!
 //! `B` is kept split by the selection maps, `B_a = B S_aᵀ` and
 //! `B_p = B S_pᵀ`, because that is how every solve uses it: each leg's
@@ -11,7 +12,9 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use crate::leg::{JointTrig, Leg, PoseOf};
+use super::Mechanism;
+use super::layout::{Layout, LegSlot};
+use crate::leg::{JointTrig, Leg, PoseOf, slice, slice_trig, task_rows};
 use crate::pose::TaskPose;
 
 /// The assembled closure of a mechanism at `q_c`.
@@ -34,7 +37,7 @@ pub struct Closure<T, P, const K: usize, const NA: usize, const NP: usize, const
 /// The closure's rates on the motions that keep it closed: with
 /// `Q = ∂q_c/∂q_a` (the identity on the active joints, `∂q_p/∂q_a` on the
 /// passive ones) and the legs' `J̇` along `q̇_c`, the products `Ḃ Q` and
-/// `Ẇ Q`. They are all that `J̇_c = Ẇ Q − W_p B_p⁻¹ Ḃ Q` needs (SPEC §5), and
+/// `Ẇ Q`. They are all that `J̇_c = Ẇ Q − W_p B_p⁻¹ Ḃ Q` needs (docs/math.md, "`J̇_c`"), and
 /// each leg computes its share as `J̇_j Q_j` on its own joints' rows of `Q`,
 /// so no `R × n_c` rate matrix is formed.
 #[derive(Clone, Copy, Debug)]
@@ -45,33 +48,11 @@ pub struct ClosureRates<T, const K: usize, const NA: usize, const R: usize> {
     pub w_q: SMatrix<T, K, NA>,
 }
 
-/// Where one leg's joints go: its first joint in `q_c`, `q_a` and `q_p`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct LegSlot {
-    /// Index in `q_c` of the leg's first joint.
-    pub joint: usize,
-    /// Index in `q_a` of the leg's first active joint.
-    pub active: usize,
-    /// Index in `q_p` of the leg's first passive joint.
-    pub passive: usize,
-}
-
-impl LegSlot {
-    /// The slot of a leg that comes after `joints` joints, `active` of them
-    /// active.
-    pub const fn after(joints: usize, active: usize) -> Self {
-        LegSlot {
-            joint: joints,
-            active,
-            passive: joints.saturating_sub(active),
-        }
-    }
-}
-
 /// Writes the task rows of leg `L`'s Jacobian `jac` (negated when `negate`)
 /// into rows `first_row..first_row + K` of the active and passive blocks,
-/// each joint into its column. Slices and zipped iterators: out-of-range
-/// rows or columns are skipped, with no panicking path.
+/// each joint into its column. Slices and zipped iterators, with no
+/// panicking path; the slot and rows come from the layout `mechanism!`
+/// writes, which keeps them in range (checked in debug builds).
 #[inline]
 #[allow(clippy::too_many_arguments)]
 fn place<
@@ -95,6 +76,14 @@ fn place<
     L: Leg<M, N>,
     T: RealField + Copy,
 {
+    debug_assert!(
+        first_row + K <= RA
+            && slot.active + L::N_ACTIVE <= NA
+            && slot.passive + N.saturating_sub(L::N_ACTIVE) <= NP,
+        "leg `{}` at {slot:?}, rows {first_row}..{} of {RA}, of {NA} active and {NP} passive joints",
+        L::NAME,
+        first_row + K,
+    );
     let (mut a, mut p) = (slot.active, slot.passive);
     let columns = jac.as_slice().chunks_exact(M);
     for (joint, src) in L::JOINTS.iter().zip(columns) {
@@ -239,12 +228,13 @@ where
         &slice::<T, N, NC>(q_c_dot, offset),
         params,
     );
+    debug_assert!(offset + N <= NC, "joints {offset}..{} of {NC}", offset + N);
     let q_j = if offset + N <= NC {
         SMatrix::<T, N, NA>::from_fn(|i, a| dq_c[(offset + i, a)])
     } else {
         SMatrix::zeros()
     };
-    crate::solve::task_rows(&jac_dot, task) * q_j
+    task_rows(&jac_dot, task) * q_j
 }
 
 /// Assembles [`ClosureRates`] from leg 1's share and the other legs'
@@ -274,55 +264,89 @@ pub fn assemble_rates<
     ClosureRates { b_q, w_q: *first }
 }
 
-/// `v[offset..offset + N]` as a fixed-size vector (zeros past the end).
-pub fn slice<T: RealField + Copy, const N: usize, const NC: usize>(
-    v: &SVector<T, NC>,
-    offset: usize,
-) -> SVector<T, N> {
-    if offset + N <= NC {
-        SVector::from_fn(|i, _| v[offset + i])
-    } else {
-        SVector::zeros()
-    }
+/// The sines and cosines of the legs' angles at `q_c`, which every leg
+/// function evaluated at `q_c` shares.
+#[inline]
+pub(crate) fn trig<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    q_c: &SVector<T, NC>,
+    params: &M::Params<T>,
+) -> JointTrig<T, NC>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    JointTrig::of(&M::leg_angles(q_c, params), &M::REVOLUTE)
 }
 
-/// Writes `v` into `out[offset..offset + N]` (what falls past the end is
-/// dropped).
-pub fn put<T: RealField + Copy, const N: usize, const NC: usize>(
-    out: &mut SVector<T, NC>,
-    offset: usize,
-    v: &SVector<T, N>,
-) {
-    if let Some(dst) = out.as_mut_slice().get_mut(offset..) {
-        for (d, s) in dst.iter_mut().zip(v.iter()) {
-            *d = *s;
+/// `q_c = S_aᵀ q_a + S_pᵀ q_p` (eq. 30).
+pub(crate) fn compose<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    q_a: &SVector<T, NA>,
+    q_p: &SVector<T, NP>,
+) -> SVector<T, NC>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    let mut q_c = SVector::<T, NC>::zeros();
+    for (&at, &v) in M::ACTIVE.iter().zip(q_a.iter()) {
+        debug_assert!(at < NC, "active joint {at} of {NC}");
+        if let Some(slot) = q_c.get_mut(at) {
+            *slot = v;
         }
     }
-}
-
-/// The entries of `trig` at `q_c[offset..offset + N]` (past the end: those
-/// of zero).
-pub fn slice_trig<T: RealField + Copy, const N: usize, const NC: usize>(
-    trig: &JointTrig<T, NC>,
-    offset: usize,
-) -> JointTrig<T, N> {
-    if offset + N <= NC {
-        JointTrig {
-            sin: SVector::from_fn(|i, _| trig.sin[offset + i]),
-            cos: SVector::from_fn(|i, _| trig.cos[offset + i]),
+    for (&at, &v) in M::PASSIVE.iter().zip(q_p.iter()) {
+        debug_assert!(at < NC, "passive joint {at} of {NC}");
+        if let Some(slot) = q_c.get_mut(at) {
+            *slot = v;
         }
-    } else {
-        JointTrig::zeroed()
     }
+    q_c
 }
 
-/// The entries `idx` of `v`: `S_idx v`.
-pub(crate) fn select<T: RealField + Copy, const C: usize, const K: usize>(
-    v: &SVector<T, C>,
-    idx: &[usize; K],
-) -> SVector<T, K> {
-    SVector::from_fn(|k, _| {
-        let i = idx[k];
-        if i < C { v[i] } else { T::zero() }
-    })
+/// `∂q_c/∂q_a`: the identity rows at the active joints, `dqp_dqa` at the
+/// passive ones (`Q = S_aᵀ + S_pᵀ ∂q_p/∂q_a`).
+pub(crate) fn compose_columns<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    dqp_dqa: &SMatrix<T, NP, NA>,
+) -> SMatrix<T, NC, NA>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    let mut q = SMatrix::<T, NC, NA>::zeros();
+    for (a, column) in q.as_mut_slice().chunks_exact_mut(NC).enumerate() {
+        if let Some(slot) = M::ACTIVE.get(a).and_then(|&at| column.get_mut(at)) {
+            *slot = T::one();
+        }
+        let passive = dqp_dqa.as_slice().chunks_exact(NP).nth(a).unwrap_or(&[]);
+        for (&at, &v) in M::PASSIVE.iter().zip(passive) {
+            if let Some(slot) = column.get_mut(at) {
+                *slot = v;
+            }
+        }
+    }
+    q
 }

@@ -1,0 +1,232 @@
+//! [`Kinematics`]: the closed-loop kinematics of every mechanism, written
+//! once on what `mechanism!` lays out.
+
+use nalgebra::{RealField, SMatrix, SVector};
+
+use crate::error::{Input, KinematicsError, check_finite};
+use crate::leg::{IkOptions, select};
+use crate::linalg::{BlockQr, conditioning};
+use crate::mechanism::{
+    Closure, ClosureRates, Differential, Layout, SingularityReport, compose, differential_of, trig,
+};
+use crate::solve::{
+    self, FkOptions, FkStatus, ForwardKinematics, InverseKinematics, Newton, predict_passive,
+};
+
+/// The closed-loop kinematics of a [`Mechanism`](crate::Mechanism):
+/// forward kinematics `F_c`, `J_c` and `J̇_c`, inverse kinematics, the
+/// singularity report, and the closure they are made of. Every mechanism
+/// has it (`mechanism!` writes what it needs); bring it into scope to call
+/// it: `use kinematics::Kinematics;` and then `ThreeRpr::forward_kinematics(…)`.
+pub trait Kinematics<
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>: Layout<K, NC, NA, NP, R>
+{
+    /// Forward kinematics `F_c`: Newton on the closure from the passive
+    /// guess `q_p`, with the exact `B_p` (docs/math.md, "Forward
+    /// kinematics").
+    fn forward_kinematics<T: RealField + Copy>(
+        q_a: &SVector<T, NA>,
+        q_p: &SVector<T, NP>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
+        check_finite(q_a.as_slice(), Input::JointValues)?;
+        check_finite(q_p.as_slice(), Input::JointValues)?;
+        let mut newton = Newton::<Self, T, _, K, NC, NA, NP, R>::zeroed();
+        newton.start(Self::compose(q_a, q_p), params);
+        newton.run(params, options)
+    }
+
+    /// Forward kinematics warm-started from the previous cycle: the first
+    /// guess is the predictor `q_p + (∂q_p/∂q_a) Δq_a`.
+    fn forward_kinematics_warm<T: RealField + Copy>(
+        q_a: &SVector<T, NA>,
+        previous_q_c: &SVector<T, NC>,
+        dqp_dqa: &SMatrix<T, NP, NA>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
+        let guess = predict_passive::<Self, T, K, NC, NA, NP, R>(q_a, previous_q_c, dqp_dqa);
+        Self::forward_kinematics(q_a, &guess, params, options)
+    }
+
+    /// Warm-started forward kinematics that watches the assembly mode: when
+    /// the answer's branch signature (the sign of `det B_p`) differs from
+    /// `previous`'s, the status is `AssemblyModeChanged` instead of
+    /// `Converged`, so that a controller does not silently follow the
+    /// platform onto another mode.
+    fn forward_kinematics_tracking<T: RealField + Copy>(
+        q_a: &SVector<T, NA>,
+        previous: &ForwardKinematics<T, Self::Pose<T>, NC>,
+        dqp_dqa: &SMatrix<T, NP, NA>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
+        let mut fk = Self::forward_kinematics_warm(q_a, &previous.q_c, dqp_dqa, params, options)?;
+        if fk.status == FkStatus::Converged
+            && previous.branch != 0
+            && fk.branch != 0
+            && fk.branch != previous.branch
+        {
+            fk.status = FkStatus::AssemblyModeChanged;
+        }
+        Ok(fk)
+    }
+
+    /// `∂q_p/∂q_a`, `J_c` and, given `q̇_a`, `J̇_c` (docs/math.md, "`J_c`"
+    /// and "`J̇_c`"), at a closed configuration `q_c`. One QR factorisation
+    /// of `B_p` serves both. Fails when `σ_min(B_p) < singular_threshold`:
+    /// there `J_c` does not exist.
+    fn differential<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        q_a_dot: Option<&SVector<T, NA>>,
+        params: &Self::Params<T>,
+        singular_threshold: T,
+    ) -> Result<Differential<T, K, NA, NP>, KinematicsError<T>> {
+        check_finite(q_c.as_slice(), Input::JointValues)?;
+        if let Some(v) = q_a_dot {
+            check_finite(v.as_slice(), Input::JointRates)?;
+        }
+        let trig = trig::<Self, T, K, NC, NA, NP, R>(q_c, params);
+        let mut c = Closure::zeroed(Self::Pose::<T>::default());
+        Self::fill_closure(q_c, &trig, params, &mut c);
+        check_finite(c.b_a.as_slice(), Input::Parameters)?;
+        check_finite(c.b_p.as_slice(), Input::Parameters)?;
+        let qr = BlockQr::<T, Self, K, R, NP>::new(&c.b_p);
+        differential_of::<Self, T, K, NC, NA, NP, R>(
+            &c,
+            &qr,
+            q_c,
+            &trig,
+            q_a_dot,
+            params,
+            singular_threshold,
+        )
+    }
+
+    /// `∂J_c/∂q_a,i`: `J̇_c` along `q̇_a = e_i`.
+    fn jacobian_partial<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        i: usize,
+        params: &Self::Params<T>,
+        singular_threshold: T,
+    ) -> Result<SMatrix<T, K, NA>, KinematicsError<T>> {
+        let mut e = SVector::<T, NA>::zeros();
+        if let Some(slot) = e.get_mut(i) {
+            *slot = T::one();
+        }
+        Ok(Self::differential(q_c, Some(&e), params, singular_threshold)?.jacobian_dot)
+    }
+
+    /// Position inverse kinematics (docs/math.md, "Inverse kinematics"):
+    /// each leg solved for `target` on its own, from the joints of `seed`.
+    fn inverse_kinematics<T: RealField + Copy>(
+        target: &Self::Pose<T>,
+        seed: &SVector<T, NC>,
+        params: &Self::Params<T>,
+        options: &IkOptions<T>,
+    ) -> Result<InverseKinematics<T, NC, NA>, KinematicsError<T>> {
+        solve::inverse_kinematics::<Self, T, K, NC, NA, NP, R>(target, seed, params, options)
+    }
+
+    /// Distances to Type I and Type II singularities at `q_c`.
+    fn singularities<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        params: &Self::Params<T>,
+    ) -> SingularityReport<T> {
+        let c = Self::closure(q_c, params);
+        SingularityReport {
+            type_two: conditioning(&c.b_p),
+            type_one: Self::worst_leg(q_c, params),
+        }
+    }
+
+    /// `target ⊖ actual` on the task rows.
+    fn task_error<T: RealField + Copy>(
+        target: &Self::Pose<T>,
+        actual: &Self::Pose<T>,
+    ) -> SVector<T, K> {
+        Self::pose_error(target, actual)
+    }
+
+    /// Evaluates every leg at `q_c` and assembles the closure: `r`, `B_a`,
+    /// `B_p`, `W_a`, `W_p`.
+    fn closure<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        params: &Self::Params<T>,
+    ) -> Closure<T, Self::Pose<T>, K, NA, NP, R> {
+        let mut c = Closure::zeroed(Self::Pose::<T>::default());
+        let trig = trig::<Self, T, K, NC, NA, NP, R>(q_c, params);
+        Self::fill_closure(q_c, &trig, params, &mut c);
+        c
+    }
+
+    /// The closure's rates `Ḃ Q` and `Ẇ Q` along `q̇_c`, for
+    /// `Q = dq_c = ∂q_c/∂q_a`, from each leg's `J̇`.
+    fn closure_rates<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        q_c_dot: &SVector<T, NC>,
+        dq_c: &SMatrix<T, NC, NA>,
+        params: &Self::Params<T>,
+    ) -> ClosureRates<T, K, NA, R> {
+        let trig = trig::<Self, T, K, NC, NA, NP, R>(q_c, params);
+        Self::fill_rates(q_c, &trig, q_c_dot, dq_c, params)
+    }
+
+    /// `B = B_a S_a + B_p S_p`, the whole `R × n_c` closure matrix, for
+    /// inspection: the solvers use the two blocks.
+    fn closure_matrix<T: RealField + Copy>(
+        closure: &Closure<T, Self::Pose<T>, K, NA, NP, R>,
+    ) -> SMatrix<T, R, NC> {
+        closure.b_a * Self::selection_active::<T>() + closure.b_p * Self::selection_passive::<T>()
+    }
+
+    /// `q_c = S_aᵀ q_a + S_pᵀ q_p` (eq. 30).
+    fn compose<T: RealField + Copy>(q_a: &SVector<T, NA>, q_p: &SVector<T, NP>) -> SVector<T, NC> {
+        compose::<Self, T, K, NC, NA, NP, R>(q_a, q_p)
+    }
+
+    /// `q_a = S_a q_c` (eq. 26).
+    fn active<T: RealField + Copy>(q_c: &SVector<T, NC>) -> SVector<T, NA> {
+        select(q_c, &Self::ACTIVE)
+    }
+
+    /// `q_p = S_p q_c` (eq. 25).
+    fn passive<T: RealField + Copy>(q_c: &SVector<T, NC>) -> SVector<T, NP> {
+        select(q_c, &Self::PASSIVE)
+    }
+
+    /// `S_a` as a matrix, for inspection: the code uses the index map.
+    fn selection_active<T: RealField + Copy>() -> SMatrix<T, NA, NC> {
+        SMatrix::from_fn(|i, c| {
+            if Self::ACTIVE[i] == c {
+                T::one()
+            } else {
+                T::zero()
+            }
+        })
+    }
+
+    /// `S_p` as a matrix, for inspection.
+    fn selection_passive<T: RealField + Copy>() -> SMatrix<T, NP, NC> {
+        SMatrix::from_fn(|i, c| {
+            if Self::PASSIVE[i] == c {
+                T::one()
+            } else {
+                T::zero()
+            }
+        })
+    }
+}
+
+impl<M, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
+    Kinematics<K, NC, NA, NP, R> for M
+where
+    M: Layout<K, NC, NA, NP, R>,
+{
+}

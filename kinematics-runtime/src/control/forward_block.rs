@@ -1,0 +1,165 @@
+//! The forward block N1 (docs/math.md, "N1"): joint state to operational
+//! state, with the forward kinematics and differential it took.
+
+use nalgebra::{RealField, SVector};
+
+use crate::error::{Input, KinematicsError, check_finite};
+use crate::mechanism::{Differential, Layout, compose, differential_of};
+use crate::solve::{FkOptions, ForwardKinematics, Newton};
+
+/// The joint state `y = [q_a; q̇_a; q̈_a]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointState<T, const NA: usize> {
+    /// Actuator positions.
+    pub q: SVector<T, NA>,
+    /// Actuator velocities.
+    pub q_dot: SVector<T, NA>,
+    /// Actuator accelerations.
+    pub q_ddot: SVector<T, NA>,
+}
+
+/// The operational state N1 returns: pose, velocity and acceleration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OperationalState<T, P, const K: usize> {
+    /// `x = F_c(q_a)`.
+    pub pose: P,
+    /// `ẋ = J_c q̇_a`.
+    pub velocity: SVector<T, K>,
+    /// `ẍ = J_c q̈_a + J̇_c q̇_a`.
+    pub acceleration: SVector<T, K>,
+}
+
+/// The output of N1 with what it computed on the way.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForwardBlock<T, P, const K: usize, const NC: usize, const NA: usize, const NP: usize> {
+    /// `(x, ẋ, ẍ)`.
+    pub state: OperationalState<T, P, K>,
+    /// The forward kinematics solve (joints, status, iterations).
+    pub fk: ForwardKinematics<T, P, NC>,
+    /// `∂q_p/∂q_a`, `J_c` and `J̇_c` at the answer.
+    pub differential: Differential<T, K, NA, NP>,
+}
+
+/// Joint values, rates and accelerations all finite.
+pub(crate) fn check_state<T: RealField + Copy, const NA: usize>(
+    state: &JointState<T, NA>,
+) -> Result<(), KinematicsError<T>> {
+    check_finite(state.q.as_slice(), Input::JointValues)?;
+    check_finite(state.q_dot.as_slice(), Input::JointRates)?;
+    check_finite(state.q_ddot.as_slice(), Input::JointRates)
+}
+
+/// N1 from a passive guess: forward kinematics, then `J_c` and `J̇_c` from
+/// the closure and factorisation it ended on.
+pub(super) fn forward_block_from<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    state: &JointState<T, NA>,
+    q_p_guess: &SVector<T, NP>,
+    params: &M::Params<T>,
+    options: &FkOptions<T>,
+) -> Result<ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    forward_block_in::<M, T, K, NC, NA, NP, R>(
+        &mut Newton::zeroed(),
+        state,
+        q_p_guess,
+        params,
+        options,
+    )
+}
+
+/// N1 from the passive guess `q_p_guess`, iterating in `newton`, which
+/// holds the closure and factorisation at the answer afterwards.
+pub(crate) fn forward_block_in<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    newton: &mut Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
+    state: &JointState<T, NA>,
+    q_p_guess: &SVector<T, NP>,
+    params: &M::Params<T>,
+    options: &FkOptions<T>,
+) -> Result<ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    check_state(state)?;
+    check_finite(q_p_guess.as_slice(), Input::JointValues)?;
+    newton.start(
+        compose::<M, T, K, NC, NA, NP, R>(&state.q, q_p_guess),
+        params,
+    );
+    let fk = newton.run(params, options)?;
+    let differential = differential_at::<M, T, K, NC, NA, NP, R>(state, newton, params, options)?;
+    Ok(ForwardBlock {
+        state: operational(fk.pose, &differential, state),
+        fk,
+        differential,
+    })
+}
+
+/// `∂q_p/∂q_a`, `J_c` and `J̇_c` from the closure and factorisation
+/// `newton` ended on, along the joint rates of `state`.
+pub(crate) fn differential_at<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    state: &JointState<T, NA>,
+    newton: &Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
+    params: &M::Params<T>,
+    options: &FkOptions<T>,
+) -> Result<Differential<T, K, NA, NP>, KinematicsError<T>>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    differential_of::<M, T, K, NC, NA, NP, R>(
+        &newton.closure,
+        &newton.qr,
+        &newton.q_c,
+        &newton.trig,
+        Some(&state.q_dot),
+        params,
+        options.singular_threshold,
+    )
+}
+
+/// `(x, ẋ, ẍ)` at `pose`: `ẋ = J_c q̇_a`, `ẍ = J_c q̈_a + J̇_c q̇_a`.
+pub(crate) fn operational<
+    T: RealField + Copy,
+    P,
+    const K: usize,
+    const NA: usize,
+    const NP: usize,
+>(
+    pose: P,
+    d: &Differential<T, K, NA, NP>,
+    state: &JointState<T, NA>,
+) -> OperationalState<T, P, K> {
+    OperationalState {
+        pose,
+        velocity: d.jacobian * state.q_dot,
+        acceleration: d.jacobian * state.q_ddot + d.jacobian_dot * state.q_dot,
+    }
+}

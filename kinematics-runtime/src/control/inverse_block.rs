@@ -1,0 +1,59 @@
+//! The inverse block N2 (docs/math.md, "N2"): operational error to joint
+//! correction through `J*`, with the paper's (3, 2) block corrected.
+
+use nalgebra::{RealField, SMatrix, SVector};
+
+use super::damping::{DampedInverse, Damping, damped_inverse};
+use super::weights::TaskWeights;
+use crate::error::{Input, KinematicsError, check_finite};
+
+/// The operational error `[Δx; Δẋ; Δẍ]` fed to N2.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OperationalError<T, const K: usize> {
+    /// Pose error `Δx` (angles wrapped; spatial rotation as a rotation vector).
+    pub dx: SVector<T, K>,
+    /// Velocity error `Δẋ`.
+    pub dx_dot: SVector<T, K>,
+    /// Acceleration error `Δẍ`.
+    pub dx_ddot: SVector<T, K>,
+}
+
+/// The joint correction `[Δq_a; Δq̇_a; Δq̈_a]` N2 returns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointCorrection<T, const NA: usize> {
+    /// `Δq_a = J* Δx`.
+    pub dq: SVector<T, NA>,
+    /// `Δq̇_a = J* Δẋ`.
+    pub dq_dot: SVector<T, NA>,
+    /// `Δq̈_a = J* Δẍ − J* J̇_c J* Δẋ`.
+    pub dq_ddot: SVector<T, NA>,
+}
+
+/// The inverse block N2 (eqs. 11-15, 20 corrected): operational error to
+/// joint correction, through `J*` of the weighted `J_c`.
+pub fn inverse_block<T: RealField + Copy, const K: usize, const NA: usize>(
+    error: &OperationalError<T, K>,
+    jacobian: &SMatrix<T, K, NA>,
+    jacobian_dot: &SMatrix<T, K, NA>,
+    damping: Damping<T>,
+    weights: &TaskWeights<T, K>,
+) -> Result<(JointCorrection<T, NA>, DampedInverse<T, K, NA>), KinematicsError<T>> {
+    for v in [&error.dx, &error.dx_dot, &error.dx_ddot] {
+        check_finite(v.as_slice(), Input::Target)?;
+    }
+    check_finite(jacobian_dot.as_slice(), Input::JointValues)?;
+    // J* of W J applied to W Δx: the weights decide what "least" means.
+    let j_star = damped_inverse(&weights.rows(jacobian), damping)?;
+    let solve = |v: &SVector<T, K>| j_star.inverse * weights.apply(v);
+    let dq = solve(&error.dx);
+    let dq_dot = solve(&error.dx_dot);
+    let dq_ddot = solve(&(error.dx_ddot - jacobian_dot * dq_dot));
+    Ok((
+        JointCorrection {
+            dq,
+            dq_dot,
+            dq_ddot,
+        },
+        j_star,
+    ))
+}

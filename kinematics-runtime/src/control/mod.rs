@@ -1,0 +1,154 @@
+//! The operational-space control blocks of the paper's Figures 2 and 3
+//! (docs/math.md, "Control"): the forward block N1 and its [`Tracker`], the
+//! inverse block N2 with its damped pseudo-inverse `J*`, the clamp, the
+//! control step with the clamp taken out of the loop, and the torque
+//! mapping. [`Control`] puts them on every mechanism.
+
+mod damping;
+mod forward_block;
+mod inverse_block;
+mod step;
+mod tracker;
+mod weights;
+
+use nalgebra::{RealField, SVector};
+
+pub use damping::{DampedInverse, Damping, damped_inverse};
+pub use forward_block::{ForwardBlock, JointState, OperationalState};
+pub use inverse_block::{JointCorrection, OperationalError, inverse_block};
+pub use step::{ControlOptions, ControlStep, Reference};
+pub use tracker::Tracker;
+pub use weights::{TaskWeights, clamp};
+
+use crate::closed_loop::Kinematics;
+use crate::error::{Input, KinematicsError, check_finite};
+use crate::mechanism::Differential;
+use crate::solve::{FkOptions, predict_passive};
+use forward_block::forward_block_from;
+use step::check_reference;
+
+/// N1, N2, the clamp, the control step and the torque mapping for every
+/// mechanism.
+pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>:
+    Kinematics<K, NC, NA, NP, R>
+{
+    /// The forward block N1 (eqs. 4-6): `(q_a, q̇_a, q̈_a) → (x, ẋ, ẍ)`,
+    /// forward kinematics from the passive joints of `q_c_guess`. The
+    /// closure at the answer and its factored `B_p` serve `J_c` and `J̇_c`
+    /// too: one leg evaluation and one factorisation fewer than forward
+    /// kinematics followed by [`differential`](Kinematics::differential).
+    fn forward_block<T: RealField + Copy>(
+        state: &JointState<T, NA>,
+        q_c_guess: &SVector<T, NC>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
+        forward_block_from::<Self, T, K, NC, NA, NP, R>(
+            state,
+            &Self::passive(q_c_guess),
+            params,
+            options,
+        )
+    }
+
+    /// N1 warm-started from the previous cycle's output: the first guess of
+    /// forward kinematics is the predictor `q_p + (∂q_p/∂q_a) Δq_a`. This is
+    /// the call a control loop makes every cycle.
+    fn forward_block_warm<T: RealField + Copy>(
+        state: &JointState<T, NA>,
+        previous: &ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
+        check_finite(state.q.as_slice(), Input::JointValues)?;
+        let guess = predict_passive::<Self, T, K, NC, NA, NP, R>(
+            &state.q,
+            &previous.fk.q_c,
+            &previous.differential.dqp_dqa,
+        );
+        forward_block_from::<Self, T, K, NC, NA, NP, R>(state, &guess, params, options)
+    }
+
+    /// A [`Tracker`]: N1 for a control loop, which keeps the last cycle's
+    /// closure and factorisation for the next (cheaper per cycle than
+    /// [`forward_block_warm`](Control::forward_block_warm)). Starts with
+    /// [`forward_block`](Control::forward_block) at `state`.
+    fn tracker<T: RealField + Copy>(
+        state: &JointState<T, NA>,
+        q_c_guess: &SVector<T, NC>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<Tracker<Self, T, K, NC, NA, NP, R>, KinematicsError<T>> {
+        Tracker::new(state, q_c_guess, params, options)
+    }
+
+    /// One control step with the clamp out of the loop (eq. 48):
+    /// `Δx = clamp(x_ref ⊖ x)`, `Δẋ = ẋ_ref − ẋ`, `Δẍ = ẍ_ref − ẍ`, then N2.
+    /// N1 is [`forward_block`](Control::forward_block) from `q_c_guess`.
+    fn control_step<T: RealField + Copy>(
+        reference: &Reference<T, Self::Pose<T>, K>,
+        state: &JointState<T, NA>,
+        q_c_guess: &SVector<T, NC>,
+        params: &Self::Params<T>,
+        options: &ControlOptions<T, K>,
+    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
+        check_reference::<Self, T, K, NC, NA, NP, R>(reference)?;
+        let forward = Self::forward_block(state, q_c_guess, params, &options.fk)?;
+        Self::control_step_after(reference, &forward, options)
+    }
+
+    /// The control step after N1, from its output `forward`: the clamp and
+    /// N2 of [`control_step`](Control::control_step), for a loop whose N1 is
+    /// a [`Tracker`].
+    fn control_step_after<T: RealField + Copy>(
+        reference: &Reference<T, Self::Pose<T>, K>,
+        forward: &ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>,
+        options: &ControlOptions<T, K>,
+    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
+        check_reference::<Self, T, K, NC, NA, NP, R>(reference)?;
+        let dx = Self::task_error(&reference.pose, &forward.state.pose);
+        let unclamped_norm = options.weights.apply(&dx).norm();
+        let error = OperationalError {
+            dx: clamp(&dx, options.d_max, &options.weights),
+            dx_dot: reference.velocity - forward.state.velocity,
+            dx_ddot: reference.acceleration - forward.state.acceleration,
+        };
+        let d = &forward.differential;
+        let (correction, inverse) = inverse_block(
+            &error,
+            &d.jacobian,
+            &d.jacobian_dot,
+            options.damping,
+            &options.weights,
+        )?;
+        Ok(ControlStep {
+            correction,
+            error,
+            unclamped_norm,
+            forward: *forward,
+            inverse,
+        })
+    }
+
+    /// The row weights of this mechanism's task with characteristic length `length`.
+    fn task_weights<T: RealField + Copy>(length: T) -> TaskWeights<T, K> {
+        TaskWeights::for_task(Self::SPACE, &Self::TASK, length)
+    }
+
+    /// Torque mapping (eqs. 46-47): the torque measured at the active joints,
+    /// `τ_c = τ_a + (∂q_p/∂q_a)ᵀ τ_p = τ_a − B_aᵀ (B_p⁻¹)ᵀ τ_p`.
+    fn torques<T: RealField + Copy>(
+        differential: &Differential<T, K, NA, NP>,
+        tau_a: &SVector<T, NA>,
+        tau_p: &SVector<T, NP>,
+    ) -> SVector<T, NA> {
+        tau_a + differential.dqp_dqa.transpose() * tau_p
+    }
+}
+
+impl<M, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
+    Control<K, NC, NA, NP, R> for M
+where
+    M: Kinematics<K, NC, NA, NP, R>,
+{
+}

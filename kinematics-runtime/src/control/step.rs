@@ -1,0 +1,78 @@
+//! The control step (eq. 48): N1, the clamped operational error, N2.
+
+use nalgebra::SVector;
+
+use super::damping::{DampedInverse, Damping};
+use super::forward_block::ForwardBlock;
+use super::inverse_block::{JointCorrection, OperationalError};
+use super::weights::TaskWeights;
+use crate::error::{Input, KinematicsError};
+use crate::mechanism::Layout;
+use crate::solve::FkOptions;
+use nalgebra::RealField;
+
+/// A reference `[x_ref; ẋ_ref; ẍ_ref]` in operational space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reference<T, P, const K: usize> {
+    /// Pose to reach.
+    pub pose: P,
+    /// Velocity to follow.
+    pub velocity: SVector<T, K>,
+    /// Acceleration to follow.
+    pub acceleration: SVector<T, K>,
+}
+
+/// Settings of the control step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControlOptions<T, const K: usize> {
+    /// `D_max` of the clamp, in weighted units (a length).
+    pub d_max: T,
+    /// How `J*` is damped.
+    pub damping: Damping<T>,
+    /// Row weights (rotational rows times a characteristic length).
+    pub weights: TaskWeights<T, K>,
+    /// Forward kinematics settings.
+    pub fk: FkOptions<T>,
+}
+
+/// One control step (eq. 48): N1 at the joint state, the error to the
+/// reference with the clamp taken out of the loop, and N2.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControlStep<T, P, const K: usize, const NC: usize, const NA: usize, const NP: usize> {
+    /// The joint correction to apply.
+    pub correction: JointCorrection<T, NA>,
+    /// The operational error after the clamp.
+    pub error: OperationalError<T, K>,
+    /// `‖W Δx‖` before the clamp.
+    pub unclamped_norm: T,
+    /// N1's output and what it computed.
+    pub forward: ForwardBlock<T, P, K, NC, NA, NP>,
+    /// The `J*` used, with its damping and `σ_min`.
+    pub inverse: DampedInverse<T, K, NA>,
+}
+
+/// A reference pose that is not finite is refused before any work.
+pub(super) fn check_reference<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    reference: &Reference<T, M::Pose<T>, K>,
+) -> Result<(), KinematicsError<T>>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    if M::pose_finite(&reference.pose) {
+        Ok(())
+    } else {
+        Err(KinematicsError::NonFinite {
+            input: Input::Target,
+            index: 0,
+        })
+    }
+}

@@ -1,0 +1,253 @@
+//! Forward kinematics: Newton on the closure from a guess of the passive
+//! joints (docs/math.md, "Forward kinematics"), bounded, with a typed
+//! outcome.
+
+use nalgebra::{RealField, SMatrix, SVector};
+
+use crate::error::{Input, KinematicsError, all_finite, check_finite};
+use crate::leg::{JointTrig, select};
+use crate::linalg::{BlockQr, Qr, gated_sigma_min};
+use crate::mechanism::{Closure, Layout, Mechanism};
+
+/// How forward kinematics iterates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FkOptions<T> {
+    /// Newton iterations at most.
+    pub max_iterations: usize,
+    /// Converged when `‖r‖ ≤ tolerance`.
+    pub tolerance: T,
+    /// Levenberg-Marquardt damping `μ` of the step `(B_pᵀB_p + μ²I)⁻¹ B_pᵀ r`;
+    /// zero for the plain Newton step `B_p⁻¹ r`.
+    pub damping: T,
+    /// Singular when `σ_min(B_p)` is under this.
+    pub singular_threshold: T,
+}
+
+impl<T: RealField + Copy> Default for FkOptions<T> {
+    /// 50 iterations, `‖r‖ ≤ 100 ε`, no damping, `σ_min < √ε` singular.
+    fn default() -> Self {
+        let eps = T::default_epsilon();
+        FkOptions {
+            max_iterations: 50,
+            tolerance: eps * nalgebra::convert::<f64, T>(100.0),
+            damping: T::zero(),
+            singular_threshold: eps.sqrt(),
+        }
+    }
+}
+
+/// How a forward kinematics solve ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FkStatus {
+    /// The closure residual met the tolerance, away from any singularity.
+    Converged,
+    /// The iteration bound was reached first.
+    DidNotConverge,
+    /// `σ_min(B_p)` is under the threshold (a Type II singularity): the pose
+    /// returned closes the loop but is not determined by `q_a` alone.
+    Singular,
+    /// Converged, but on another assembly mode than the previous cycle's:
+    /// the sign of `det B_p` flipped (only from
+    /// [`Kinematics::forward_kinematics_tracking`](crate::Kinematics::forward_kinematics_tracking)).
+    AssemblyModeChanged,
+}
+
+/// The answer of forward kinematics, with how it was reached.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForwardKinematics<T, P, const NC: usize> {
+    /// How the solve ended.
+    pub status: FkStatus,
+    /// The platform pose at `q_c`.
+    pub pose: P,
+    /// All joints: `q_a` as given, `q_p` as solved.
+    pub q_c: SVector<T, NC>,
+    /// Newton steps taken.
+    pub iterations: usize,
+    /// `‖r(q_c)‖` at the answer.
+    pub residual: T,
+    /// The branch signature: the sign of `det B_p` at the answer (`0` when
+    /// `B_p` is exactly singular or not square). Assembly modes are separated
+    /// by Type II singularities, where it changes sign.
+    pub branch: i8,
+    /// `σ_min(B_p)` at the answer, computed by SVD when the QR of `B_p`
+    /// puts it near the threshold (its smallest `|R_kk|`, an upper bound on
+    /// `σ_min`, under [`SVD_MARGIN`](crate::SVD_MARGIN) times the threshold). `None`: `B_p` is
+    /// clearly regular, and the SVD was not paid for.
+    pub sigma_min: Option<T>,
+}
+
+/// Newton's iteration on the closure, in place: the joints, the closure
+/// at them and its factored `B_p`. At the end it holds the closure at the
+/// answer, factored, which is what `J_c` and `J̇_c` need next.
+#[derive(Clone, Debug)]
+pub(crate) struct Newton<
+    M,
+    T,
+    P,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+> where
+    T: RealField + Copy,
+{
+    pub(crate) q_c: SVector<T, NC>,
+    /// The legs' angles at `q_c`, and their sines and cosines.
+    pub(crate) angles: SVector<T, NC>,
+    pub(crate) trig: JointTrig<T, NC>,
+    pub(crate) closure: Closure<T, P, K, NA, NP, R>,
+    pub(crate) qr: BlockQr<T, M, K, R, NP>,
+}
+
+impl<M, T, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
+    Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    /// An iteration at nothing yet, all zeros, for
+    /// [`start`](Newton::start). Declared where it is used and started
+    /// there: the closure and factorisation of a Stewart platform are
+    /// 16 KB, not to be returned by value.
+    #[inline]
+    pub(crate) fn zeroed() -> Self {
+        Newton {
+            q_c: SVector::zeros(),
+            angles: SVector::zeros(),
+            trig: JointTrig::zeroed(),
+            closure: Closure::zeroed(M::Pose::<T>::default()),
+            qr: BlockQr::zeroed(),
+        }
+    }
+}
+
+impl<M, T, P, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
+    Newton<M, T, P, K, NC, NA, NP, R>
+where
+    M: Layout<K, NC, NA, NP, R, Pose<T> = P>,
+    T: RealField + Copy,
+    P: Copy,
+{
+    /// Starts again from `q_c`: the closure there, evaluated and factored.
+    pub(crate) fn start(&mut self, q_c: SVector<T, NC>, params: &M::Params<T>) {
+        self.q_c = q_c;
+        self.angles = M::leg_angles(&q_c, params);
+        self.trig.set(&self.angles, &M::REVOLUTE);
+        self.evaluate(params);
+    }
+
+    /// [`start`](Newton::start) from the joints it holds, moved to `q_c`:
+    /// the sines and cosines follow by [`JointTrig::shift`] (angle addition
+    /// for short moves) instead of `sin_cos`. Each move adds a unit or two
+    /// in the last place to them, so a caller that moves on many times
+    /// starts afresh now and then.
+    pub(crate) fn move_to(&mut self, q_c: SVector<T, NC>, params: &M::Params<T>) {
+        self.q_c = q_c;
+        self.follow(params);
+        self.evaluate(params);
+    }
+
+    /// The angles, and by [`JointTrig::shift`] their sines and cosines, moved
+    /// to the joints held.
+    #[inline]
+    fn follow(&mut self, params: &M::Params<T>) {
+        let angles = M::leg_angles(&self.q_c, params);
+        self.trig.shift_all(&self.angles, &angles, &M::REVOLUTE);
+        self.angles = angles;
+    }
+
+    /// The closure at the joints held, evaluated and factored.
+    fn evaluate(&mut self, params: &M::Params<T>) {
+        M::fill_closure(&self.q_c, &self.trig, params, &mut self.closure);
+        self.qr.refactor(&self.closure.b_p);
+    }
+
+    /// Iterates to the answer.
+    pub(crate) fn run(
+        &mut self,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, P, NC>, KinematicsError<T>> {
+        let mut iterations = 0;
+        let status = loop {
+            let c = &self.closure;
+            check_finite(c.residual.as_slice(), Input::Parameters)?;
+            if c.residual.norm() <= options.tolerance {
+                break FkStatus::Converged;
+            }
+            if iterations >= options.max_iterations {
+                break FkStatus::DidNotConverge;
+            }
+            let step = if options.damping == T::zero() {
+                // The Newton step (Gauss-Newton when R > NP).
+                self.qr.solve(&c.residual)
+            } else {
+                let bt = c.b_p.transpose();
+                let normal = bt * c.b_p
+                    + SMatrix::<T, NP, NP>::identity() * (options.damping * options.damping);
+                Qr::new(normal).solve(&(bt * c.residual))
+            };
+            if !all_finite(step.as_slice()) {
+                // Either B_p is not finite, or it is exactly singular and no
+                // Newton step exists.
+                check_finite(c.b_p.as_slice(), Input::Parameters)?;
+                break FkStatus::Singular;
+            }
+            for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
+                if let Some(slot) = self.q_c.get_mut(at) {
+                    *slot -= d;
+                }
+            }
+            iterations += 1;
+            self.follow(params);
+            self.evaluate(params);
+        };
+        // Singular only if σ_min(B_p) < threshold; the QR diagonal bounds
+        // σ_min from above, so the SVD is needed only when that bound is small.
+        let c = &self.closure;
+        check_finite(c.b_p.as_slice(), Input::Parameters)?;
+        let sigma_min = gated_sigma_min(
+            self.qr.min_abs_diagonal(),
+            &c.b_p,
+            options.singular_threshold,
+        );
+        let status = match sigma_min {
+            Some(sigma) if sigma < options.singular_threshold => FkStatus::Singular,
+            _ => status,
+        };
+        Ok(ForwardKinematics {
+            branch: self.qr.determinant_sign(),
+            status,
+            pose: c.pose,
+            q_c: self.q_c,
+            iterations,
+            residual: c.residual.norm(),
+            sigma_min,
+        })
+    }
+}
+
+/// The warm start of forward kinematics from a previous answer
+/// `previous_q_c` and its `∂q_p/∂q_a`: the first-order predictor
+/// `q_p + (∂q_p/∂q_a)(q_a − q_a,previous)` of the passive joints at `q_a`.
+#[inline]
+pub(crate) fn predict_passive<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    q_a: &SVector<T, NA>,
+    previous_q_c: &SVector<T, NC>,
+    dqp_dqa: &SMatrix<T, NP, NA>,
+) -> SVector<T, NP>
+where
+    M: Mechanism<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    select(previous_q_c, &M::PASSIVE) + dqp_dqa * (q_a - select(previous_q_c, &M::ACTIVE))
+}
