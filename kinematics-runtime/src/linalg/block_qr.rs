@@ -21,7 +21,7 @@ use core::marker::PhantomData;
 use nalgebra::{RealField, SMatrix, SVector};
 
 use super::block_plan::{Plan, plan};
-use super::householder::{Gathered, Plain, Reflector};
+use super::householder::{Gathered, Plain, Reflector, Tail};
 
 /// The column blocks of a closure matrix: how many columns each block has,
 /// in order. Block 0's columns are dense; block `b > 0`'s are zero outside
@@ -235,12 +235,11 @@ impl<T: RealField + Copy, S: BlockColumns, const K: usize, const R: usize, const
                 if beta == T::zero() {
                     continue;
                 }
+                // v is zero above its pivot k; what is stored there is R.
+                let rows = Tail { head: k };
                 for column in y.as_mut_slice().chunks_exact_mut(R) {
-                    // v is zero above its pivot k; what is stored there is R.
-                    if let (Some(yb), Some(v)) = (block_mut::<T, K, R>(column, 0, b), v.get(k..))
-                        && let Some(yb) = yb.get_mut(k..)
-                    {
-                        Reflector::apply(beta, &Plain { head: 0 }, v, yb);
+                    if let Some(yb) = block_mut::<T, K, R>(column, 0, b) {
+                        Reflector::apply(beta, &rows, v, yb);
                     }
                 }
             }

@@ -2,10 +2,10 @@
 //! column onto `α e₁`: formed and applied once here for every QR in this
 //! module. The QRs differ only in which entries of a column a reflector
 //! acts on, which is a [`Rows`]: a contiguous run summed four ways at once
-//! (the dense QR's long columns), a contiguous run summed in order (the
-//! short blocks of a closure matrix, where four partial sums cost more
-//! than they save), or rows gathered from across the blocks (the reduced
-//! system of the block QR).
+//! (the dense QR's long columns), a contiguous run summed in order, whole
+//! or from the pivot on (the short blocks of a closure matrix, where four
+//! partial sums cost more than they save), or rows gathered from across the
+//! blocks (the reduced system of the block QR).
 
 use nalgebra::RealField;
 
@@ -57,7 +57,9 @@ impl Rows for Dense {
 }
 
 /// All entries of a contiguous run, summed in order, with the pivot at
-/// `head` (the entries before it are zero in `v`).
+/// `head`: a block of a closure matrix while its reflector is formed and
+/// applied to the other columns of the block, when `v` is zero above the
+/// pivot (a whole fixed-size block: its loops have constant bounds).
 pub(super) struct Plain {
     /// The pivot's place in the run.
     pub(super) head: usize,
@@ -77,6 +79,40 @@ impl Rows for Plain {
     fn sub_scaled<T: RealField + Copy>(&self, f: T, v: &[T], x: &mut [T]) {
         for (xi, vi) in x.iter_mut().zip(v) {
             *xi -= f * *vi;
+        }
+    }
+}
+
+/// The entries of a contiguous run from `head` (the pivot) on, summed in
+/// order: a stored block, whose entries above the pivot hold `R`, applied
+/// to a right-hand side.
+pub(super) struct Tail {
+    /// The pivot's place in the run.
+    pub(super) head: usize,
+}
+
+impl Rows for Tail {
+    fn head(&self) -> usize {
+        self.head
+    }
+
+    #[inline]
+    #[allow(clippy::indexing_slicing)]
+    fn dot<T: RealField + Copy>(&self, a: &[T], b: &[T]) -> T {
+        // Indexed, not zipped from an offset: on a fixed-size block the
+        // bounds are then known, and nothing is checked at run time.
+        let mut d = T::zero();
+        for i in self.head..a.len().min(b.len()) {
+            d += a[i] * b[i];
+        }
+        d
+    }
+
+    #[inline]
+    #[allow(clippy::indexing_slicing)]
+    fn sub_scaled<T: RealField + Copy>(&self, f: T, v: &[T], x: &mut [T]) {
+        for i in self.head..v.len().min(x.len()) {
+            x[i] -= f * v[i];
         }
     }
 }
