@@ -79,10 +79,12 @@
 //! It generates the unit struct `ThreeRpr`, a `ThreeRprParams<T>` tuple of
 //! each leg's parameters, the sizes as constants (`N_JOINTS`, `N_ACTIVE`,
 //! `N_PASSIVE`, `TASK_ROWS`, `CLOSURE_ROWS`, all computed by the compiler
-//! from the legs' own constants, so no heap is ever needed), and an impl of
-//! [`Mechanism`], whose provided methods are the closed-loop kinematics:
+//! from the legs' own constants, so no heap is ever needed), the types sized
+//! for it, and its [`Mechanism`] description. Every mechanism has the
+//! closed-loop kinematics of [`Kinematics`] (`use kinematics::Kinematics;`
+//! or `use kinematics::prelude::*;` to call them):
 //!
-//! | method | what |
+//! | function | what |
 //! |---|---|
 //! | `forward_kinematics(q_a, q_p, params, options)` | `F_c`: Newton on the closure from a passive guess, typed [`FkStatus`] |
 //! | `forward_kinematics_warm(q_a, previous_q_c, dqp_dqa, …)` | the same from the predictor `q_p + (∂q_p/∂q_a) Δq_a` |
@@ -92,7 +94,23 @@
 //! | `inverse_kinematics(target, seed, params, options)` | each leg solved for the pose, typed [`IkStatus`] |
 //! | `singularities(q_c, params)` | `σ_min` and condition of `B_p` (Type II) and of the worst leg Jacobian (Type I) |
 //! | `closure(q_c, params)` | the residual `r` and `B` split into `B_a`, `B_p` (and `W_a`, `W_p`); `closure_matrix` puts `B` together |
-//! | `closure_rates(q_c, trig, q_c_dot, dq_c, params)` | `Ḃ Q` and `Ẇ Q` for `Q = ∂q_c/∂q_a`, from the legs' `J̇` (`trig = trig(q_c, params)`, the sines and cosines of the legs' `angles`) |
+//! | `closure_rates(q_c, q_c_dot, dq_c, params)` | `Ḃ Q` and `Ẇ Q` for `Q = ∂q_c/∂q_a`, from the legs' `J̇` |
+//! | `compose`, `active`, `passive` | `q_c` from `q_a` and `q_p`, and back |
+//!
+//! The sized types are named after the mechanism: for `ThreeRpr`,
+//!
+//! | alias | is |
+//! |---|---|
+//! | `ThreeRprJoints<T>`, `ThreeRprActiveJoints<T>`, `ThreeRprPassiveJoints<T>` | `q_c`, `q_a`, `q_p` |
+//! | `ThreeRprTaskVector<T>` | a vector on the task rows (`ẋ`, `Δx`) |
+//! | `ThreeRprClosure<T>`, `ThreeRprDifferential<T>` | the closure; `∂q_p/∂q_a`, `J_c`, `J̇_c` |
+//! | `ThreeRprForwardKinematics<T>`, `ThreeRprInverseKinematics<T>` | the solvers' answers |
+//! | `ThreeRprJointState<T>`, `ThreeRprReference<T>`, `ThreeRprControlOptions<T>` | the control loop's inputs |
+//! | `ThreeRprForwardBlock<T>`, `ThreeRprControlStep<T>`, `ThreeRprTracker<T>` | N1's output, a control step's, N1 across cycles |
+//!
+//! Code generic over mechanisms names the sizes as const generics
+//! (`M: Kinematics<K, NC, NA, NP, R>`); the compiler infers them from the
+//! mechanism (`report::<ThreeRpr, _, _, _, _, _>(…)`, or from a value of it).
 //!
 //! For a control loop, [`Control`] adds the blocks of the paper's Figures 2
 //! and 3 (N1, N2, the clamp, the control step, the torque mapping), and
@@ -103,7 +121,7 @@
 //! [`Mechanism::PASSIVE`]); `selection_active`/`selection_passive` build
 //! `S_a`/`S_p` as matrices for inspection. A mechanism whose actuators do not
 //! match its task rows, or whose closure leaves passive joints undetermined,
-//! is a compile error.
+//! is a compile error at the declaration that says the numbers.
 //!
 //! # Examples
 //!

@@ -18,11 +18,14 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 #[allow(dead_code)]
 mod legs;
 
-use legs::{ThreeRpr, general_params as params, general_seed};
+use legs::{
+    ThreeRpr, ThreeRprForwardBlock, ThreeRprJointState, ThreeRprJoints, ThreeRprTracker,
+    general_params as params, general_seed,
+};
 
 type V3 = Vector3<f64>;
 
-fn q_c_at(pose: &PlanarPose<f64>) -> SVector<f64, 9> {
+fn q_c_at(pose: &PlanarPose<f64>) -> ThreeRprJoints<f64> {
     let seed = general_seed();
     let ik = ThreeRpr::inverse_kinematics(pose, &seed, &params(), &IkOptions::default()).unwrap();
     assert_eq!(ik.status, IkStatus::Converged);
@@ -303,7 +306,7 @@ fn control_step_moves_toward_the_reference() {
 /// A controller's trajectory: the actuators that follow a smooth path of
 /// the platform at cycle `k` of 1 ms, with their rates and accelerations by
 /// central differences.
-fn trajectory_state(k: usize) -> JointState<f64, 3> {
+fn trajectory_state(k: usize) -> ThreeRprJointState<f64> {
     let actuators = |t: f64| {
         let pose = PlanarPose::new(
             1.5 + 0.1 * (2.0 * t).sin(),
@@ -322,11 +325,11 @@ fn trajectory_state(k: usize) -> JointState<f64, 3> {
     }
 }
 
-type Block = kinematics::control::ForwardBlock<f64, PlanarPose<f64>, 3, 9, 3, 6>;
+type Block = ThreeRprForwardBlock<f64>;
 
 /// `block` is forward kinematics at `state` followed by the differential
 /// there, to the tolerances a controller can tell apart.
-fn assert_matches_separate_calls(block: &Block, previous: &Block, state: &JointState<f64, 3>) {
+fn assert_matches_separate_calls(block: &Block, previous: &Block, state: &ThreeRprJointState<f64>) {
     let (params, options) = (params(), FkOptions::default());
     let fk = ThreeRpr::forward_kinematics(
         &state.q,
@@ -355,7 +358,7 @@ fn first_block() -> Block {
 }
 
 /// A tracker started where [`first_block`] is.
-fn started_tracker() -> kinematics::Tracker<ThreeRpr, f64, 3, 9, 3, 6, 6> {
+fn started_tracker() -> ThreeRprTracker<f64> {
     ThreeRpr::tracker(
         &trajectory_state(0),
         &q_c_at(&PlanarPose::new(1.5, 1.3, 0.3)),
@@ -396,7 +399,7 @@ fn tracker_follows_a_trajectory_like_the_warm_forward_block() {
     let (params, options) = (params(), FkOptions::default());
     let mut tracker = started_tracker();
     assert_eq!(tracker.block(), &first_block());
-    let fresh = kinematics::Tracker::<ThreeRpr, f64, 3, 9, 3, 6, 6>::FRESH_EVERY as usize;
+    let fresh = ThreeRprTracker::<f64>::FRESH_EVERY as usize;
     let mut worst = 0.0f64;
     for k in 1..2000 {
         let state = trajectory_state(k);
@@ -523,7 +526,7 @@ fn tracker_in_f32_follows_the_f64_one() {
         py: p.py as f32,
     };
     let p32 = legs::ThreeRprParams(leg(&p64.0), leg(&p64.1), leg(&p64.2));
-    let cast = |s: &JointState<f64, 3>| JointState {
+    let cast = |s: &ThreeRprJointState<f64>| JointState {
         q: s.q.cast::<f32>(),
         q_dot: s.q_dot.cast::<f32>(),
         q_ddot: s.q_ddot.cast::<f32>(),

@@ -384,19 +384,19 @@ fn check_f32<L, const M: usize, const N: usize>(
 #[test]
 fn paper_leg_matches_chain_and_finite_differences() {
     let p = paper_params();
-    check_leg::<PaperRpr, 3, 3>(1, &p, &paper_chain(&p));
+    check_leg::<PaperRpr, _, _>(1, &p, &paper_chain(&p));
     let shifted = PaperRprParams {
         bx: 2.0,
         by: 2.0 * 3f64.sqrt(),
         ..p
     };
-    check_leg::<PaperRpr, 3, 3>(2, &shifted, &paper_chain(&shifted));
+    check_leg::<PaperRpr, _, _>(2, &shifted, &paper_chain(&shifted));
 }
 
 #[test]
 fn planar_mix_matches_chain_and_finite_differences() {
     let (a, alpha) = (0.7, -0.4);
-    check_leg::<PlanarMix, 3, 3>(
+    check_leg::<PlanarMix, _, _>(
         3,
         &PlanarMixParams { a, alpha },
         &planar_mix_chain(a, alpha),
@@ -406,18 +406,18 @@ fn planar_mix_matches_chain_and_finite_differences() {
 #[test]
 fn ups_leg_matches_chain_and_finite_differences() {
     let p = ups_params();
-    check_leg::<Ups, 6, 6>(4, &p, &ups_chain(&p));
+    check_leg::<Ups, _, _>(4, &p, &ups_chain(&p));
 }
 
 #[test]
 fn ur5_matches_chain_and_finite_differences() {
-    check_leg::<Ur5, 6, 6>(5, &(), &ur5_chain());
+    check_leg::<Ur5, _, _>(5, &(), &ur5_chain());
 }
 
 #[test]
 fn spatial_mix_matches_chain_and_finite_differences() {
     let (l, beta) = (0.3, 0.9);
-    check_leg::<SpatialMix, 6, 3>(
+    check_leg::<SpatialMix, _, _>(
         6,
         &SpatialMixParams { l, beta },
         &spatial_mix_chain(l, beta),
@@ -448,8 +448,8 @@ fn every_leg_in_f32() {
         x2: 0.5,
         x3: 1.0,
     };
-    check_f32::<PaperRpr, 3, 3>(11, &p, &p32);
-    check_f32::<PlanarMix, 3, 3>(
+    check_f32::<PaperRpr, _, _>(11, &p, &p32);
+    check_f32::<PlanarMix, _, _>(
         12,
         &PlanarMixParams {
             a: 0.7,
@@ -469,9 +469,9 @@ fn every_leg_in_f32() {
         py: u.py as f32,
         pz: u.pz as f32,
     };
-    check_f32::<Ups, 6, 6>(13, &u, &u32);
-    check_f32::<Ur5, 6, 6>(14, &(), &());
-    check_f32::<SpatialMix, 6, 3>(
+    check_f32::<Ups, _, _>(13, &u, &u32);
+    check_f32::<Ur5, _, _>(14, &(), &());
+    check_f32::<SpatialMix, _, _>(
         15,
         &SpatialMixParams { l: 0.3, beta: 0.9 },
         &SpatialMixParams {
@@ -484,16 +484,16 @@ fn every_leg_in_f32() {
 #[test]
 fn leg_metadata() {
     assert_eq!(PaperRpr::NAME, "PaperRpr");
-    assert_eq!(<PaperRpr as Leg<3, 3>>::N_ACTIVE, 1);
-    let names: Vec<_> = <Ups as Leg<6, 6>>::JOINTS
+    assert_eq!(<PaperRpr as Leg<_, _>>::N_ACTIVE, 1);
+    let names: Vec<_> = <Ups as Leg<_, _>>::JOINTS
         .iter()
         .map(|j| (j.name, j.kind, j.active))
         .collect();
     assert_eq!(names[2], ("d", JointKind::Prismatic, true));
     assert_eq!(names[0], ("u1", JointKind::Revolute, false));
-    assert_eq!(<Ur5 as Leg<6, 6>>::N_ACTIVE, 6);
+    assert_eq!(<Ur5 as Leg<_, _>>::N_ACTIVE, 6);
     assert_eq!(
-        <<Ups as Leg<6, 6>>::Space as TaskSpace<6>>::KIND,
+        <<Ups as Leg<_, _>>::Space as TaskSpace<6>>::KIND,
         kinematics::SpaceKind::Spatial
     );
     assert!(PaperRpr::SOURCE.contains("pub fn jacobian_dot"));
@@ -531,5 +531,5 @@ fn ups_leg_inverse_in_closed_form() {
     assert!(Ups::inverse_closed_form(&Ups::pose(&degenerate, &p), &p).is_none());
     // Legs that are not U-P-S have no closed form.
     let ur5 = Ur5::pose(&SVector::<f64, 6>::repeat(0.1), &());
-    assert!(<Ur5 as Leg<6, 6>>::closed_form_inverse(&ur5, &()).is_none());
+    assert!(<Ur5 as Leg<_, _>>::closed_form_inverse(&ur5, &()).is_none());
 }

@@ -149,7 +149,7 @@ fn three_rrr() {
         py: l.py as f32,
     };
     let p32 = ThreeRrrParams(leg(p.0), leg(p.1), leg(p.2));
-    check::<ThreeRrr, 3, 9, 3, 6, 6, 3, 3>(61, 10_000, pose, &seed(), &p, &p32);
+    check::<ThreeRrr, _, _, _, _, _, _, _>(61, 10_000, pose, &seed(), &p, &p32);
 }
 
 #[test]
@@ -162,7 +162,7 @@ fn five_bar() {
         fore: a.fore as f32,
     };
     let p32 = FiveBarParams(arm(p.0), arm(p.1));
-    check::<FiveBar, 2, 4, 2, 2, 2, 2, 3>(62, 10_000, pose, &seed(), &p, &p32);
+    check::<FiveBar, _, _, _, _, _, _, _>(62, 10_000, pose, &seed(), &p, &p32);
 }
 
 #[test]
@@ -173,7 +173,7 @@ fn delta() {
         azimuth: l.azimuth as f32,
     };
     let p32 = DeltaParams(leg(p.0), leg(p.1), leg(p.2));
-    check::<Delta, 3, 9, 3, 6, 6, 3, 6>(63, 10_000, pose, &seed(), &p, &p32);
+    check::<Delta, _, _, _, _, _, _, _>(63, 10_000, pose, &seed(), &p, &p32);
 }
 
 #[test]
@@ -187,5 +187,5 @@ fn stewart() {
         py: l.py as f32,
     };
     let p32 = StewartParams(leg(p.0), leg(p.1), leg(p.2), leg(p.3), leg(p.4), leg(p.5));
-    check::<Stewart, 6, 36, 6, 30, 30, 6, 6>(64, 10_000, pose, &seed(), &p, &p32);
+    check::<Stewart, _, _, _, _, _, _, _>(64, 10_000, pose, &seed(), &p, &p32);
 }

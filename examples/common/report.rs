@@ -6,7 +6,8 @@ use core::fmt::Debug;
 use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Kinematics};
 use nalgebra::{SMatrix, SVector};
 
-/// Prints the report, or the reason it stops.
+/// Prints the report of `M` (given as its value, so that its sizes are
+/// inferred), or the reason it stops.
 pub(crate) fn print_report<
     M,
     const K: usize,
@@ -15,6 +16,7 @@ pub(crate) fn print_report<
     const NP: usize,
     const R: usize,
 >(
+    _mechanism: M,
     title: &str,
     target: &M::Pose<f64>,
     seed: &SVector<f64, NC>,

@@ -9,7 +9,8 @@ mod report;
 use mechanism::*;
 
 fn main() {
-    report::print_report::<Delta, 3, 9, 3, 6, 6>(
+    report::print_report(
+        Delta,
         "Delta",
         &pose([0.6, 0.4, 0.5]),
         &seed(),

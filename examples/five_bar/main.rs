@@ -9,7 +9,8 @@ mod report;
 use mechanism::*;
 
 fn main() {
-    report::print_report::<FiveBar, 2, 4, 2, 2, 2>(
+    report::print_report(
+        FiveBar,
         "five-bar",
         &pose([0.6, 0.5]),
         &seed(),

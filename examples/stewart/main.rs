@@ -9,7 +9,8 @@ mod report;
 use mechanism::*;
 
 fn main() {
-    report::print_report::<Stewart, 6, 36, 6, 30, 30>(
+    report::print_report(
+        Stewart,
         "Stewart-Gough 6-UPS",
         &pose([0.6, 0.4, 0.5, 0.7, 0.3, 0.5]),
         &seed(),

@@ -9,7 +9,8 @@ mod report;
 use mechanism::*;
 
 fn main() {
-    report::print_report::<ThreeRrr, 3, 9, 3, 6, 6>(
+    report::print_report(
+        ThreeRrr,
         "3-RRR",
         &pose([0.7, 0.4, 0.6]),
         &seed(),

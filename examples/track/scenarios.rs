@@ -6,9 +6,12 @@ use kinematics::control::{ControlOptions, Damping, Reference};
 use kinematics::{Control, FkOptions, IkOptions, Kinematics, PlanarPose, SpatialPose};
 use nalgebra::{Rotation3, SVector, Vector3, Vector6};
 
-use super::legs::{ThreeRpr, ThreeRprParams};
+use super::legs::{ThreeRpr, ThreeRprParams, ThreeRprReference};
 use super::sim::{Loop, Sample, run};
 use super::stewart;
+
+/// The 3-RPR's control loop settings.
+type ThreeRprLoop = Loop<{ ThreeRpr::TASK_ROWS }, { ThreeRpr::N_ACTIVE }>;
 
 /// One run of the loop.
 pub(crate) struct Scenario {
@@ -62,7 +65,7 @@ pub(crate) fn planar_circle(
     r: f64,
     rock: f64,
     period: f64,
-) -> impl Fn(f64) -> Reference<f64, PlanarPose<f64>, 3> {
+) -> impl Fn(f64) -> ThreeRprReference<f64> {
     move |t| {
         let w = 2.0 * PI / period;
         let (s, c) = (w * t - PI / 2.0).sin_cos();
@@ -74,7 +77,7 @@ pub(crate) fn planar_circle(
     }
 }
 
-pub(crate) fn three_rpr_loop(damping: Damping<f64>, lower: f64, upper: f64) -> Loop<3, 3> {
+pub(crate) fn three_rpr_loop(damping: Damping<f64>, lower: f64, upper: f64) -> ThreeRprLoop {
     Loop {
         dt: DT,
         gain: GAIN,
@@ -99,21 +102,27 @@ fn start_three_rpr(pose: &PlanarPose<f64>) -> Option<SVector<f64, 9>> {
 
 /// A run on the 3-RPR of `seconds`, starting on the reference.
 pub(crate) fn run_three_rpr(
-    reference: impl Fn(f64) -> Reference<f64, PlanarPose<f64>, 3>,
-    setup: &Loop<3, 3>,
+    reference: impl Fn(f64) -> ThreeRprReference<f64>,
+    setup: &ThreeRprLoop,
     seconds: f64,
 ) -> (Vec<Sample>, Option<String>) {
     let Some(q_c) = start_three_rpr(&reference(0.0).pose) else {
         return (Vec::new(), Some("no IK at the start".into()));
     };
     let steps = (seconds / setup.dt).round() as usize;
-    run::<ThreeRpr, 3, 9, 3, 6, 6>(&three_rpr_params(), q_c, setup, steps, reference, |p| {
-        (p.x, p.y)
-    })
+    run(
+        ThreeRpr,
+        &three_rpr_params(),
+        q_c,
+        setup,
+        steps,
+        reference,
+        |p| (p.x, p.y),
+    )
 }
 
 /// The in-reach run: travel 0.5-3.5, light fixed damping.
-pub(crate) fn circle_setup() -> Loop<3, 3> {
+pub(crate) fn circle_setup() -> ThreeRprLoop {
     three_rpr_loop(Damping::Fixed { lambda: 1e-4 }, 0.5, 3.5)
 }
 
@@ -124,7 +133,7 @@ fn three_rpr_circle() -> (Vec<Sample>, Option<String>) {
 /// Actuator travel 1.2-2.4: the circle's far side is out of reach; the
 /// clamp bounds each step, and the damping of `J*` switches on where
 /// `σ_min(W J_c)` falls under 0.45.
-pub(crate) fn out_of_reach_setup() -> Loop<3, 3> {
+pub(crate) fn out_of_reach_setup() -> ThreeRprLoop {
     three_rpr_loop(
         Damping::Adaptive {
             lambda_max: 0.1,
@@ -136,7 +145,7 @@ pub(crate) fn out_of_reach_setup() -> Loop<3, 3> {
 }
 
 /// The circle of the out-of-reach run.
-pub(crate) fn out_of_reach_reference() -> impl Fn(f64) -> Reference<f64, PlanarPose<f64>, 3> {
+pub(crate) fn out_of_reach_reference() -> impl Fn(f64) -> ThreeRprReference<f64> {
     planar_circle(1.5, 1.3, 0.6, 0.2, 6.0)
 }
 
@@ -146,7 +155,7 @@ fn three_rpr_out_of_reach() -> (Vec<Sample>, Option<String>) {
 
 /// A circle of radius 8 cm in the horizontal plane, bobbing ±3 cm, the
 /// platform rocking ±0.1 rad about x; travel 0.7-1.5.
-pub(crate) fn stewart_reference(t: f64) -> Reference<f64, SpatialPose<f64>, 6> {
+pub(crate) fn stewart_reference(t: f64) -> stewart::StewartReference<f64> {
     let (r, bob, rock, period) = (0.08, 0.03, 0.1, 4.0);
     let w = 2.0 * PI / period;
     let (s, c) = (w * t).sin_cos();
@@ -199,7 +208,8 @@ pub(crate) fn run_stewart(seconds: f64) -> (Vec<Sample>, Option<String>) {
         },
     };
     let steps = (seconds / DT).round() as usize;
-    run::<stewart::Stewart, 6, 36, 6, 30, 30>(
+    run(
+        stewart::Stewart,
         &params,
         ik.q_c,
         &setup,

@@ -52,6 +52,7 @@ pub(crate) fn run<
     const NP: usize,
     const R: usize,
 >(
+    _mechanism: M,
     params: &M::Params<f64>,
     mut q_c: SVector<f64, NC>,
     setup: &Loop<K, NA>,

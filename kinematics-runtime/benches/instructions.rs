@@ -340,9 +340,9 @@ fn main() {
     };
     let (leg, what) = name.split_once('/').unwrap_or((name.as_str(), ""));
     let ok = match leg {
-        "rpr" => run::<Rpr, 3, 3>(what, &chains::rpr(), &[0, 2], n),
-        "ups" => run::<Ups, 6, 6>(what, &chains::ups(), &[0, 1, 3, 4, 5], n),
-        "ur5" => run::<Ur5, 6, 6>(what, &chains::ur5(), &[0, 1, 2, 3, 4, 5], n),
+        "rpr" => run::<Rpr, _, _>(what, &chains::rpr(), &[0, 2], n),
+        "ups" => run::<Ups, _, _>(what, &chains::ups(), &[0, 1, 3, 4, 5], n),
+        "ur5" => run::<Ur5, _, _>(what, &chains::ur5(), &[0, 1, 2, 3, 4, 5], n),
         _ => run_closed_loop(name, n),
     };
     if !ok {

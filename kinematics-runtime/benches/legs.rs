@@ -106,9 +106,9 @@ fn bench_leg<L: Leg<M, N>, const M: usize, const N: usize>(
 }
 
 fn legs(c: &mut Criterion) {
-    bench_leg::<Rpr, 3, 3>(c, "R-P-R leg", &(), &chains::rpr(), &[0, 2]);
-    bench_leg::<Ups, 6, 6>(c, "U-P-S leg", &(), &chains::ups(), &[0, 1, 3, 4, 5]);
-    bench_leg::<Ur5, 6, 6>(c, "6R arm (UR5)", &(), &chains::ur5(), &[0, 1, 2, 3, 4, 5]);
+    bench_leg::<Rpr, _, _>(c, "R-P-R leg", &(), &chains::rpr(), &[0, 2]);
+    bench_leg::<Ups, _, _>(c, "U-P-S leg", &(), &chains::ups(), &[0, 1, 3, 4, 5]);
+    bench_leg::<Ur5, _, _>(c, "6R arm (UR5)", &(), &chains::ur5(), &[0, 1, 2, 3, 4, 5]);
 }
 
 criterion_group!(benches, legs);

@@ -61,8 +61,8 @@ pub mod __private {
     pub use crate::leg::{leg_ik, leg_jacobian_conditioning, put, slice, slice_trig};
     pub use crate::linalg::BlockColumns;
     pub use crate::mechanism::{
-        Layout, LegSlot, assemble_rates, closure_first, closure_leg, concat_flags, indices,
-        leg_rates, worst_of,
+        Layout, LegSlot, Message, assemble_rates, closure_first, closure_leg, concat_flags,
+        indices, leg_rates, worst_of,
     };
     pub use nalgebra;
 }

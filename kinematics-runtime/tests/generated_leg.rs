@@ -31,5 +31,5 @@ fn two_r_arm_through_the_trait() {
     assert!((pose.y - (0.3f64.sin() + 0.7f64.sin())).abs() < 1e-15);
     assert!((pose.phi - 0.7).abs() < 1e-15);
     assert!((jac[(0, 1)] + 0.7f64.sin()).abs() < 1e-15);
-    assert_eq!(<TwoR as Leg<3, 2>>::N_ACTIVE, 2);
+    assert_eq!(<TwoR as Leg<_, _>>::N_ACTIVE, 2);
 }

@@ -40,28 +40,28 @@ fn forward(q_a: &Vector3<f64>, q_p: &SVector<f64, 6>, p: &ThreeRprParams<f64>) -
 }
 
 #[no_panic]
-fn differential(q_c: &SVector<f64, 9>, rates: &Vector3<f64>, p: &ThreeRprParams<f64>) -> f64 {
+fn differential(q_c: &ThreeRprJoints<f64>, rates: &Vector3<f64>, p: &ThreeRprParams<f64>) -> f64 {
     ThreeRpr::differential(q_c, Some(rates), p, 1e-8).map_or(f64::NAN, |d| d.jacobian_dot.sum())
 }
 
 #[no_panic]
-fn inverse(target: &PlanarPose<f64>, seed: &SVector<f64, 9>, p: &ThreeRprParams<f64>) -> f64 {
+fn inverse(target: &PlanarPose<f64>, seed: &ThreeRprJoints<f64>, p: &ThreeRprParams<f64>) -> f64 {
     ThreeRpr::inverse_kinematics(target, seed, p, &IkOptions::default())
         .map_or(f64::NAN, |ik| ik.q_a.sum())
 }
 
 #[no_panic]
-fn margins(q_c: &SVector<f64, 9>, p: &ThreeRprParams<f64>) -> f64 {
+fn margins(q_c: &ThreeRprJoints<f64>, p: &ThreeRprParams<f64>) -> f64 {
     ThreeRpr::singularities(q_c, p).type_two.sigma_min
 }
 
 #[no_panic]
 fn step(
-    reference: &Reference<f64, PlanarPose<f64>, 3>,
-    state: &JointState<f64, 3>,
-    q_c: &SVector<f64, 9>,
+    reference: &ThreeRprReference<f64>,
+    state: &ThreeRprJointState<f64>,
+    q_c: &ThreeRprJoints<f64>,
     p: &ThreeRprParams<f64>,
-    options: &ControlOptions<f64, 3>,
+    options: &ThreeRprControlOptions<f64>,
 ) -> f64 {
     ThreeRpr::control_step(reference, state, q_c, p, options)
         .map_or(f64::NAN, |s| s.correction.dq.sum())
@@ -69,8 +69,8 @@ fn step(
 
 #[no_panic]
 fn cycle(
-    state: &JointState<f64, 3>,
-    q_c: &SVector<f64, 9>,
+    state: &ThreeRprJointState<f64>,
+    q_c: &ThreeRprJoints<f64>,
     p: &ThreeRprParams<f64>,
     options: &FkOptions<f64>,
 ) -> f64 {
@@ -84,11 +84,11 @@ fn cycle(
 
 #[no_panic]
 fn tracked(
-    state: &JointState<f64, 3>,
-    q_c: &SVector<f64, 9>,
-    reference: &Reference<f64, PlanarPose<f64>, 3>,
+    state: &ThreeRprJointState<f64>,
+    q_c: &ThreeRprJoints<f64>,
+    reference: &ThreeRprReference<f64>,
     p: &ThreeRprParams<f64>,
-    options: &ControlOptions<f64, 3>,
+    options: &ThreeRprControlOptions<f64>,
 ) -> f64 {
     // A tracker started, stepped, and N2 after it.
     let Ok(mut tracker) = ThreeRpr::tracker(state, q_c, p, &options.fk) else {
@@ -142,6 +142,6 @@ fn main() {
         step(&reference, &state, &q_c, &p, &options),
         cycle(&state, &q_c, &p, &options.fk),
         tracked(&state, &q_c, &reference, &p, &options),
-        <Rpr as Leg<3, 3>>::N_ACTIVE,
+        <Rpr as Leg<_, _>>::N_ACTIVE,
     );
 }

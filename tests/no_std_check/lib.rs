@@ -53,7 +53,7 @@ pub extern "C" fn rpr_check(theta: f32, rho: f32, psi: f32) -> f32 {
     let j = Rpr::jacobian(&q, &params);
     let partials = Rpr::jacobian_partials(&q, &params);
     let j_dot = Rpr::jacobian_dot(&q, &q_dot, &params);
-    let all = <Rpr as Leg<3, 3>>::kinematics(&q, &q_dot, &params);
+    let all = <Rpr as Leg<_, _>>::kinematics(&q, &q_dot, &params);
     pose.x + j.sum() + partials[2].sum() + j_dot.sum() + all.jacobian_dot.sum()
 }
 

@@ -37,8 +37,8 @@ pub(crate) use closure::{compose, trig};
 pub use differential::Differential;
 pub(crate) use differential::differential_of;
 pub use layout::{
-    Layout, LegSlot, assemble_rates, closure_first, closure_leg, concat_flags, indices, leg_rates,
-    worst_of,
+    Layout, LegSlot, Message, assemble_rates, closure_first, closure_leg, concat_flags, indices,
+    leg_rates, worst_of,
 };
 pub use singularity::SingularityReport;
 

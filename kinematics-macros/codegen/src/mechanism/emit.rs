@@ -24,9 +24,9 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
     let nl = Literal::usize_unsuffixed(legs.len());
     let k = Literal::usize_unsuffixed(task.len());
     let m = Literal::usize_unsuffixed(decl.space.task_rows());
-    let (space, pose, space_name) = match decl.space {
-        Space::Planar => (quote!(Planar), quote!(#krate::PlanarPose<T>), "planar"),
-        Space::Spatial => (quote!(Spatial), quote!(#krate::SpatialPose<T>), "spatial"),
+    let (space, pose) = match decl.space {
+        Space::Planar => (quote!(Planar), quote!(#krate::PlanarPose<T>)),
+        Space::Spatial => (quote!(Spatial), quote!(#krate::SpatialPose<T>)),
     };
     let sizes = quote!({ #name::TASK_ROWS }, { #name::N_JOINTS }, { #name::N_ACTIVE }, { #name::N_PASSIVE }, { #name::CLOSURE_ROWS });
     let nc = quote!({ #name::N_JOINTS });
@@ -61,27 +61,8 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
     let n_rest = Literal::usize_unsuffixed(legs.len() - 1);
     let task_rows = task.iter().map(|&t| Literal::usize_unsuffixed(t));
     let name_str = name.to_string();
-    let msg_dof = format!(
-        "{name}: the legs' active joints must number as many as the task rows (a non-redundant mechanism)"
-    );
-    let msg_rows = format!(
-        "{name}: fewer closure equations than passive joints, so the passive joints are not determined"
-    );
-    let msg_space = format!("{name}: every leg of a {space_name} mechanism must be {space_name}");
-    // Compile-time checks, each pointing at the part of the declaration
-    // it is about.
-    let (task_span, legs_span) = (decl.task_kw.span(), decl.legs_kw.span());
-    let mut checks = quote_spanned! {task_span=>
-        const _: () = assert!(#name::N_ACTIVE == #name::TASK_ROWS, #msg_dof);
-    };
-    checks.extend(quote_spanned! {legs_span=>
-        const _: () = assert!(#name::CLOSURE_ROWS >= #name::N_PASSIVE, #msg_rows);
-    });
-    for leg in legs {
-        checks.extend(quote_spanned! {syn::spanned::Spanned::span(leg)=>
-            const _: () = assert!(#leg::TASK_ROWS == #m, #msg_space);
-        });
-    }
+    let aliases = aliases(decl, &sizes, &pose);
+    let checks = checks(decl, &name_str, &pv);
     // Each leg's parameter type, spanned at the leg's name in `legs:`, so
     // that a leg of the wrong space is reported there.
     let param_fields = legs.iter().zip(&leg_n).map(|(leg, n)| {
@@ -120,6 +101,8 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
         }
 
         #checks
+
+        #aliases
 
         impl #pv::BlockColumns for #name {
             const COLUMNS: &'static [usize] = &[#(#legs::N_JOINTS.saturating_sub(#legs::N_ACTIVE)),*];
@@ -210,4 +193,182 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             }
         }
     }
+}
+
+/// The compile-time checks of the declaration's counts, each a constant
+/// whose evaluation fails with the numbers that explain it, pointing at the
+/// part of the declaration it is about.
+fn checks(decl: &MechanismDecl, name: &str, pv: &TokenStream) -> TokenStream {
+    let mechanism = &decl.name;
+    let m = Literal::usize_unsuffixed(decl.space.task_rows());
+    let space = match decl.space {
+        Space::Planar => "planar",
+        Space::Spatial => "spatial",
+    };
+    // The panic's span is where the compiler reports the failed constant.
+    let fail = |span: proc_macro2::Span, parts: TokenStream| {
+        quote_spanned! {span=>
+            ::core::panic!("{}", #pv::Message::new() #parts .as_str())
+        }
+    };
+    let dof = fail(
+        decl.task_kw.span(),
+        quote! {
+            .text(#name).text(": ").number(active).text(" active joints for ").number(rows)
+            .text(" task rows: a mechanism is driven on as many task rows as it has actuators")
+        },
+    );
+    let closure = fail(
+        decl.legs_kw.span(),
+        quote! {
+            .text(#name).text(": ").number(equations).text(" closure equations for ").number(passive)
+            .text(" passive joints (each leg after the first closes on the ").number(rows)
+            .text(" task rows), so the passive joints are not determined")
+        },
+    );
+    let mut out = quote_spanned! {decl.task_kw.span()=>
+        const _: () = {
+            let (active, rows) = (#mechanism::N_ACTIVE, #mechanism::TASK_ROWS);
+            if active != rows {
+                #dof
+            }
+        };
+    };
+    out.extend(quote_spanned! {decl.legs_kw.span()=>
+        const _: () = {
+            let (equations, passive, rows) =
+                (#mechanism::CLOSURE_ROWS, #mechanism::N_PASSIVE, #mechanism::TASK_ROWS);
+            if equations < passive {
+                #closure
+            }
+        };
+    });
+    let wrong_space = format!("{name}: every leg of a {space} mechanism must be {space}");
+    for (j, leg) in decl.legs.iter().enumerate() {
+        let span = syn::spanned::Spanned::span(leg);
+        out.extend(quote_spanned! {span=>
+            const _: () = assert!(#leg::TASK_ROWS == #m, #wrong_space);
+        });
+        if j == 0 {
+            continue;
+        }
+        // Leg j > 1's passive columns of B_p are zero outside its own row
+        // block: more of them than the block has rows are never determined.
+        let leg_name = quote!(#leg).to_string().replace(' ', "");
+        let crowded = fail(
+            span,
+            quote! {
+                .text(#name).text(": leg ").number(#j + 1).text(" (`").text(#leg_name).text("`) has ")
+                .number(passive).text(" passive joints for the ").number(rows)
+                .text(" task rows it closes on, so they are never determined")
+            },
+        );
+        out.extend(quote_spanned! {span=>
+            const _: () = {
+                let (passive, rows) =
+                    (#leg::N_JOINTS.saturating_sub(#leg::N_ACTIVE), #mechanism::TASK_ROWS);
+                if passive > rows {
+                    #crowded
+                }
+            };
+        });
+    }
+    out
+}
+
+/// The types sized for this mechanism, named after it (`ThreeRprJoints<T>`,
+/// `ThreeRprTracker<T>`, …), so that no user spells a size list.
+fn aliases(decl: &MechanismDecl, sizes: &TokenStream, pose: &TokenStream) -> TokenStream {
+    let krate = &decl.krate;
+    let (name, vis) = (&decl.name, &decl.vis);
+    let na = quote!(#krate::__private::nalgebra);
+    let (k, nc, na_, np) = (
+        quote!({ #name::TASK_ROWS }),
+        quote!({ #name::N_JOINTS }),
+        quote!({ #name::N_ACTIVE }),
+        quote!({ #name::N_PASSIVE }),
+    );
+    let r = quote!({ #name::CLOSURE_ROWS });
+    let table: [(&str, &str, TokenStream); 14] = [
+        (
+            "Joints",
+            "All joints `q_c` (active and passive, leg by leg)",
+            quote!(#na::SVector<T, #nc>),
+        ),
+        (
+            "ActiveJoints",
+            "The active joints `q_a` (or their rates, or torques)",
+            quote!(#na::SVector<T, #na_>),
+        ),
+        (
+            "PassiveJoints",
+            "The passive joints `q_p`",
+            quote!(#na::SVector<T, #np>),
+        ),
+        (
+            "TaskVector",
+            "A vector on the task rows (`ẋ`, `Δx`, a weight per row)",
+            quote!(#na::SVector<T, #k>),
+        ),
+        (
+            "Closure",
+            "The loop closure (`r`, `B_a`, `B_p`, `W_a`, `W_p`)",
+            quote!(#krate::Closure<T, #pose, #k, #na_, #np, #r>),
+        ),
+        (
+            "ForwardKinematics",
+            "A forward kinematics answer",
+            quote!(#krate::ForwardKinematics<T, #pose, #nc>),
+        ),
+        (
+            "InverseKinematics",
+            "An inverse kinematics answer",
+            quote!(#krate::InverseKinematics<T, #nc, #na_>),
+        ),
+        (
+            "Differential",
+            "`∂q_p/∂q_a`, `J_c` and `J̇_c`",
+            quote!(#krate::Differential<T, #k, #na_, #np>),
+        ),
+        (
+            "JointState",
+            "The joint state `(q_a, q̇_a, q̈_a)` N1 takes",
+            quote!(#krate::control::JointState<T, #na_>),
+        ),
+        (
+            "Reference",
+            "An operational-space reference `(x, ẋ, ẍ)`",
+            quote!(#krate::control::Reference<T, #pose, #k>),
+        ),
+        (
+            "ControlOptions",
+            "The settings of the control step",
+            quote!(#krate::control::ControlOptions<T, #k>),
+        ),
+        (
+            "ForwardBlock",
+            "N1's output",
+            quote!(#krate::control::ForwardBlock<T, #pose, #k, #nc, #na_, #np>),
+        ),
+        (
+            "ControlStep",
+            "One control step's output",
+            quote!(#krate::control::ControlStep<T, #pose, #k, #nc, #na_, #np>),
+        ),
+        (
+            "Tracker",
+            "N1 across the cycles of a control loop",
+            quote!(#krate::Tracker<#name, T, #sizes>),
+        ),
+    ];
+    let items = table.iter().map(|(suffix, what, ty)| {
+        let alias = format_ident!("{}{}", name, suffix);
+        let doc = format!(" {what}, sized for [`{name}`].");
+        quote! {
+            #[doc = #doc]
+            #[allow(dead_code)]
+            #vis type #alias<T> = #ty;
+        }
+    });
+    quote!(#(#items)*)
 }

@@ -19,6 +19,26 @@ pub(crate) struct MechanismDecl {
     pub(crate) krate: Path,
 }
 
+/// The head of a declaration, up to the mechanism's name: what an error
+/// stub needs.
+pub(crate) struct Header {
+    pub(crate) vis: Visibility,
+    pub(crate) name: Ident,
+}
+
+impl Parse for Header {
+    fn parse(input: ParseStream) -> Result<Self> {
+        input.call(Attribute::parse_outer)?;
+        let vis: Visibility = input.parse()?;
+        let _space: Ident = input.parse()?;
+        expect_word(input, "mechanism", "expected `mechanism` after the space")?;
+        let name: Ident = input.parse()?;
+        // The rest is the body's, whatever it holds.
+        input.parse::<proc_macro2::TokenStream>()?;
+        Ok(Header { vis, name })
+    }
+}
+
 fn expect_word(input: ParseStream, word: &str, hint: &str) -> Result<Ident> {
     let ident: Ident = input.parse().map_err(|e| syn::Error::new(e.span(), hint))?;
     if ident != word {
