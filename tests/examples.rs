@@ -1,4 +1,4 @@
-//! The main example's numbers: asserted where the paper and SPEC fix them,
+//! The main example's numbers: asserted where the paper and docs/math.md fix them,
 //! and snapshot as the JSON the example prints with `--json`.
 
 #[path = "../examples/three_rpr/legs.rs"]
@@ -38,7 +38,7 @@ fn three_rpr_report() {
         .unwrap_or(f64::NAN);
     assert!(
         (10.0..=50.0).contains(&cond),
-        "SPEC §10: cond(B_p) ≈ 10-50 here, got {cond}"
+        "docs/math.md: cond(B_p) ≈ 10-50 here, got {cond}"
     );
     insta::assert_snapshot!(
         "three_rpr_json",

@@ -1,5 +1,6 @@
-//! The closed-loop runtime on the 3-RPR robots of SPEC §10: the paper's
-//! (singular) architecture and a well-conditioned general one.
+//! The closed-loop runtime on the 3-RPR robots of docs/math.md ("The paper's
+//! example"): the paper's (singular) architecture and a well-conditioned
+//! general one.
 
 mod common;
 
@@ -70,10 +71,7 @@ fn same_pose(a: &PlanarPose<f64>, b: &PlanarPose<f64>, tol: f64) -> bool {
         && kinematics::wrap_angle(a.phi - b.phi).abs() <= tol
 }
 
-fn fk_from(
-    q_a: &V3,
-    q_p: &SVector<f64, 6>,
-) -> kinematics::ForwardKinematics<f64, PlanarPose<f64>, 9> {
+fn fk_from(q_a: &V3, q_p: &SVector<f64, 6>) -> ThreeRprForwardKinematics<f64> {
     ThreeRpr::forward_kinematics(q_a, q_p, &general_params(), &FkOptions::default()).unwrap()
 }
 
@@ -283,7 +281,7 @@ fn fk_from_perturbed_seeds_on_10000_poses_and_the_cold_start_rate() {
         let q_a = ThreeRpr::active(&q_c);
         let seed =
             ThreeRpr::passive(&q_c) + SVector::<f64, 6>::from_fn(|_, _| rng.uniform(-0.05, 0.05));
-        let same = |fk: &kinematics::ForwardKinematics<f64, PlanarPose<f64>, 9>| {
+        let same = |fk: &ThreeRprForwardKinematics<f64>| {
             fk.status == FkStatus::Converged && same_pose(&fk.pose, &target, 1e-9)
         };
         if same(&fk_from(&q_a, &seed)) {

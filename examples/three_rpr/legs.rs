@@ -1,5 +1,6 @@
-// The legs and mechanisms of the paper's example (SPEC §10), shared by the
-// `three_rpr` example and the tests that need the same 3-RPR robots.
+// The legs and mechanisms of the paper's example (docs/math.md, "The
+// paper's example"), shared by the `three_rpr` example and the tests that
+// need the same 3-RPR robots.
 
 kinematics::leg! {
     /// The paper's R-P-R leg: base, R, offset, actuated P, offset, R, offset

@@ -4,7 +4,7 @@ use quote::quote;
 
 pub(crate) fn paper_rpr() -> proc_macro2::TokenStream {
     quote! {
-        /// The paper's R-P-R leg (SPEC §10).
+        /// The paper's R-P-R leg (docs/math.md, "The paper's example").
         pub planar leg PaperRpr {
             param bx, by, x1, x2, x3;
             translate(bx, by);
