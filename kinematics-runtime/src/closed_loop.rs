@@ -6,12 +6,8 @@ use nalgebra::{RealField, SMatrix, SVector};
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::leg::{IkOptions, select};
 use crate::linalg::{BlockQr, conditioning};
-use crate::mechanism::{
-    Closure, ClosureRates, Differential, Layout, SingularityReport, compose, differential_of, trig,
-};
-use crate::solve::{
-    self, FkOptions, FkStatus, ForwardKinematics, InverseKinematics, Newton, predict_passive,
-};
+use crate::mechanism::{Closure, ClosureRates, Differential, Layout, SingularityReport};
+use crate::solve::{FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics, Newton};
 
 /// The closed-loop kinematics of a [`Mechanism`](crate::Mechanism):
 /// forward kinematics `F_c`, `J_c` and `J̇_c`, inverse kinematics, the
@@ -37,7 +33,7 @@ pub trait Kinematics<
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         check_finite(q_a.as_slice(), Input::JointValues)?;
         check_finite(q_p.as_slice(), Input::JointValues)?;
-        let mut newton = Newton::<Self, T, _, K, NC, NA, NP, R>::zeroed();
+        let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
         newton.start(Self::compose(q_a, q_p), params);
         newton.run(params, options)
     }
@@ -51,7 +47,7 @@ pub trait Kinematics<
         params: &Self::Params<T>,
         options: &FkOptions<T>,
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
-        let guess = predict_passive::<Self, T, K, NC, NA, NP, R>(q_a, previous_q_c, dqp_dqa);
+        let guess = Self::predict_passive(q_a, previous_q_c, dqp_dqa);
         Self::forward_kinematics(q_a, &guess, params, options)
     }
 
@@ -92,21 +88,13 @@ pub trait Kinematics<
         if let Some(v) = q_a_dot {
             check_finite(v.as_slice(), Input::JointRates)?;
         }
-        let trig = trig::<Self, T, K, NC, NA, NP, R>(q_c, params);
+        let trig = Self::trig_at(q_c, params);
         let mut c = Closure::zeroed(Self::Pose::<T>::default());
         Self::fill_closure(q_c, &trig, params, &mut c);
         check_finite(c.b_a.as_slice(), Input::Parameters)?;
         check_finite(c.b_p.as_slice(), Input::Parameters)?;
         let qr = BlockQr::<T, Self, K, R, NP>::new(&c.b_p);
-        differential_of::<Self, T, K, NC, NA, NP, R>(
-            &c,
-            &qr,
-            q_c,
-            &trig,
-            q_a_dot,
-            params,
-            singular_threshold,
-        )
+        Self::differential_from(&c, &qr, q_c, &trig, q_a_dot, params, singular_threshold)
     }
 
     /// `∂J_c/∂q_a,i`: `J̇_c` along `q̇_a = e_i`.
@@ -131,7 +119,26 @@ pub trait Kinematics<
         params: &Self::Params<T>,
         options: &IkOptions<T>,
     ) -> Result<InverseKinematics<T, NC, NA>, KinematicsError<T>> {
-        solve::inverse_kinematics::<Self, T, K, NC, NA, NP, R>(target, seed, params, options)
+        Self::check_pose(target, Input::Target)?;
+        check_finite(seed.as_slice(), Input::JointValues)?;
+        let mut q_c = *seed;
+        let legs = Self::solve_each_leg(target, &mut q_c, params, options);
+        check_finite(q_c.as_slice(), Input::Parameters)?;
+        let status = match legs.failed {
+            Some(leg) => IkStatus::DidNotConverge { leg },
+            None if legs.worst.conditioning.sigma_min < options.singular_threshold => {
+                IkStatus::Singular {
+                    leg: legs.worst.leg,
+                }
+            }
+            None => IkStatus::Converged,
+        };
+        Ok(InverseKinematics {
+            status,
+            q_c,
+            q_a: select(&q_c, &Self::ACTIVE),
+            legs,
+        })
     }
 
     /// Distances to Type I and Type II singularities at `q_c`.
@@ -161,8 +168,7 @@ pub trait Kinematics<
         params: &Self::Params<T>,
     ) -> Closure<T, Self::Pose<T>, K, NA, NP, R> {
         let mut c = Closure::zeroed(Self::Pose::<T>::default());
-        let trig = trig::<Self, T, K, NC, NA, NP, R>(q_c, params);
-        Self::fill_closure(q_c, &trig, params, &mut c);
+        Self::fill_closure(q_c, &Self::trig_at(q_c, params), params, &mut c);
         c
     }
 
@@ -174,8 +180,7 @@ pub trait Kinematics<
         dq_c: &SMatrix<T, NC, NA>,
         params: &Self::Params<T>,
     ) -> ClosureRates<T, K, NA, R> {
-        let trig = trig::<Self, T, K, NC, NA, NP, R>(q_c, params);
-        Self::fill_rates(q_c, &trig, q_c_dot, dq_c, params)
+        Self::fill_rates(q_c, &Self::trig_at(q_c, params), q_c_dot, dq_c, params)
     }
 
     /// `B = B_a S_a + B_p S_p`, the whole `R × n_c` closure matrix, for
@@ -188,7 +193,7 @@ pub trait Kinematics<
 
     /// `q_c = S_aᵀ q_a + S_pᵀ q_p` (eq. 30).
     fn compose<T: RealField + Copy>(q_a: &SVector<T, NA>, q_p: &SVector<T, NP>) -> SVector<T, NC> {
-        compose::<Self, T, K, NC, NA, NP, R>(q_a, q_p)
+        Self::compose_joints(q_a, q_p)
     }
 
     /// `q_a = S_a q_c` (eq. 26).

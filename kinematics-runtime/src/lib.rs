@@ -60,9 +60,6 @@ pub mod prelude {
 pub mod __private {
     pub use crate::leg::{leg_ik, leg_jacobian_conditioning, put, slice, slice_trig};
     pub use crate::linalg::BlockColumns;
-    pub use crate::mechanism::{
-        Layout, LegSlot, Message, assemble_rates, closure_first, closure_leg, concat_flags,
-        indices, leg_rates, worst_of,
-    };
+    pub use crate::mechanism::{Layout, LegSlot, Message, concat_flags, indices, worst_of};
     pub use nalgebra;
 }

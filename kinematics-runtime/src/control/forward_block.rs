@@ -4,7 +4,7 @@
 use nalgebra::{RealField, SVector};
 
 use crate::error::{Input, KinematicsError, check_finite};
-use crate::mechanism::{Differential, Layout, compose, differential_of};
+use crate::mechanism::{Differential, Layout};
 use crate::solve::{FkOptions, ForwardKinematics, Newton};
 
 /// The joint state `y = [q_a; q̇_a; q̈_a]`.
@@ -49,100 +49,52 @@ pub(crate) fn check_state<T: RealField + Copy, const NA: usize>(
     check_finite(state.q_ddot.as_slice(), Input::JointRates)
 }
 
-/// N1 from a passive guess: forward kinematics, then `J_c` and `J̇_c` from
-/// the closure and factorisation it ended on.
-pub(super) fn forward_block_from<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    state: &JointState<T, NA>,
-    q_p_guess: &SVector<T, NP>,
-    params: &M::Params<T>,
-    options: &FkOptions<T>,
-) -> Result<ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>>
+impl<M, T, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
+    Newton<M, T, K, NC, NA, NP, R>
 where
     M: Layout<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
-    forward_block_in::<M, T, K, NC, NA, NP, R>(
-        &mut Newton::zeroed(),
-        state,
-        q_p_guess,
-        params,
-        options,
-    )
-}
+    /// N1 from the passive guess `q_p_guess`: forward kinematics, then
+    /// `J_c` and `J̇_c` from the closure and factorisation it ended on,
+    /// which this iteration holds afterwards.
+    pub(crate) fn forward_block(
+        &mut self,
+        state: &JointState<T, NA>,
+        q_p_guess: &SVector<T, NP>,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
+        check_state(state)?;
+        check_finite(q_p_guess.as_slice(), Input::JointValues)?;
+        self.start(M::compose_joints(&state.q, q_p_guess), params);
+        let fk = self.run(params, options)?;
+        let differential = self.differential(state, params, options)?;
+        Ok(ForwardBlock {
+            state: operational(fk.pose, &differential, state),
+            fk,
+            differential,
+        })
+    }
 
-/// N1 from the passive guess `q_p_guess`, iterating in `newton`, which
-/// holds the closure and factorisation at the answer afterwards.
-pub(crate) fn forward_block_in<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    newton: &mut Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
-    state: &JointState<T, NA>,
-    q_p_guess: &SVector<T, NP>,
-    params: &M::Params<T>,
-    options: &FkOptions<T>,
-) -> Result<ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    check_state(state)?;
-    check_finite(q_p_guess.as_slice(), Input::JointValues)?;
-    newton.start(
-        compose::<M, T, K, NC, NA, NP, R>(&state.q, q_p_guess),
-        params,
-    );
-    let fk = newton.run(params, options)?;
-    let differential = differential_at::<M, T, K, NC, NA, NP, R>(state, newton, params, options)?;
-    Ok(ForwardBlock {
-        state: operational(fk.pose, &differential, state),
-        fk,
-        differential,
-    })
-}
-
-/// `∂q_p/∂q_a`, `J_c` and `J̇_c` from the closure and factorisation
-/// `newton` ended on, along the joint rates of `state`.
-pub(crate) fn differential_at<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    state: &JointState<T, NA>,
-    newton: &Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
-    params: &M::Params<T>,
-    options: &FkOptions<T>,
-) -> Result<Differential<T, K, NA, NP>, KinematicsError<T>>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    differential_of::<M, T, K, NC, NA, NP, R>(
-        &newton.closure,
-        &newton.qr,
-        &newton.q_c,
-        &newton.trig,
-        Some(&state.q_dot),
-        params,
-        options.singular_threshold,
-    )
+    /// `∂q_p/∂q_a`, `J_c` and `J̇_c` from the closure and factorisation
+    /// the iteration ended on, along the joint rates of `state`.
+    pub(crate) fn differential(
+        &self,
+        state: &JointState<T, NA>,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<Differential<T, K, NA, NP>, KinematicsError<T>> {
+        M::differential_from(
+            &self.closure,
+            &self.qr,
+            &self.q_c,
+            &self.trig,
+            Some(&state.q_dot),
+            params,
+            options.singular_threshold,
+        )
+    }
 }
 
 /// `(x, ẋ, ẍ)` at `pose`: `ẋ = J_c q̇_a`, `ẍ = J_c q̈_a + J̇_c q̇_a`.

@@ -23,9 +23,7 @@ pub use weights::{TaskWeights, clamp};
 use crate::closed_loop::Kinematics;
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::mechanism::Differential;
-use crate::solve::{FkOptions, predict_passive};
-use forward_block::forward_block_from;
-use step::check_reference;
+use crate::solve::{FkOptions, Newton};
 
 /// N1, N2, the clamp, the control step and the torque mapping for every
 /// mechanism.
@@ -43,7 +41,7 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
         params: &Self::Params<T>,
         options: &FkOptions<T>,
     ) -> Result<ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
-        forward_block_from::<Self, T, K, NC, NA, NP, R>(
+        Newton::<Self, T, K, NC, NA, NP, R>::zeroed().forward_block(
             state,
             &Self::passive(q_c_guess),
             params,
@@ -61,12 +59,9 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
         options: &FkOptions<T>,
     ) -> Result<ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
         check_finite(state.q.as_slice(), Input::JointValues)?;
-        let guess = predict_passive::<Self, T, K, NC, NA, NP, R>(
-            &state.q,
-            &previous.fk.q_c,
-            &previous.differential.dqp_dqa,
-        );
-        forward_block_from::<Self, T, K, NC, NA, NP, R>(state, &guess, params, options)
+        let guess =
+            Self::predict_passive(&state.q, &previous.fk.q_c, &previous.differential.dqp_dqa);
+        Newton::<Self, T, K, NC, NA, NP, R>::zeroed().forward_block(state, &guess, params, options)
     }
 
     /// A [`Tracker`]: N1 for a control loop, which keeps the last cycle's
@@ -92,7 +87,7 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
         params: &Self::Params<T>,
         options: &ControlOptions<T, K>,
     ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
-        check_reference::<Self, T, K, NC, NA, NP, R>(reference)?;
+        Self::check_pose(&reference.pose, Input::Target)?;
         let forward = Self::forward_block(state, q_c_guess, params, &options.fk)?;
         Self::control_step_after(reference, &forward, options)
     }
@@ -105,7 +100,7 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
         forward: &ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>,
         options: &ControlOptions<T, K>,
     ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
-        check_reference::<Self, T, K, NC, NA, NP, R>(reference)?;
+        Self::check_pose(&reference.pose, Input::Target)?;
         let dx = Self::task_error(&reference.pose, &forward.state.pose);
         let unclamped_norm = options.weights.apply(&dx).norm();
         let error = OperationalError {

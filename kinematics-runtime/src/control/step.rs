@@ -6,10 +6,7 @@ use super::damping::{DampedInverse, Damping};
 use super::forward_block::ForwardBlock;
 use super::inverse_block::{JointCorrection, OperationalError};
 use super::weights::TaskWeights;
-use crate::error::{Input, KinematicsError};
-use crate::mechanism::Layout;
 use crate::solve::FkOptions;
-use nalgebra::RealField;
 
 /// A reference `[x_ref; ẋ_ref; ẍ_ref]` in operational space.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -49,30 +46,4 @@ pub struct ControlStep<T, P, const K: usize, const NC: usize, const NA: usize, c
     pub forward: ForwardBlock<T, P, K, NC, NA, NP>,
     /// The `J*` used, with its damping and `σ_min`.
     pub inverse: DampedInverse<T, K, NA>,
-}
-
-/// A reference pose that is not finite is refused before any work.
-pub(super) fn check_reference<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    reference: &Reference<T, M::Pose<T>, K>,
-) -> Result<(), KinematicsError<T>>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    if M::pose_finite(&reference.pose) {
-        Ok(())
-    } else {
-        Err(KinematicsError::NonFinite {
-            input: Input::Target,
-            index: 0,
-        })
-    }
 }

@@ -3,13 +3,11 @@
 
 use nalgebra::{RealField, SVector};
 
-use super::forward_block::{
-    ForwardBlock, JointState, check_state, differential_at, forward_block_in, operational,
-};
+use super::forward_block::{ForwardBlock, JointState, check_state, operational};
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::leg::select;
-use crate::mechanism::{Layout, compose};
-use crate::solve::{FkOptions, Newton, predict_passive};
+use crate::mechanism::Layout;
+use crate::solve::{FkOptions, Newton};
 
 /// N1 (eqs. 4-6), cycle after cycle: `(q_a, q̇_a, q̈_a) → (x, ẋ, ẍ)` with
 /// `J_c` and `J̇_c`, each cycle warm-started from the last.
@@ -40,7 +38,7 @@ pub struct Tracker<
     M: Layout<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
-    newton: Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>,
+    newton: Newton<M, T, K, NC, NA, NP, R>,
     block: ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>,
     /// Cycles since the sines and cosines were last computed afresh.
     moved: u32,
@@ -69,13 +67,8 @@ where
         check_state(state)?;
         check_finite(q_c_guess.as_slice(), Input::JointValues)?;
         let mut newton = Newton::zeroed();
-        let block = forward_block_in(
-            &mut newton,
-            state,
-            &select(q_c_guess, &M::PASSIVE),
-            params,
-            options,
-        )?;
+        let block =
+            newton.forward_block(state, &select(q_c_guess, &M::PASSIVE), params, options)?;
         Ok(Tracker {
             newton,
             block,
@@ -94,13 +87,13 @@ where
         options: &FkOptions<T>,
     ) -> Result<&ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
         check_state(state)?;
-        let q_p = predict_passive::<M, T, K, NC, NA, NP, R>(
+        let q_p = M::predict_passive(
             &state.q,
             &self.block.fk.q_c,
             &self.block.differential.dqp_dqa,
         );
         check_finite(q_p.as_slice(), Input::JointValues)?;
-        let guess = compose::<M, T, K, NC, NA, NP, R>(&state.q, &q_p);
+        let guess = M::compose_joints(&state.q, &q_p);
         let fresh = self.moved >= Self::FRESH_EVERY;
         let moved = if fresh { 0 } else { self.moved };
         // Until this cycle succeeds, the next starts afresh.
@@ -111,8 +104,7 @@ where
             self.newton.move_to(guess, params);
         }
         let fk = self.newton.run(params, options)?;
-        let differential =
-            differential_at::<M, T, K, NC, NA, NP, R>(state, &self.newton, params, options)?;
+        let differential = self.newton.differential(state, params, options)?;
         // Field by field, not built and then moved in: the block is large.
         self.block.state = operational(fk.pose, &differential, state);
         self.block.fk = fk;

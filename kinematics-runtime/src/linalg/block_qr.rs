@@ -142,7 +142,8 @@ impl<T: RealField + Copy, S: BlockColumns, const K: usize, const R: usize, const
                     (*d, *bt) = (h.alpha, h.beta);
                 }
                 // The later columns of this leg, and leg 1's, in this block
-                // (two loops: a chained range was 5 % of the 3-RPR cycle).
+                // (two loops, not one over a chained range, which costs more:
+                // kinematics-runtime/benches/README.md).
                 for other in c + 1..start + count {
                     if let Some(x) = block_mut::<T, K, R>(data, other, b) {
                         Reflector::apply(h.beta, &rows, &v, x);

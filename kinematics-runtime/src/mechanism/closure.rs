@@ -12,9 +12,8 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use super::Mechanism;
-use super::layout::{Layout, LegSlot};
-use crate::leg::{JointTrig, Leg, PoseOf, slice, slice_trig, task_rows};
+use super::layout::LegSlot;
+use crate::leg::{JointTrig, Leg, TaskSpace, slice, slice_trig, task_rows};
 use crate::pose::TaskPose;
 
 /// The assembled closure of a mechanism at `q_c`.
@@ -111,7 +110,7 @@ fn place<
 impl<T: RealField + Copy, P, const K: usize, const NA: usize, const NP: usize, const R: usize>
     Closure<T, P, K, NA, NP, R>
 {
-    /// All zeros at `pose`: what [`closure_first`] and [`closure_leg`] fill.
+    /// All zeros at `pose`: what [`add_leg`](Closure::add_leg) fills.
     /// The blocks that the closure's structure leaves zero stay so, so a
     /// closure can be filled again in place at the next configuration.
     pub fn zeroed(pose: P) -> Self {
@@ -124,229 +123,110 @@ impl<T: RealField + Copy, P, const K: usize, const NA: usize, const NP: usize, c
             w_p: SMatrix::zeros(),
         }
     }
+
+    /// Adds leg `leg` (from 0, in declaration order) at its joints `q`.
+    /// Leg 0 gives the platform pose, `W` from its Jacobian, and its columns
+    /// of `B` in every row block; leg `j > 0` gives its row block `j − 1` of
+    /// `r` and its columns of `B` there, negated.
+    #[inline(always)]
+    pub fn add_leg<L, const M: usize, const N: usize>(
+        &mut self,
+        leg: usize,
+        q: &SVector<T, N>,
+        trig: &JointTrig<T, N>,
+        slot: LegSlot,
+        params: &L::Params<T>,
+        task: &[usize; K],
+    ) where
+        L: Leg<M, N>,
+        L::Space: TaskSpace<M, Pose<T> = P>,
+        P: TaskPose<T, M>,
+    {
+        let (pose, jac) = L::pose_and_jacobian_with(q, trig, params);
+        let (b_a, b_p) = (&mut self.b_a, &mut self.b_p);
+        if leg == 0 {
+            self.pose = pose;
+            place::<L, T, M, N, K, K, NA, NP>(
+                &mut self.w_a,
+                &mut self.w_p,
+                &jac,
+                slot,
+                task,
+                0,
+                false,
+            );
+            let mut first_row = 0;
+            while first_row + K <= R {
+                place::<L, T, M, N, K, R, NA, NP>(b_a, b_p, &jac, slot, task, first_row, false);
+                first_row += K;
+            }
+        } else {
+            let first_row = (leg - 1) * K;
+            debug_assert!(first_row + K <= R, "leg {leg}'s rows {first_row}.. of {R}");
+            let e = self.pose.error(&pose);
+            if let Some(block) = self.residual.as_mut_slice().get_mut(first_row..) {
+                for (r, &row) in block.iter_mut().zip(task) {
+                    *r = e.get(row).copied().unwrap_or_else(T::zero);
+                }
+            }
+            place::<L, T, M, N, K, R, NA, NP>(b_a, b_p, &jac, slot, task, first_row, true);
+        }
+    }
 }
 
-/// Leg 1 at its joints `q`: the platform pose, `W` from its Jacobian, and
-/// its columns of `B` in every row block.
-#[inline]
-pub fn closure_first<
-    L,
-    T,
-    const M: usize,
-    const N: usize,
-    const K: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    c: &mut Closure<T, PoseOf<L, T, M, N>, K, NA, NP, R>,
-    q: &SVector<T, N>,
-    trig: &JointTrig<T, N>,
-    slot: LegSlot,
-    params: &L::Params<T>,
-    task: &[usize; K],
-) where
-    L: Leg<M, N>,
-    T: RealField + Copy,
+impl<T: RealField + Copy, const K: usize, const NA: usize, const R: usize>
+    ClosureRates<T, K, NA, R>
 {
-    let (pose, jac) = L::pose_and_jacobian_with(q, trig, params);
-    c.pose = pose;
-    place::<L, T, M, N, K, K, NA, NP>(&mut c.w_a, &mut c.w_p, &jac, slot, task, 0, false);
-    let mut first_row = 0;
-    while first_row + K <= R {
-        place::<L, T, M, N, K, R, NA, NP>(
-            &mut c.b_a, &mut c.b_p, &jac, slot, task, first_row, false,
+    /// Leg `L`'s share of the closure's rates: the task rows of `J̇_j Q_j`,
+    /// where `q_c[offset..offset + N]` are its joints (`q̇_c` their rates)
+    /// and `Q_j` its rows of `dq_c = ∂q_c/∂q_a`.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub fn leg_share<L, const M: usize, const N: usize, const NC: usize>(
+        q_c: &SVector<T, NC>,
+        trig: &JointTrig<T, NC>,
+        q_c_dot: &SVector<T, NC>,
+        dq_c: &SMatrix<T, NC, NA>,
+        offset: usize,
+        params: &L::Params<T>,
+        task: &[usize; K],
+    ) -> SMatrix<T, K, NA>
+    where
+        L: Leg<M, N>,
+    {
+        let jac_dot = L::jacobian_dot_with(
+            &slice::<T, N, NC>(q_c, offset),
+            &slice_trig::<T, N, NC>(trig, offset),
+            &slice::<T, N, NC>(q_c_dot, offset),
+            params,
         );
-        first_row += K;
+        debug_assert!(offset + N <= NC, "joints {offset}..{} of {NC}", offset + N);
+        let q_j = if offset + N <= NC {
+            SMatrix::<T, N, NA>::from_fn(|i, a| dq_c[(offset + i, a)])
+        } else {
+            SMatrix::zeros()
+        };
+        task_rows(&jac_dot, task) * q_j
     }
-}
 
-/// Adds leg `leg` (from 1; leg 0 started the closure) at its joints `q`:
-/// its row block of `r` and its columns of `B`.
-#[inline]
-pub fn closure_leg<
-    L,
-    T,
-    const M: usize,
-    const N: usize,
-    const K: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    c: &mut Closure<T, PoseOf<L, T, M, N>, K, NA, NP, R>,
-    leg: usize,
-    q: &SVector<T, N>,
-    trig: &JointTrig<T, N>,
-    slot: LegSlot,
-    params: &L::Params<T>,
-    task: &[usize; K],
-) where
-    L: Leg<M, N>,
-    T: RealField + Copy,
-    PoseOf<L, T, M, N>: TaskPose<T, M>,
-{
-    let (pose, jac) = L::pose_and_jacobian_with(q, trig, params);
-    let first_row = leg.saturating_sub(1) * K;
-    let e = c.pose.error(&pose);
-    if let Some(block) = c.residual.as_mut_slice().get_mut(first_row..) {
-        for (r, &row) in block.iter_mut().zip(task) {
-            *r = e.get(row).copied().unwrap_or_else(T::zero);
-        }
-    }
-    place::<L, T, M, N, K, R, NA, NP>(&mut c.b_a, &mut c.b_p, &jac, slot, task, first_row, true);
-}
-
-/// Leg `L`'s share of the closure's rates: the task rows of `J̇_j Q_j`,
-/// where `q_c[offset..offset + N]` are its joints (`q̇_c` their rates) and
-/// `Q_j` its rows of `dq_c = ∂q_c/∂q_a`.
-#[inline]
-pub fn leg_rates<
-    L,
-    T,
-    const M: usize,
-    const N: usize,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
->(
-    q_c: &SVector<T, NC>,
-    trig: &JointTrig<T, NC>,
-    q_c_dot: &SVector<T, NC>,
-    dq_c: &SMatrix<T, NC, NA>,
-    offset: usize,
-    params: &L::Params<T>,
-    task: &[usize; K],
-) -> SMatrix<T, K, NA>
-where
-    L: Leg<M, N>,
-    T: RealField + Copy,
-{
-    let jac_dot = L::jacobian_dot_with(
-        &slice::<T, N, NC>(q_c, offset),
-        &slice_trig::<T, N, NC>(trig, offset),
-        &slice::<T, N, NC>(q_c_dot, offset),
-        params,
-    );
-    debug_assert!(offset + N <= NC, "joints {offset}..{} of {NC}", offset + N);
-    let q_j = if offset + N <= NC {
-        SMatrix::<T, N, NA>::from_fn(|i, a| dq_c[(offset + i, a)])
-    } else {
-        SMatrix::zeros()
-    };
-    task_rows(&jac_dot, task) * q_j
-}
-
-/// Assembles [`ClosureRates`] from leg 1's share and the other legs'
-/// (row block `j − 1` of `Ḃ Q` is leg 1's minus leg `j`'s).
-#[inline]
-pub fn assemble_rates<
-    T: RealField + Copy,
-    const K: usize,
-    const NA: usize,
-    const R: usize,
-    const L: usize,
->(
-    first: &SMatrix<T, K, NA>,
-    others: &[SMatrix<T, K, NA>; L],
-) -> ClosureRates<T, K, NA, R> {
-    let mut b_q = SMatrix::<T, R, NA>::zeros();
-    for (a, column) in b_q.as_mut_slice().chunks_exact_mut(R).enumerate() {
-        for (block, leg) in column.chunks_exact_mut(K).zip(others) {
-            for (i, slot) in block.iter_mut().enumerate() {
-                let (Some(&f), Some(&o)) = (first.get((i, a)), leg.get((i, a))) else {
-                    continue;
-                };
-                *slot = f - o;
+    /// The rates from leg 1's share and the other legs' (row block `j − 1`
+    /// of `Ḃ Q` is leg 1's minus leg `j`'s).
+    #[inline]
+    pub fn assemble<const OTHERS: usize>(
+        first: &SMatrix<T, K, NA>,
+        others: &[SMatrix<T, K, NA>; OTHERS],
+    ) -> Self {
+        let mut b_q = SMatrix::<T, R, NA>::zeros();
+        for (a, column) in b_q.as_mut_slice().chunks_exact_mut(R).enumerate() {
+            for (block, leg) in column.chunks_exact_mut(K).zip(others) {
+                for (i, slot) in block.iter_mut().enumerate() {
+                    let (Some(&f), Some(&o)) = (first.get((i, a)), leg.get((i, a))) else {
+                        continue;
+                    };
+                    *slot = f - o;
+                }
             }
         }
+        ClosureRates { b_q, w_q: *first }
     }
-    ClosureRates { b_q, w_q: *first }
-}
-
-/// The sines and cosines of the legs' angles at `q_c`, which every leg
-/// function evaluated at `q_c` shares.
-#[inline]
-pub(crate) fn trig<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    q_c: &SVector<T, NC>,
-    params: &M::Params<T>,
-) -> JointTrig<T, NC>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    JointTrig::of(&M::leg_angles(q_c, params), &M::REVOLUTE)
-}
-
-/// `q_c = S_aᵀ q_a + S_pᵀ q_p` (eq. 30).
-pub(crate) fn compose<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    q_a: &SVector<T, NA>,
-    q_p: &SVector<T, NP>,
-) -> SVector<T, NC>
-where
-    M: Mechanism<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    let mut q_c = SVector::<T, NC>::zeros();
-    for (&at, &v) in M::ACTIVE.iter().zip(q_a.iter()) {
-        debug_assert!(at < NC, "active joint {at} of {NC}");
-        if let Some(slot) = q_c.get_mut(at) {
-            *slot = v;
-        }
-    }
-    for (&at, &v) in M::PASSIVE.iter().zip(q_p.iter()) {
-        debug_assert!(at < NC, "passive joint {at} of {NC}");
-        if let Some(slot) = q_c.get_mut(at) {
-            *slot = v;
-        }
-    }
-    q_c
-}
-
-/// `∂q_c/∂q_a`: the identity rows at the active joints, `dqp_dqa` at the
-/// passive ones (`Q = S_aᵀ + S_pᵀ ∂q_p/∂q_a`).
-pub(crate) fn compose_columns<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    dqp_dqa: &SMatrix<T, NP, NA>,
-) -> SMatrix<T, NC, NA>
-where
-    M: Mechanism<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    let mut q = SMatrix::<T, NC, NA>::zeros();
-    for (a, column) in q.as_mut_slice().chunks_exact_mut(NC).enumerate() {
-        if let Some(slot) = M::ACTIVE.get(a).and_then(|&at| column.get_mut(at)) {
-            *slot = T::one();
-        }
-        let passive = dqp_dqa.as_slice().chunks_exact(NP).nth(a).unwrap_or(&[]);
-        for (&at, &v) in M::PASSIVE.iter().zip(passive) {
-            if let Some(slot) = column.get_mut(at) {
-                *slot = v;
-            }
-        }
-    }
-    q
 }

@@ -5,16 +5,20 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-pub use super::closure::{assemble_rates, closure_first, closure_leg, leg_rates};
-use super::{Closure, ClosureRates, Mechanism};
-use crate::leg::{IkOptions, JointTrig, LegConditioning, LegsIk};
-use crate::linalg::{BlockColumns, Conditioning};
+use super::{Closure, ClosureRates, Differential, Mechanism};
+use crate::error::{Input, KinematicsError, check_finite};
+use crate::leg::{IkOptions, JointTrig, LegConditioning, LegsIk, select};
+use crate::linalg::{BlockColumns, BlockQr, Conditioning, gated_sigma_min};
 
 /// The functions `mechanism!` writes for each mechanism: each evaluates
 /// every leg at its joints of `q_c`, in place, so that the algorithms
 /// ([`Kinematics`](crate::Kinematics), [`Control`](crate::Control)),
 /// written once, are specialised to the mechanism's legs. The column
 /// blocks of its `B_p` are its legs' passive joints ([`BlockColumns`]).
+///
+/// The provided functions are what the algorithms build on the layout:
+/// the maps between `q_a`, `q_p` and `q_c`, the warm start, and `J_c` and
+/// `J̇_c` from a factored closure.
 #[doc(hidden)]
 pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>:
     Mechanism<K, NC, NA, NP, R> + BlockColumns
@@ -69,6 +73,129 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
         q_c: &SVector<T, NC>,
         params: &Self::Params<T>,
     ) -> LegConditioning<T>;
+
+    /// The sines and cosines of the legs' angles at `q_c`, which every leg
+    /// function evaluated at `q_c` shares.
+    #[inline]
+    fn trig_at<T: RealField + Copy>(
+        q_c: &SVector<T, NC>,
+        params: &Self::Params<T>,
+    ) -> JointTrig<T, NC> {
+        JointTrig::of(&Self::leg_angles(q_c, params), &Self::REVOLUTE)
+    }
+
+    /// `q_c = S_aᵀ q_a + S_pᵀ q_p` (eq. 30).
+    fn compose_joints<T: RealField + Copy>(
+        q_a: &SVector<T, NA>,
+        q_p: &SVector<T, NP>,
+    ) -> SVector<T, NC> {
+        let mut q_c = SVector::<T, NC>::zeros();
+        for (&at, &v) in Self::ACTIVE.iter().zip(q_a.iter()) {
+            debug_assert!(at < NC, "active joint {at} of {NC}");
+            if let Some(slot) = q_c.get_mut(at) {
+                *slot = v;
+            }
+        }
+        for (&at, &v) in Self::PASSIVE.iter().zip(q_p.iter()) {
+            debug_assert!(at < NC, "passive joint {at} of {NC}");
+            if let Some(slot) = q_c.get_mut(at) {
+                *slot = v;
+            }
+        }
+        q_c
+    }
+
+    /// `∂q_c/∂q_a`: the identity rows at the active joints, `dqp_dqa` at
+    /// the passive ones (`Q = S_aᵀ + S_pᵀ ∂q_p/∂q_a`).
+    fn joint_columns<T: RealField + Copy>(dqp_dqa: &SMatrix<T, NP, NA>) -> SMatrix<T, NC, NA> {
+        let mut q = SMatrix::<T, NC, NA>::zeros();
+        for (a, column) in q.as_mut_slice().chunks_exact_mut(NC).enumerate() {
+            if let Some(slot) = Self::ACTIVE.get(a).and_then(|&at| column.get_mut(at)) {
+                *slot = T::one();
+            }
+            let passive = dqp_dqa.as_slice().chunks_exact(NP).nth(a).unwrap_or(&[]);
+            for (&at, &v) in Self::PASSIVE.iter().zip(passive) {
+                if let Some(slot) = column.get_mut(at) {
+                    *slot = v;
+                }
+            }
+        }
+        q
+    }
+
+    /// The warm start of forward kinematics from a previous answer
+    /// `previous_q_c` and its `∂q_p/∂q_a`: the first-order predictor
+    /// `q_p + (∂q_p/∂q_a)(q_a − q_a,previous)` of the passive joints at
+    /// `q_a`.
+    #[inline]
+    fn predict_passive<T: RealField + Copy>(
+        q_a: &SVector<T, NA>,
+        previous_q_c: &SVector<T, NC>,
+        dqp_dqa: &SMatrix<T, NP, NA>,
+    ) -> SVector<T, NP> {
+        select(previous_q_c, &Self::PASSIVE) + dqp_dqa * (q_a - select(previous_q_c, &Self::ACTIVE))
+    }
+
+    /// `Err(NonFinite)` naming `input` when a pose has a non-finite
+    /// component.
+    fn check_pose<T: RealField + Copy>(
+        pose: &Self::Pose<T>,
+        input: Input,
+    ) -> Result<(), KinematicsError<T>> {
+        if Self::pose_finite(pose) {
+            Ok(())
+        } else {
+            Err(KinematicsError::NonFinite { input, index: 0 })
+        }
+    }
+
+    /// [`Differential`] from the closure `c` at `q_c` and its factored
+    /// `B_p` (`trig` the sines and cosines of the legs' angles at `q_c`;
+    /// docs/math.md, "`J_c`" and "`J̇_c`"). Fails when
+    /// `σ_min(B_p) < singular_threshold`: there `J_c` does not exist.
+    #[allow(clippy::too_many_arguments)]
+    fn differential_from<T: RealField + Copy>(
+        c: &Closure<T, Self::Pose<T>, K, NA, NP, R>,
+        qr: &BlockQr<T, Self, K, R, NP>,
+        q_c: &SVector<T, NC>,
+        trig: &JointTrig<T, NC>,
+        q_a_dot: Option<&SVector<T, NA>>,
+        params: &Self::Params<T>,
+        singular_threshold: T,
+    ) -> Result<Differential<T, K, NA, NP>, KinematicsError<T>> {
+        if let Some(sigma_min) = gated_sigma_min(qr.min_abs_diagonal(), &c.b_p, singular_threshold)
+            && sigma_min < singular_threshold
+        {
+            return Err(KinematicsError::Singular {
+                sigma_min,
+                threshold: singular_threshold,
+            });
+        }
+        // M = B_p⁻¹ B_a; ∂q_p/∂q_a = −M; J_c = W Q = W_a − W_p M.
+        let m = qr.solve(&c.b_a);
+        let jacobian = c.w_a - c.w_p * m;
+        let (jacobian_dot, q_p_dot) = match q_a_dot {
+            None => (SMatrix::zeros(), SVector::zeros()),
+            Some(q_a_dot) => {
+                let q_p_dot = -(m * q_a_dot);
+                let q_c_dot = Self::compose_joints(q_a_dot, &q_p_dot);
+                let dq_c = Self::joint_columns(&-m);
+                let rates = Self::fill_rates(q_c, trig, &q_c_dot, &dq_c, params);
+                // B Q = 0 along the motion: B_p Ṁ = Ḃ Q for Q̇ = [0; −Ṁ], and
+                // J̇_c = Ẇ Q − W_p Ṁ.
+                let m_dot = qr.solve(&rates.b_q);
+                (rates.w_q - c.w_p * m_dot, q_p_dot)
+            }
+        };
+        let out = Differential {
+            dqp_dqa: -m,
+            jacobian,
+            jacobian_dot,
+            q_p_dot,
+        };
+        check_finite(out.jacobian.as_slice(), Input::Parameters)?;
+        Ok(out)
+    }
 }
 
 /// Where one leg's joints go: its first joint in `q_c`, `q_a` and `q_p`.

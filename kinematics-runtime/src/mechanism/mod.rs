@@ -33,13 +33,8 @@ use core::fmt::Debug;
 use nalgebra::RealField;
 
 pub use closure::{Closure, ClosureRates};
-pub(crate) use closure::{compose, trig};
 pub use differential::Differential;
-pub(crate) use differential::differential_of;
-pub use layout::{
-    Layout, LegSlot, Message, assemble_rates, closure_first, closure_leg, concat_flags, indices,
-    leg_rates, worst_of,
-};
+pub use layout::{Layout, LegSlot, Message, concat_flags, indices, worst_of};
 pub use singularity::SingularityReport;
 
 use crate::leg::SpaceKind;

@@ -5,9 +5,9 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::error::{Input, KinematicsError, all_finite, check_finite};
-use crate::leg::{JointTrig, select};
+use crate::leg::JointTrig;
 use crate::linalg::{BlockQr, Qr, gated_sigma_min};
-use crate::mechanism::{Closure, Layout, Mechanism};
+use crate::mechanism::{Closure, Layout};
 
 /// How forward kinematics iterates.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,25 +83,25 @@ pub struct ForwardKinematics<T, P, const NC: usize> {
 pub(crate) struct Newton<
     M,
     T,
-    P,
     const K: usize,
     const NC: usize,
     const NA: usize,
     const NP: usize,
     const R: usize,
 > where
+    M: Layout<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
     pub(crate) q_c: SVector<T, NC>,
     /// The legs' angles at `q_c`, and their sines and cosines.
     pub(crate) angles: SVector<T, NC>,
     pub(crate) trig: JointTrig<T, NC>,
-    pub(crate) closure: Closure<T, P, K, NA, NP, R>,
+    pub(crate) closure: Closure<T, M::Pose<T>, K, NA, NP, R>,
     pub(crate) qr: BlockQr<T, M, K, R, NP>,
 }
 
 impl<M, T, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
-    Newton<M, T, M::Pose<T>, K, NC, NA, NP, R>
+    Newton<M, T, K, NC, NA, NP, R>
 where
     M: Layout<K, NC, NA, NP, R>,
     T: RealField + Copy,
@@ -120,15 +120,7 @@ where
             qr: BlockQr::zeroed(),
         }
     }
-}
 
-impl<M, T, P, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
-    Newton<M, T, P, K, NC, NA, NP, R>
-where
-    M: Layout<K, NC, NA, NP, R, Pose<T> = P>,
-    T: RealField + Copy,
-    P: Copy,
-{
     /// Starts again from `q_c`: the closure there, evaluated and factored.
     pub(crate) fn start(&mut self, q_c: SVector<T, NC>, params: &M::Params<T>) {
         self.q_c = q_c;
@@ -168,7 +160,7 @@ where
         &mut self,
         params: &M::Params<T>,
         options: &FkOptions<T>,
-    ) -> Result<ForwardKinematics<T, P, NC>, KinematicsError<T>> {
+    ) -> Result<ForwardKinematics<T, M::Pose<T>, NC>, KinematicsError<T>> {
         let mut iterations = 0;
         let status = loop {
             let c = &self.closure;
@@ -226,28 +218,4 @@ where
             sigma_min,
         })
     }
-}
-
-/// The warm start of forward kinematics from a previous answer
-/// `previous_q_c` and its `∂q_p/∂q_a`: the first-order predictor
-/// `q_p + (∂q_p/∂q_a)(q_a − q_a,previous)` of the passive joints at `q_a`.
-#[inline]
-pub(crate) fn predict_passive<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    q_a: &SVector<T, NA>,
-    previous_q_c: &SVector<T, NC>,
-    dqp_dqa: &SMatrix<T, NP, NA>,
-) -> SVector<T, NP>
-where
-    M: Mechanism<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    select(previous_q_c, &M::PASSIVE) + dqp_dqa * (q_a - select(previous_q_c, &M::ACTIVE))
 }

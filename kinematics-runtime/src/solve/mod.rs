@@ -5,7 +5,6 @@
 mod forward;
 mod inverse;
 
+pub(crate) use forward::Newton;
 pub use forward::{FkOptions, FkStatus, ForwardKinematics};
-pub(crate) use forward::{Newton, predict_passive};
-pub(crate) use inverse::inverse_kinematics;
 pub use inverse::{IkStatus, InverseKinematics};

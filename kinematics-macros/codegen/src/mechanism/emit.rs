@@ -58,7 +58,6 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
     let rest_offsets = &offsets[1..];
     let rest_slots = &slots[1..];
     let rest_idx = &idx[1..];
-    let n_rest = Literal::usize_unsuffixed(legs.len() - 1);
     let task_rows = task.iter().map(|&t| Literal::usize_unsuffixed(t));
     let name_str = name.to_string();
     let aliases = aliases(decl, &sizes, &pose);
@@ -129,11 +128,11 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 c: &mut #krate::Closure<T, #pose, #kk, #na_, #np_, #r>,
             ) {
                 let task = <Self as #krate::Mechanism<#sizes>>::TASK;
-                #pv::closure_first::<#first, T, #m, #first_n, #kk, #na_, #np_, #r>(
-                    c, &#pv::slice::<T, #first_n, #nc>(q_c, #first_offset), &#pv::slice_trig::<T, #first_n, #nc>(trig, #first_offset), #first_slot, &params.0, &task,
+                c.add_leg::<#first, #m, #first_n>(
+                    0, &#pv::slice::<T, #first_n, #nc>(q_c, #first_offset), &#pv::slice_trig::<T, #first_n, #nc>(trig, #first_offset), #first_slot, &params.0, &task,
                 );
-                #(#pv::closure_leg::<#rest, T, #m, #rest_n, #kk, #na_, #np_, #r>(
-                    c, #rest_idx, &#pv::slice::<T, #rest_n, #nc>(q_c, #rest_offsets), &#pv::slice_trig::<T, #rest_n, #nc>(trig, #rest_offsets), #rest_slots, &params.#rest_idx, &task,
+                #(c.add_leg::<#rest, #m, #rest_n>(
+                    #rest_idx, &#pv::slice::<T, #rest_n, #nc>(q_c, #rest_offsets), &#pv::slice_trig::<T, #rest_n, #nc>(trig, #rest_offsets), #rest_slots, &params.#rest_idx, &task,
                 );)*
             }
 
@@ -145,9 +144,10 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 params: &#params<T>,
             ) -> #krate::ClosureRates<T, #kk, #na_, #r> {
                 let task = <Self as #krate::Mechanism<#sizes>>::TASK;
-                let first = #pv::leg_rates::<#first, T, #m, #first_n, #kk, #nc, #na_>(q_c, trig, q_c_dot, dq_c, #first_offset, &params.0, &task);
-                let others = [#(#pv::leg_rates::<#rest, T, #m, #rest_n, #kk, #nc, #na_>(q_c, trig, q_c_dot, dq_c, #rest_offsets, &params.#rest_idx, &task)),*];
-                #pv::assemble_rates::<T, #kk, #na_, #r, #n_rest>(&first, &others)
+                type Rates<T> = #krate::ClosureRates<T, #kk, #na_, #r>;
+                let first = Rates::<T>::leg_share::<#first, #m, #first_n, #nc>(q_c, trig, q_c_dot, dq_c, #first_offset, &params.0, &task);
+                let others = [#(Rates::<T>::leg_share::<#rest, #m, #rest_n, #nc>(q_c, trig, q_c_dot, dq_c, #rest_offsets, &params.#rest_idx, &task)),*];
+                Rates::<T>::assemble(&first, &others)
             }
 
             fn leg_angles<T: #na::RealField + Copy>(
