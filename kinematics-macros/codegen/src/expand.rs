@@ -4,24 +4,54 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use crate::expr::print::Symbols;
-use crate::lang::ast::LegDecl;
+use crate::lang::ast::{LegDecl, Stmt};
 use crate::{emit, kin, model};
 
 /// Expands one `leg!` invocation. Errors become `compile_error!`s pointing
-/// at the user's tokens, next to a bare leg type so that code using it does
-/// not add a cascade of "cannot find type" errors.
+/// at the user's tokens, next to a stub of the leg as declared (its
+/// parameters and joints, functions that return zeros), so that the
+/// mechanisms and code that use it add no errors of their own.
 pub(crate) fn leg(input: TokenStream) -> TokenStream {
     let decl: LegDecl = match syn::parse2(input) {
         Ok(decl) => decl,
         Err(e) => return e.into_compile_error(),
     };
-    let (vis, name) = (decl.vis.clone(), decl.name.clone());
+    let shape = shape(&decl);
     match model::check(decl).and_then(|m| generate(&m)) {
         Ok((items, _)) => items,
         Err(e) => {
             let errors = e.into_compile_error();
-            quote!(#errors #[allow(dead_code)] #vis struct #name;)
+            let stub = emit::stub(&shape);
+            quote!(#errors #stub)
         }
+    }
+}
+
+/// What the stub of a declaration that did not check is made of: its
+/// joints and parameters as written (each parameter once).
+fn shape(decl: &LegDecl) -> emit::Shape {
+    let mut params: Vec<syn::Ident> = Vec::new();
+    let mut joints = Vec::new();
+    for stmt in &decl.stmts {
+        match stmt {
+            Stmt::Param(names) => {
+                for name in names {
+                    if !params.contains(name) {
+                        params.push(name.clone());
+                    }
+                }
+            }
+            Stmt::Joint(j) => joints.push((j.kind, j.active())),
+            Stmt::Translate { .. } | Stmt::Rotate { .. } => {}
+        }
+    }
+    emit::Shape {
+        vis: decl.vis.clone(),
+        name: decl.name.clone(),
+        krate: model::crate_path(&decl.attrs),
+        space: decl.space,
+        params,
+        joints,
     }
 }
 
@@ -81,21 +111,22 @@ pub(crate) fn op_counts(
         add: c.add,
         neg: c.neg,
     };
-    Ok(emit::functions(&model, &exprs, &symbols)
+    Ok(emit::LegFn::ALL
         .into_iter()
         .map(|f| {
+            let roots = f.roots(&exprs);
             let generated = emit::Schedule::plan(
                 &exprs.graph,
-                &f.roots,
+                &roots,
                 model.joints.len(),
                 model.params.len(),
                 &exprs.angles,
-                f.trig_given,
+                f.takes_trig(),
             )
             .counts;
-            let given: &[Option<_>] = if f.trig_given { &exprs.angles } else { &[] };
-            let naive = emit::naive_counts(&exprs.graph, &f.roots, given);
-            (f.name, ops(generated), ops(naive))
+            let given: &[Option<_>] = if f.takes_trig() { &exprs.angles } else { &[] };
+            let naive = emit::naive_counts(&exprs.graph, &roots, given);
+            (f.name(), ops(generated), ops(naive))
         })
         .collect())
 }

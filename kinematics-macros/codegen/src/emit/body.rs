@@ -6,17 +6,9 @@ use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{ToTokens, format_ident, quote};
 
 use super::schedule::{Let, Name, Schedule, Stem};
+use crate::expr::print::Prec;
 use crate::expr::{ExprId, Graph, Node};
 use crate::model::Model;
-
-/// Binding strength, loosest first.
-#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-enum Prec {
-    Sum,
-    Product,
-    Unary,
-    Atom,
-}
 
 /// Emits the body of one function of a leg.
 pub(crate) struct Body<'a> {

@@ -8,30 +8,23 @@
 mod body;
 mod closed_form;
 mod docs;
+mod function;
 mod schedule;
+mod stub;
 
+pub(crate) use function::LegFn;
 pub(crate) use schedule::{OpCounts, Schedule, naive_counts};
+pub(crate) use stub::{Shape, stub};
 
 use proc_macro2::{Literal, TokenStream};
-use quote::{format_ident, quote};
+use quote::quote;
 
 use crate::expr::print::Symbols;
 use crate::expr::{ExprId, Graph};
 use crate::kin::LegExprs;
 use crate::model::{JointKind, Model, Space};
 use body::{Body, params_type};
-
-/// One generated function: what it returns and what it is made of.
-pub(crate) struct Function {
-    pub(crate) name: &'static str,
-    summary: &'static str,
-    pub(crate) roots: Vec<ExprId>,
-    rates: bool,
-    /// Takes the joints' sines and cosines (`trig: &JointTrig<T, N>`).
-    pub(crate) trig_given: bool,
-    /// Formulas shown in the docs, or none for the big derivative tensors.
-    formulas: Vec<(String, ExprId)>,
-}
+use function::{Output, Signatures};
 
 /// All items for one leg (without its `SOURCE` constant).
 pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> TokenStream {
@@ -40,12 +33,16 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     let name = &model.name;
     let vis = &model.vis;
     let user_docs = &model.docs;
-    let n = Literal::usize_unsuffixed(model.joints.len());
-    let m = Literal::usize_unsuffixed(model.space.task_rows());
     let (n_joints, rows) = (model.joints.len(), model.space.task_rows());
-    let (space, pose_ty) = match model.space {
-        Space::Planar => (quote!(#krate::Planar), quote!(#krate::PlanarPose<T>)),
-        Space::Spatial => (quote!(#krate::Spatial), quote!(#krate::SpatialPose<T>)),
+    let sig = Signatures::new(krate, model.space, n_joints);
+    let (n, m) = (
+        Literal::usize_unsuffixed(n_joints),
+        Literal::usize_unsuffixed(rows),
+    );
+    let pose_ty = sig.pose().clone();
+    let space = match model.space {
+        Space::Planar => quote!(#krate::Planar),
+        Space::Spatial => quote!(#krate::Spatial),
     };
     let has_params = !model.params.is_empty();
     let params_ty = if has_params {
@@ -54,21 +51,18 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     } else {
         quote!(())
     };
-    let mat_ty = quote!(#na::SMatrix<T, #m, #n>);
-    let sig_q = quote!(q: &#na::SVector<T, #n>);
-    let sig_qd = quote!(q_dot: &#na::SVector<T, #n>);
-    let sig_trig = quote!(trig: &#krate::JointTrig<T, #n>);
 
     let g = &exprs.graph;
     let mut fns = Vec::new();
-    for f in functions(model, exprs, symbols) {
+    for f in LegFn::ALL {
+        let roots = f.roots(exprs);
         let schedule = Schedule::plan(
             g,
-            &f.roots,
+            &roots,
             n_joints,
             model.params.len(),
             &exprs.angles,
-            f.trig_given,
+            f.takes_trig(),
         );
         let body = Body {
             graph: g,
@@ -76,64 +70,50 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             model,
             na: &na,
         };
-        let prologue = body.prologue(f.rates);
-        let (ret_ty, value) = match f.name {
-            "pose" => (pose_ty.clone(), pose_value(model, &body, &exprs.pose, &na)),
-            "angles" => (
-                quote!(#na::SVector<T, #n>),
-                matrix_value(&body, &f.roots, n_joints, &na),
-            ),
-            "jacobian" | "jacobian_dot" | "jacobian_dot_with" => {
-                (mat_ty.clone(), matrix_value(&body, &f.roots, rows, &na))
+        let prologue = body.prologue(f.takes_rates());
+        let pose = || pose_value(model, &body, &exprs.pose, &na);
+        let jacobian = || matrix_value(&body, &exprs.jacobian, rows, &na);
+        let value = match f.output() {
+            Output::Pose => pose(),
+            Output::JointVector => matrix_value(&body, &roots, n_joints, &na),
+            Output::Matrix => matrix_value(&body, &roots, rows, &na),
+            Output::PoseAndJacobian => {
+                let (pose, jac) = (pose(), jacobian());
+                quote!((#pose, #jac))
             }
-            "pose_and_jacobian" | "pose_and_jacobian_with" => {
-                let pose = pose_value(model, &body, &exprs.pose, &na);
-                let jac = matrix_value(&body, &exprs.jacobian, rows, &na);
-                (quote!((#pose_ty, #mat_ty)), quote!((#pose, #jac)))
-            }
-            "jacobian_partials" => {
-                let mats = f
-                    .roots
+            Output::Partials => {
+                let mats = roots
                     .chunks(rows * n_joints)
                     .map(|c| matrix_value(&body, c, rows, &na));
-                (quote!([#mat_ty; #n]), quote!([#(#mats),*]))
+                quote!([#(#mats),*])
             }
-            _ => {
-                let pose = pose_value(model, &body, &exprs.pose, &na);
-                let jac = matrix_value(&body, &exprs.jacobian, rows, &na);
+            Output::Kinematics => {
+                let (pose, jac) = (pose(), jacobian());
                 let jac_dot = matrix_value(&body, &exprs.jacobian_dot, rows, &na);
-                (
-                    quote!(#krate::LegKinematics<T, #pose_ty, #m, #n>),
-                    quote!(#krate::LegKinematics { pose: #pose, jacobian: #jac, jacobian_dot: #jac_dot }),
-                )
+                quote!(#krate::LegKinematics { pose: #pose, jacobian: #jac, jacobian_dot: #jac_dot })
             }
         };
-        let mut doc = vec![f.summary.to_string()];
-        if !f.formulas.is_empty() {
+        let mut doc = vec![f.summary(model.space).to_string()];
+        let formulas = f.formulas(model, exprs, symbols);
+        if !formulas.is_empty() {
             doc.push(String::new());
             doc.extend(docs::formulas(
                 g,
                 &schedule,
                 symbols,
                 &exprs.labels,
-                &f.formulas,
+                &formulas,
             ));
         }
         doc.push(String::new());
         doc.push(docs::counts(&schedule.counts));
         let doc = spaced(&doc);
-        let fname = format_ident!("{}", f.name);
-        let trig = f.trig_given.then(|| quote!(#sig_trig,));
-        let args = if f.rates {
-            quote!(#sig_q, #trig #sig_qd,)
-        } else {
-            quote!(#sig_q, #trig)
-        };
+        let (fname, args, ret) = (f.ident(), sig.args(f), sig.returns(f));
         fns.push(quote! {
             #(#[doc = #doc])*
             #[inline]
             #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
-            pub fn #fname<T: #na::RealField + Copy>(#args params: &#params_ty) -> #ret_ty {
+            pub fn #fname<T: #na::RealField + Copy>(#args params: &#params_ty) -> #ret {
                 #prologue
                 #value
             }
@@ -155,40 +135,15 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     let revolute_flags = model.joints.iter().map(|j| j.kind == JointKind::Revolute);
     let name_str = name.to_string();
     let leg_doc = spaced(&leg_summary(model, symbols));
-    let forward = |f: &str, rates: bool, ret: TokenStream| {
-        let (trig, trig_call) = if f.ends_with("_with") {
-            (quote!(#sig_trig,), quote!(trig,))
-        } else {
-            (TokenStream::new(), TokenStream::new())
-        };
-        let f = format_ident!("{}", f);
-        let (args, call) = if rates {
-            (quote!(#sig_q, #trig #sig_qd,), quote!(q, #trig_call q_dot,))
-        } else {
-            (quote!(#sig_q, #trig), quote!(q, #trig_call))
-        };
+    let fwd = LegFn::IN_LEG_TRAIT.map(|f| {
+        let (fname, args, call, ret) = (f.ident(), sig.args(f), sig.call(f), sig.returns(f));
         quote! {
             #[inline]
-            fn #f<T: #na::RealField + Copy>(#args params: &Self::Params<T>) -> #ret {
-                Self::#f(#call params)
+            fn #fname<T: #na::RealField + Copy>(#args params: &Self::Params<T>) -> #ret {
+                Self::#fname(#call params)
             }
         }
-    };
-    let fwd = [
-        forward("pose", false, pose_ty.clone()),
-        forward("jacobian", false, mat_ty.clone()),
-        forward("pose_and_jacobian", false, quote!((#pose_ty, #mat_ty))),
-        forward("jacobian_partials", false, quote!([#mat_ty; #n])),
-        forward("jacobian_dot", true, mat_ty.clone()),
-        forward("angles", false, quote!(#na::SVector<T, #n>)),
-        forward("pose_and_jacobian_with", false, quote!((#pose_ty, #mat_ty))),
-        forward("jacobian_dot_with", true, mat_ty.clone()),
-        forward(
-            "kinematics",
-            true,
-            quote!(#krate::LegKinematics<T, #pose_ty, #m, #n>),
-        ),
-    ];
+    });
     // A closed-form inverse, for the chains that have one.
     let (closed_form, closed_form_fwd) = match closed_form::ups_inverse(model, &na) {
         Some(body) => (
@@ -254,145 +209,6 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     }
 }
 
-/// The functions of a leg, with their roots and doc formulas.
-pub(crate) fn functions(model: &Model, e: &LegExprs, sym: &Symbols) -> Vec<Function> {
-    let pose_labels: Vec<String> = match model.space {
-        Space::Planar => vec!["x".into(), "y".into(), "φ".into()],
-        Space::Spatial => {
-            let mut l: Vec<String> = ["p_x", "p_y", "p_z"].map(String::from).to_vec();
-            for i in 1..=3 {
-                for j in 1..=3 {
-                    l.push(format!("R_{i}{j}"));
-                }
-            }
-            l
-        }
-    };
-    let rows: Vec<String> = match model.space {
-        Space::Planar => vec!["∂x".into(), "∂y".into(), "∂φ".into()],
-        Space::Spatial => ["∂p_x", "∂p_y", "∂p_z", "ω_x", "ω_y", "ω_z"]
-            .map(String::from)
-            .to_vec(),
-    };
-    let m = rows.len();
-    let jac_formulas: Vec<(String, ExprId)> = e
-        .jacobian
-        .iter()
-        .enumerate()
-        .filter(|(_, id)| !e.graph.is_const(**id, 0.0))
-        .map(|(i, id)| {
-            let (row, col) = (i % m, i / m);
-            let joint = &sym.joints[col];
-            let label = if row < 3 || model.space == Space::Planar {
-                format!("{}/∂{joint}", rows[row])
-            } else {
-                format!("{}[{joint}]", rows[row])
-            };
-            (label, *id)
-        })
-        .collect();
-    let mut pose_jacobian = e.pose.clone();
-    pose_jacobian.extend(&e.jacobian);
-    let mut fused = pose_jacobian.clone();
-    fused.extend(&e.jacobian_dot);
-    vec![
-        Function {
-            name: "pose",
-            summary: "Forward kinematics `F(q)`: the pose of the leg's end frame in the base frame.",
-            roots: e.pose.clone(),
-            rates: false,
-            trig_given: false,
-            formulas: pose_labels
-                .into_iter()
-                .zip(e.pose.iter().copied())
-                .collect(),
-        },
-        Function {
-            name: "jacobian",
-            summary: match model.space {
-                Space::Planar => {
-                    "The Jacobian `J(q) = ∂(x, y, φ)/∂q`. Entries not listed are zero."
-                }
-                Space::Spatial => {
-                    "The Jacobian `J(q)`: rows 1-3 `∂p/∂q`, rows 4-6 the world-frame angular velocity of each joint. Entries not listed are zero."
-                }
-            },
-            roots: e.jacobian.clone(),
-            rates: false,
-            trig_given: false,
-            formulas: jac_formulas,
-        },
-        Function {
-            name: "jacobian_partials",
-            summary: "The partial derivatives `∂J/∂q_k`, one matrix per joint `k`, in joint order.",
-            roots: e.partials.iter().flatten().copied().collect(),
-            rates: false,
-            trig_given: false,
-            formulas: Vec::new(),
-        },
-        Function {
-            name: "jacobian_dot",
-            summary: "The time derivative `J̇(q, q̇) = Σ_k ∂J/∂q_k q̇_k`, contracted symbolically: no `∂J/∂q_k` is formed.",
-            roots: e.jacobian_dot.clone(),
-            rates: true,
-            trig_given: false,
-            formulas: Vec::new(),
-        },
-        Function {
-            name: "pose_and_jacobian",
-            summary: "Pose and `J` in one call, sharing every subexpression (one `sin_cos` per angle, not two).",
-            roots: pose_jacobian.clone(),
-            rates: false,
-            trig_given: false,
-            formulas: Vec::new(),
-        },
-        Function {
-            name: "angles",
-            summary: match model.space {
-                Space::Planar => {
-                    "The angle at each revolute joint whose sine and cosine the leg's functions take: the absolute angle of the frame the joint turns, constant rotations included (`0` at a prismatic joint). What the `_with` functions are given the sines and cosines of."
-                }
-                Space::Spatial => {
-                    "The angle at each revolute joint whose sine and cosine the leg's functions take: the joint's own value (`0` at a prismatic joint). What the `_with` functions are given the sines and cosines of."
-                }
-            },
-            roots: e.angle_values.clone(),
-            rates: false,
-            trig_given: false,
-            formulas: e
-                .angles
-                .iter()
-                .zip(&sym.joints)
-                .filter_map(|(a, joint)| a.map(|a| (format!("φ[{joint}]"), a)))
-                .collect(),
-        },
-        Function {
-            name: "pose_and_jacobian_with",
-            summary: "[`pose_and_jacobian`](Self::pose_and_jacobian) with the sines and cosines of the leg's [`angles`](Self::angles) given in `trig`: no `sin_cos` of them is called.",
-            roots: pose_jacobian.clone(),
-            rates: false,
-            trig_given: true,
-            formulas: Vec::new(),
-        },
-        Function {
-            name: "jacobian_dot_with",
-            summary: "[`jacobian_dot`](Self::jacobian_dot) with the sines and cosines of the leg's [`angles`](Self::angles) given in `trig`.",
-            roots: e.jacobian_dot.clone(),
-            rates: true,
-            trig_given: true,
-            formulas: Vec::new(),
-        },
-        Function {
-            name: "kinematics",
-            summary: "Pose, `J` and `J̇` in one call, sharing every subexpression.",
-            roots: fused,
-            rates: true,
-            trig_given: false,
-            formulas: Vec::new(),
-        },
-    ]
-}
-
 fn pose_value(model: &Model, body: &Body<'_>, pose: &[ExprId], na: &TokenStream) -> TokenStream {
     let krate = &model.krate;
     let v: Vec<TokenStream> = pose.iter().map(|id| body.refer(*id)).collect();
@@ -449,11 +265,7 @@ fn leg_summary(model: &Model, sym: &Symbols) -> Vec<String> {
         String::new(),
     ];
     for (j, shown) in model.joints.iter().zip(&sym.joints) {
-        let kind = if j.kind == JointKind::Revolute {
-            "revolute"
-        } else {
-            "prismatic"
-        };
+        let kind = j.kind.keyword();
         let act = if j.active { "active" } else { "passive" };
         lines.push(format!("- `{}` ({shown}): {kind}, {act}", j.name));
     }

@@ -77,9 +77,10 @@ pub(crate) fn display_name(name: &str) -> String {
     name.to_string()
 }
 
-/// Binding strength, loosest first.
+/// Binding strength, loosest first: of the math in the docs and of the
+/// Rust that is emitted alike.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-enum Prec {
+pub(crate) enum Prec {
     Sum,
     Product,
     Unary,

@@ -4,12 +4,93 @@
 use proc_macro2::{Span, TokenStream};
 use syn::{Attribute, Ident, Visibility};
 
+/// Where a leg (or a mechanism) lives: the keyword `planar` or `spatial`.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum Space {
+    /// SE(2), pose `(x, y, φ)`.
+    Planar,
+    /// SE(3), pose `(p, R)`.
+    Spatial,
+}
+
+impl Space {
+    /// The keyword, or `None` for any other word.
+    pub(crate) fn from_keyword(word: &Ident) -> Option<Self> {
+        match word.to_string().as_str() {
+            "planar" => Some(Space::Planar),
+            "spatial" => Some(Space::Spatial),
+            _ => None,
+        }
+    }
+
+    /// The keyword.
+    pub(crate) fn keyword(self) -> &'static str {
+        match self {
+            Space::Planar => "planar",
+            Space::Spatial => "spatial",
+        }
+    }
+
+    /// Rows of the task space: 3 planar, 6 spatial.
+    pub(crate) fn task_rows(self) -> usize {
+        match self {
+            Space::Planar => 3,
+            Space::Spatial => 6,
+        }
+    }
+}
+
+/// A joint's kind: the keyword `revolute` or `prismatic`.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum JointKind {
+    Revolute,
+    Prismatic,
+}
+
+impl JointKind {
+    /// The keyword.
+    pub(crate) fn keyword(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Prismatic => "prismatic",
+        }
+    }
+
+    /// The word between a joint's name and its axis.
+    pub(crate) fn preposition(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "about",
+            JointKind::Prismatic => "along",
+        }
+    }
+}
+
+/// A joint's modifier after its axis, as written.
+pub(crate) enum Actuation {
+    /// `active`.
+    Active,
+    /// `passive`.
+    Passive,
+    /// Any other word, refused by the checker.
+    Unknown(Ident),
+}
+
+impl Actuation {
+    /// The modifier `word` stands for.
+    pub(crate) fn from_word(word: Ident) -> Self {
+        match word.to_string().as_str() {
+            "active" => Actuation::Active,
+            "passive" => Actuation::Passive,
+            _ => Actuation::Unknown(word),
+        }
+    }
+}
+
 /// One `leg!` invocation.
 pub(crate) struct LegDecl {
     pub(crate) attrs: Vec<Attribute>,
     pub(crate) vis: Visibility,
-    /// `planar` or `spatial`, as written.
-    pub(crate) space: Ident,
+    pub(crate) space: Space,
     pub(crate) name: Ident,
     pub(crate) stmts: Vec<Stmt>,
     /// Statements that could not be read; parsing went on after each.
@@ -34,12 +115,18 @@ pub(crate) enum Stmt {
 
 /// A joint statement.
 pub(crate) struct JointDecl {
-    /// `revolute` or `prismatic`.
-    pub(crate) kind: Ident,
+    pub(crate) kind: JointKind,
     pub(crate) name: Ident,
     pub(crate) axis: AxisSpec,
     /// `active` or `passive`, when written.
-    pub(crate) actuation: Option<Ident>,
+    pub(crate) actuation: Option<Actuation>,
+}
+
+impl JointDecl {
+    /// Whether the joint is declared active (passive unless marked).
+    pub(crate) fn active(&self) -> bool {
+        matches!(self.actuation, Some(Actuation::Active))
+    }
 }
 
 /// An axis as written: a named unit axis (possibly negated) or a vector.

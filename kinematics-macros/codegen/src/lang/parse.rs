@@ -10,29 +10,29 @@ use syn::parse::{Parse, ParseStream, Parser};
 use syn::punctuated::Punctuated;
 use syn::{Attribute, Ident, Result, Token, Visibility, braced, parenthesized};
 
-use super::ast::{AxisSpec, ConstExpr, JointDecl, LegDecl, Stmt};
+use super::ast::{Actuation, AxisSpec, ConstExpr, JointDecl, JointKind, LegDecl, Space, Stmt};
 
 impl Parse for LegDecl {
     fn parse(input: ParseStream) -> Result<Self> {
         let attrs = input.call(Attribute::parse_outer)?;
         let vis: Visibility = input.parse()?;
-        let space: Ident = input.parse().map_err(|e| {
+        let space_kw: Ident = input.parse().map_err(|e| {
             syn::Error::new(
                 e.span(),
                 "expected `planar leg Name { … }` or `spatial leg Name { … }`",
             )
         })?;
-        if space != "planar" && space != "spatial" {
+        let Some(space) = Space::from_keyword(&space_kw) else {
             return Err(syn::Error::new_spanned(
-                &space,
-                format!("unknown leg space `{space}`: expected `planar` or `spatial`"),
+                &space_kw,
+                format!("unknown leg space `{space_kw}`: expected `planar` or `spatial`"),
             ));
-        }
+        };
         let leg_kw: Ident = input.parse()?;
         if leg_kw != "leg" {
             return Err(syn::Error::new_spanned(
                 &leg_kw,
-                format!("expected `leg` after `{space}`"),
+                format!("expected `leg` after `{space_kw}`"),
             ));
         }
         let name: Ident = input.parse()?;
@@ -93,7 +93,8 @@ impl Stmt {
                 let names = Punctuated::<Ident, Token![,]>::parse_separated_nonempty(input)?;
                 Stmt::Param(names.into_iter().collect())
             }
-            "revolute" | "prismatic" => Stmt::Joint(parse_joint(keyword.clone(), input)?),
+            "revolute" => Stmt::Joint(parse_joint(JointKind::Revolute, input)?),
+            "prismatic" => Stmt::Joint(parse_joint(JointKind::Prismatic, input)?),
             "translate" => {
                 let content;
                 let parens = parenthesized!(content in input);
@@ -140,9 +141,9 @@ impl Stmt {
     }
 }
 
-fn parse_joint(kind: Ident, input: ParseStream) -> Result<JointDecl> {
+fn parse_joint(kind: JointKind, input: ParseStream) -> Result<JointDecl> {
     let name: Ident = input.parse()?;
-    let expected = if kind == "revolute" { "about" } else { "along" };
+    let expected = kind.preposition();
     let preposition: Ident = input.parse().map_err(|e| {
         syn::Error::new(
             e.span(),
@@ -153,14 +154,15 @@ fn parse_joint(kind: Ident, input: ParseStream) -> Result<JointDecl> {
         return Err(syn::Error::new_spanned(
             &preposition,
             format!(
-                "expected `{expected}`: a {kind} joint is written `{kind} {name} {expected} z`"
+                "expected `{expected}`: a {kind} joint is written `{kind} {name} {expected} z`",
+                kind = kind.keyword()
             ),
         ));
     }
     let axis = parse_axis(input)?;
     let actuation = if input.peek(Token![,]) {
         input.parse::<Token![,]>()?;
-        Some(input.parse::<Ident>()?)
+        Some(Actuation::from_word(input.parse::<Ident>()?))
     } else {
         None
     };

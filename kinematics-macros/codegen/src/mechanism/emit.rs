@@ -201,10 +201,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
 fn checks(decl: &MechanismDecl, name: &str, pv: &TokenStream) -> TokenStream {
     let mechanism = &decl.name;
     let m = Literal::usize_unsuffixed(decl.space.task_rows());
-    let space = match decl.space {
-        Space::Planar => "planar",
-        Space::Spatial => "spatial",
-    };
+    let space = decl.space.keyword();
     // The panic's span is where the compiler reports the failed constant.
     let fail = |span: proc_macro2::Span, parts: TokenStream| {
         quote_spanned! {span=>

@@ -3,7 +3,7 @@
 use syn::parse::{Parse, ParseStream};
 use syn::{Attribute, Ident, Path, Result, Token, Visibility, braced};
 
-use crate::model::{Errors, Space};
+use crate::model::{Errors, Space, attributes};
 
 pub(crate) struct MechanismDecl {
     pub(crate) attrs: Vec<Attribute>,
@@ -49,18 +49,14 @@ fn expect_word(input: ParseStream, word: &str, hint: &str) -> Result<Ident> {
 
 impl Parse for MechanismDecl {
     fn parse(input: ParseStream) -> Result<Self> {
-        let mut attrs = input.call(Attribute::parse_outer)?;
+        let attrs = input.call(Attribute::parse_outer)?;
         let vis: Visibility = input.parse()?;
         let space_kw: Ident = input.parse()?;
-        let space = match space_kw.to_string().as_str() {
-            "planar" => Space::Planar,
-            "spatial" => Space::Spatial,
-            other => {
-                return Err(syn::Error::new_spanned(
-                    &space_kw,
-                    format!("unknown mechanism space `{other}`: expected `planar` or `spatial`"),
-                ));
-            }
+        let Some(space) = Space::from_keyword(&space_kw) else {
+            return Err(syn::Error::new_spanned(
+                &space_kw,
+                format!("unknown mechanism space `{space_kw}`: expected `planar` or `spatial`"),
+            ));
         };
         expect_word(input, "mechanism", "expected `mechanism` after the space")?;
         let name: Ident = input.parse()?;
@@ -93,29 +89,8 @@ impl Parse for MechanismDecl {
         if !content.is_empty() {
             return Err(content.error("expected the end of the mechanism after `task: …;`"));
         }
-        let mut krate: Path = syn::parse_quote!(::kinematics);
         let mut errors = Errors::default();
-        attrs.retain(|attr| {
-            if attr.path().is_ident("kinematics") {
-                let r = attr.parse_nested_meta(|meta| {
-                    if meta.path.is_ident("crate") {
-                        krate = meta.value()?.parse()?;
-                        Ok(())
-                    } else {
-                        Err(meta.error("unknown `kinematics` option: expected `crate = path`"))
-                    }
-                });
-                if let Err(e) = r {
-                    errors.push(e);
-                }
-                false
-            } else {
-                if !attr.path().is_ident("doc") {
-                    errors.at(attr.path(), "only doc comments and `#[kinematics(crate = path)]` are accepted on a mechanism");
-                }
-                true
-            }
-        });
+        let (attrs, krate) = attributes(attrs, "a mechanism", &mut errors);
         errors.finish()?;
         Ok(MechanismDecl {
             attrs,

@@ -7,7 +7,7 @@ use syn::{Attribute, Ident, Path};
 
 use super::consts::lower;
 use super::{Axis, Const, Element, Errors, Joint, JointKind, MAX_JOINTS, Model, Space};
-use crate::lang::ast::{AxisSpec, ConstExpr, ExprKind, JointDecl, LegDecl, Stmt};
+use crate::lang::ast::{Actuation, AxisSpec, ConstExpr, ExprKind, JointDecl, LegDecl, Stmt};
 
 /// Checks a parsed declaration. All errors, syntax ones first, come back
 /// combined into one `syn::Error`.
@@ -16,12 +16,8 @@ pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
     for e in &decl.syntax_errors {
         errors.push(e.clone());
     }
-    let (docs, krate) = attributes(decl.attrs, &mut errors);
-    let space = if decl.space == "planar" {
-        Space::Planar
-    } else {
-        Space::Spatial
-    };
+    let (docs, krate) = attributes(decl.attrs, "a leg declaration", &mut errors);
+    let space = decl.space;
 
     let params = declare_params(&decl.stmts, &mut errors);
     let mut joints: Vec<Joint> = Vec::new();
@@ -55,7 +51,7 @@ pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
                     } else {
                         "translate(x, y, z)"
                     };
-                    let space_name = if want == 2 { "planar" } else { "spatial" };
+                    let space_name = space.keyword();
                     errors.push(syn::Error::new(
                         *parens,
                         format!("`{keyword}` in a {space_name} leg takes {want} components, `{form}`; found {}", args.len()),
@@ -76,7 +72,7 @@ pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
                 }
             }
             Stmt::Rotate { axis, angle, .. } => {
-                let axis = resolve_axis(axis, space, "rotate", &mut errors);
+                let axis = resolve_axis(axis, space, true, &mut errors);
                 let angle = lower(angle, &params, &mut errors);
                 if let (Some(axis), Some(angle)) = (axis, angle) {
                     chain.push(Element::Rotate { axis, angle });
@@ -159,33 +155,63 @@ fn axis_exprs(axis: &AxisSpec) -> impl Iterator<Item = &ConstExpr> {
     }
 }
 
-/// Keeps doc comments, reads `#[kinematics(crate = path)]`, refuses the rest.
-fn attributes(attrs: Vec<Attribute>, errors: &mut Errors) -> (Vec<Attribute>, Path) {
+/// The attributes of a declaration (`what`: "a leg declaration", "a
+/// mechanism"): keeps doc comments, reads `#[kinematics(crate = path)]`,
+/// refuses the rest.
+pub(crate) fn attributes(
+    attrs: Vec<Attribute>,
+    what: &str,
+    errors: &mut Errors,
+) -> (Vec<Attribute>, Path) {
     let mut docs = Vec::new();
-    let mut krate: Path = syn::parse_quote!(::kinematics);
+    let mut krate = default_crate();
     for attr in attrs {
         if attr.path().is_ident("doc") {
             docs.push(attr);
         } else if attr.path().is_ident("kinematics") {
-            let result = attr.parse_nested_meta(|meta| {
-                if meta.path.is_ident("crate") {
-                    krate = meta.value()?.parse()?;
-                    Ok(())
-                } else {
-                    Err(meta.error("unknown `kinematics` option: expected `crate = path`"))
-                }
-            });
-            if let Err(e) = result {
-                errors.push(e);
+            match crate_option(&attr) {
+                Ok(path) => krate = path,
+                Err(e) => errors.push(e),
             }
         } else {
             errors.at(
                 attr.path(),
-                "only doc comments and `#[kinematics(crate = path)]` are accepted on a leg declaration",
+                format!(
+                    "only doc comments and `#[kinematics(crate = path)]` are accepted on {what}"
+                ),
             );
         }
     }
     (docs, krate)
+}
+
+/// The crate path a declaration's `#[kinematics(crate = path)]` names, or
+/// the facade's; a malformed option is the checker's to report.
+pub(crate) fn crate_path(attrs: &[Attribute]) -> Path {
+    attrs
+        .iter()
+        .filter(|a| a.path().is_ident("kinematics"))
+        .filter_map(|a| crate_option(a).ok())
+        .next_back()
+        .unwrap_or_else(default_crate)
+}
+
+fn default_crate() -> Path {
+    syn::parse_quote!(::kinematics)
+}
+
+/// The path of one `#[kinematics(crate = path)]`.
+fn crate_option(attr: &Attribute) -> syn::Result<Path> {
+    let mut krate = None;
+    attr.parse_nested_meta(|meta| {
+        if meta.path.is_ident("crate") {
+            krate = Some(meta.value()?.parse()?);
+            Ok(())
+        } else {
+            Err(meta.error("unknown `kinematics` option: expected `crate = path`"))
+        }
+    })?;
+    Ok(krate.unwrap_or_else(default_crate))
 }
 
 /// Collects the `param` statements, refusing duplicates and reserved names.
@@ -226,16 +252,11 @@ fn joint(
         errors.at(name, format!("`{name}` cannot name a joint: {why}"));
         ok = false;
     }
-    let kind = if decl.kind == "revolute" {
-        JointKind::Revolute
-    } else {
-        JointKind::Prismatic
-    };
+    let kind = decl.kind;
     let active = match &decl.actuation {
-        None => false,
-        Some(word) if word == "active" => true,
-        Some(word) if word == "passive" => false,
-        Some(word) => {
+        None | Some(Actuation::Passive) => false,
+        Some(Actuation::Active) => true,
+        Some(Actuation::Unknown(word)) => {
             errors.at(
                 word,
                 format!("unknown joint modifier `{word}`: expected `active` or `passive`"),
@@ -244,12 +265,7 @@ fn joint(
             false
         }
     };
-    let what = if kind == JointKind::Revolute {
-        "revolute"
-    } else {
-        "prismatic"
-    };
-    let axis = resolve_axis(&decl.axis, space, what, errors);
+    let axis = resolve_axis(&decl.axis, space, kind == JointKind::Revolute, errors);
     match (ok, axis) {
         (true, Some(axis)) => Some((
             Joint {
@@ -265,7 +281,14 @@ fn joint(
 
 /// Turns an axis into a unit vector and checks it against the space: planar
 /// rotations are about `z` only, planar translations lie in the plane.
-fn resolve_axis(spec: &AxisSpec, space: Space, what: &str, errors: &mut Errors) -> Option<Axis> {
+/// `rotation` says whether the statement turns about the axis (else it
+/// moves along it).
+fn resolve_axis(
+    spec: &AxisSpec,
+    space: Space,
+    rotation: bool,
+    errors: &mut Errors,
+) -> Option<Axis> {
     let axis = match spec {
         AxisSpec::Named { negated, name, .. } => {
             let mut a = match name.to_string().as_str() {
@@ -287,7 +310,6 @@ fn resolve_axis(spec: &AxisSpec, space: Space, what: &str, errors: &mut Errors) 
         }
         AxisSpec::Vector { components, .. } => vector_axis(spec, components, errors)?,
     };
-    let rotation = what != "prismatic";
     match space {
         Space::Planar if rotation && (axis[0] != 0.0 || axis[1] != 0.0) => {
             errors.at(

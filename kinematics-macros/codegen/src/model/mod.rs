@@ -10,34 +10,10 @@ mod errors;
 
 use syn::{Attribute, Ident, Path, Visibility};
 
-pub(crate) use check::check;
+pub(crate) use crate::lang::ast::{JointKind, Space};
+pub(crate) use check::{attributes, check, crate_path};
 pub(crate) use consts::Const;
 pub(crate) use errors::Errors;
-
-/// Where the leg lives.
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-pub(crate) enum Space {
-    /// SE(2), pose `(x, y, φ)`.
-    Planar,
-    /// SE(3), pose `(p, R)`.
-    Spatial,
-}
-
-impl Space {
-    /// Rows of the task space: 3 planar, 6 spatial.
-    pub(crate) fn task_rows(self) -> usize {
-        match self {
-            Space::Planar => 3,
-            Space::Spatial => 6,
-        }
-    }
-}
-
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-pub(crate) enum JointKind {
-    Revolute,
-    Prismatic,
-}
 
 /// One joint of the leg, in chain order.
 pub(crate) struct Joint {
