@@ -34,6 +34,12 @@ pub(super) fn rates(
     rows: usize,
     revolute: &[bool],
 ) -> (Vec<ExprId>, Vec<Vec<ExprId>>) {
+    debug_assert!(
+        (rows == 3 || rows == 6) && jacobian.len() == rows * revolute.len(),
+        "J of {} entries for {rows} rows and {} joints",
+        jacobian.len(),
+        revolute.len()
+    );
     let columns: Vec<Column> = (0..revolute.len())
         .map(|i| Column::of(g, &jacobian[rows * i..rows * (i + 1)], revolute[i]))
         .collect();
@@ -99,7 +105,11 @@ impl Column {
         let (linear, angular) = match *entries {
             [vx, vy, w] => ([vx, vy, zero], [zero, zero, w]),
             [vx, vy, vz, wx, wy, wz] => ([vx, vy, vz], [wx, wy, wz]),
-            _ => ([zero; 3], [zero; 3]),
+            // The caller slices J by its rows, 3 or 6: never reached.
+            _ => {
+                debug_assert!(false, "a column of {} entries", entries.len());
+                ([zero; 3], [zero; 3])
+            }
         };
         Column {
             linear,
@@ -110,6 +120,7 @@ impl Column {
 
 /// Appends a column of `rows` entries: planar `[v_x, v_y, ω_z]`, spatial `[v; ω]`.
 fn push(out: &mut Vec<ExprId>, rows: usize, linear: Vec3, angular: Vec3) {
+    debug_assert!(rows == 3 || rows == 6, "{rows} rows");
     match rows {
         3 => out.extend([linear[0], linear[1], angular[2]]),
         _ => out.extend(linear.into_iter().chain(angular)),
