@@ -15,6 +15,12 @@ mod paper;
 
 use paper::{PaperRpr, PaperRprParams};
 
+// The general U-P-S leg and the UR5 arm, declared once for the tests, the
+// benchmarks and the generator's snapshots.
+#[path = "fixtures/legs.rs"]
+mod fixtures;
+use fixtures::{Ups, UpsParams, Ur5};
+
 kinematics::leg! {
     /// A planar leg that uses every planar construct: a negative axis, an
     /// oblique prismatic axis, constant and parameter rotations.
@@ -27,43 +33,6 @@ kinematics::leg! {
         rotate(z, alpha);
         revolute q2 about z;
         translate(0.5 * a - 0.1, -a);
-    }
-}
-
-kinematics::leg! {
-    /// The U-P-S leg of a Stewart-Gough platform: base point `b`, universal
-    /// joint, actuated prismatic joint, spherical joint, platform point `p`.
-    pub spatial leg Ups {
-        param bx, by, bz, px, py, pz;
-        translate(bx, by, bz);
-        revolute u1 about x;
-        revolute u2 about y;
-        prismatic d along z, active;
-        revolute s1 about x;
-        revolute s2 about y;
-        revolute s3 about z;
-        translate(-px, -py, -pz);
-    }
-}
-
-kinematics::leg! {
-    /// A 6R arm with UR5 constants (standard DH, metres).
-    pub spatial leg Ur5 {
-        revolute q1 about z, active;
-        translate(0, 0, 0.089159);
-        rotate(x, pi / 2);
-        revolute q2 about z, active;
-        translate(-0.425, 0, 0);
-        revolute q3 about z, active;
-        translate(-0.39225, 0, 0);
-        revolute q4 about z, active;
-        translate(0, 0, 0.10915);
-        rotate(x, pi / 2);
-        revolute q5 about z, active;
-        translate(0, 0, 0.09465);
-        rotate(x, -pi / 2);
-        revolute q6 about z, active;
-        translate(0, 0, 0.0823);
     }
 }
 

@@ -34,27 +34,12 @@ kinematics_macros::leg! {
     }
 }
 
-kinematics_macros::leg! {
-    /// A 6R arm with UR5 constants.
-    #[kinematics(crate = kinematics_runtime)]
-    pub spatial leg Ur5 {
-        revolute q1 about z, active;
-        translate(0, 0, 0.089159);
-        rotate(x, pi / 2);
-        revolute q2 about z, active;
-        translate(-0.425, 0, 0);
-        revolute q3 about z, active;
-        translate(-0.39225, 0, 0);
-        revolute q4 about z, active;
-        translate(0, 0, 0.10915);
-        rotate(x, pi / 2);
-        revolute q5 about z, active;
-        translate(0, 0, 0.09465);
-        rotate(x, -pi / 2);
-        revolute q6 about z, active;
-        translate(0, 0, 0.0823);
-    }
-}
+// The UR5 arm of the tests, declared once for both.
+#[path = "../../tests/fixtures/legs.rs"]
+#[allow(dead_code)]
+mod fixtures;
+
+pub use fixtures::Ur5;
 
 #[derive(Clone, Copy)]
 pub enum Elem {

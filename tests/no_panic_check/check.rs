@@ -4,28 +4,15 @@
 
 use kinematics::__private::nalgebra::{SVector, Vector3};
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
-use kinematics::{Control, FkOptions, IkOptions, Leg, Kinematics, PlanarPose};
+use kinematics::{Control, FkOptions, IkOptions, Kinematics, Leg, PlanarPose};
 use no_panic::no_panic;
 
-kinematics::leg! {
-    /// The general 3-RPR leg.
-    planar leg Rpr {
-        param bx, by, px, py;
-        translate(bx, by);
-        revolute theta about z;
-        prismatic rho along x, active;
-        revolute psi about z;
-        translate(-px, -py);
-    }
-}
-
-kinematics::mechanism! {
-    /// The general 3-RPR.
-    planar mechanism ThreeRpr {
-        legs: Rpr, Rpr, Rpr;
-        task: x, y, phi;
-    }
-}
+// The general 3-RPR, as the example declares it.
+#[path = "../../examples/three_rpr/legs.rs"]
+#[allow(dead_code)]
+mod legs;
+use legs::{Rpr, RprParams, ThreeRpr, ThreeRprJointState, ThreeRprJoints, ThreeRprParams};
+use legs::{ThreeRprControlOptions, ThreeRprReference};
 
 #[no_panic]
 fn leg(q: &Vector3<f64>, p: &RprParams<f64>) -> f64 {

@@ -6,7 +6,7 @@ use core::panic::PanicInfo;
 
 use kinematics::__private::nalgebra::{Vector3, Vector6};
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
-use kinematics::{Control, FkOptions, IkOptions, Leg, Kinematics, PlanarPose};
+use kinematics::{Control, FkOptions, IkOptions, Kinematics, Leg, PlanarPose};
 
 kinematics::leg! {
     /// The paper's R-P-R leg.
@@ -99,7 +99,7 @@ pub extern "C" fn three_rpr_check(x: f32, y: f32, phi: f32) -> f32 {
     };
     let params = ThreeRprParams(leg(0.0, 0.0), leg(4.0, 0.0), leg(1.5, 3.0));
     let target = PlanarPose::new(x, y, phi);
-    let seed = kinematics::__private::nalgebra::SVector::<f32, 9>::repeat(0.5);
+    let seed = ThreeRprJoints::<f32>::repeat(0.5);
     let Ok(ik) = ThreeRpr::inverse_kinematics(&target, &seed, &params, &IkOptions::default())
     else {
         return f32::NAN;
@@ -137,11 +137,7 @@ pub extern "C" fn three_rpr_check(x: f32, y: f32, phi: f32) -> f32 {
     let Ok(step) = ThreeRpr::control_step(&reference, &state, &fk.q_c, &params, &options) else {
         return f32::NAN;
     };
-    let tau = ThreeRpr::torques(
-        &d,
-        &rates,
-        &kinematics::__private::nalgebra::SVector::<f32, 6>::repeat(0.1),
-    );
+    let tau = ThreeRpr::torques(&d, &rates, &ThreeRprPassiveJoints::<f32>::repeat(0.1));
     fk.pose.x
         + d.jacobian.sum()
         + d.jacobian_dot.sum()

@@ -355,13 +355,13 @@ mod tests {
         let mut start = counts[0];
         for r in 0..R {
             for c in 0..counts[0] {
-                m[(r, c)] = rng.next();
+                m[(r, c)] = rng.uniform(-1.0, 1.0);
             }
         }
         for (block, &count) in counts.iter().skip(1).enumerate() {
             for r in block * k..(block + 1) * k {
                 for c in start..start + count {
-                    m[(r, c)] = rng.next();
+                    m[(r, c)] = rng.uniform(-1.0, 1.0);
                 }
             }
             start += count;
@@ -379,10 +379,10 @@ mod tests {
     }
 
     fn check<S: BlockColumns, const K: usize, const R: usize, const C: usize>(seeds: u64) {
-        let mut rng = Rng(seeds);
+        let mut rng = Rng::new(seeds);
         for _ in 0..200 {
             let a = structured::<R, C>(&mut rng, K, S::COLUMNS);
-            let b = SMatrix::<f64, R, 3>::from_fn(|_, _| rng.next());
+            let b = SMatrix::<f64, R, 3>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
             let block = BlockQr::<f64, S, K, R, C>::new(&a);
             let dense = Qr::new(a);
             let x = block.solve(&b);
@@ -425,7 +425,7 @@ mod tests {
 
     #[test]
     fn a_leg_with_more_passive_joints_than_rows_is_singular() {
-        let mut rng = Rng(9);
+        let mut rng = Rng::new(9);
         structure!(Crowded = [1, 4, 1]);
         let a = structured::<6, 6>(&mut rng, 3, Crowded::COLUMNS);
         let qr = BlockQr::<f64, Crowded, 3, 6, 6>::new(&a);

@@ -32,25 +32,10 @@ fn min_abs<'a, T: RealField + Copy>(diagonal: impl IntoIterator<Item = &'a T>) -
         .fold(T::max_value().unwrap_or(T::one()), |m, d| m.min(d.abs()))
 }
 
-/// A seeded pseudo-random generator for the unit tests of this module.
+/// The project's seeded test generator, for the unit tests of this module.
 #[cfg(test)]
-pub(crate) struct TestRng(pub(crate) u64);
-
+#[path = "../../../tests/common/rng.rs"]
+#[allow(unreachable_pub, missing_docs)]
+mod rng;
 #[cfg(test)]
-impl TestRng {
-    /// Uniform in `[−1, 1)`.
-    pub(crate) fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
-
-    /// A matrix of such entries, column by column.
-    pub(crate) fn matrix<const R: usize, const C: usize>(
-        &mut self,
-    ) -> nalgebra::SMatrix<f64, R, C> {
-        nalgebra::SMatrix::from_fn(|_, _| self.next())
-    }
-}
+pub(crate) use rng::Rng as TestRng;

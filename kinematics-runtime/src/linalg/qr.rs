@@ -107,7 +107,7 @@ mod tests {
     #[test]
     fn qr_solves_square_and_least_squares_systems() {
         for seed in 0..50 {
-            let mut rng = TestRng(seed);
+            let mut rng = TestRng::new(seed);
             let a: Matrix3<f64> = rng.matrix();
             let x: SMatrix<f64, 3, 2> = rng.matrix();
             let solved = Qr::new(a).solve(&(a * x));
@@ -126,7 +126,7 @@ mod tests {
 
     #[test]
     fn determinant_sign_matches_the_determinant() {
-        let mut rng = TestRng(11);
+        let mut rng = TestRng::new(11);
         for _ in 0..200 {
             let a: SMatrix<f64, 5, 5> = rng.matrix();
             let expected = if a.determinant() > 0.0 { 1 } else { -1 };

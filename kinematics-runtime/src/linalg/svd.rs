@@ -207,7 +207,7 @@ mod tests {
 
     #[test]
     fn jacobi_svd_matches_nalgebra() {
-        let mut rng = TestRng(1);
+        let mut rng = TestRng::new(1);
         for _ in 0..50 {
             let a: SMatrix<f64, 6, 4> = rng.matrix();
             let ours = Svd::new(a);
@@ -230,7 +230,7 @@ mod tests {
 
     #[test]
     fn rank_deficiency_shows_as_a_zero_singular_value() {
-        let mut a: Matrix3<f64> = TestRng(7).matrix();
+        let mut a: Matrix3<f64> = TestRng::new(7).matrix();
         let c = a.column(0) * 2.0 - a.column(1);
         a.set_column(2, &c);
         let c = conditioning(&a);
@@ -242,7 +242,7 @@ mod tests {
 
     #[test]
     fn non_finite_input_stops_within_the_sweep_bound() {
-        let mut a: Matrix3<f64> = TestRng(3).matrix();
+        let mut a: Matrix3<f64> = TestRng::new(3).matrix();
         a[(1, 1)] = f64::NAN;
         let s = Svd::new(a);
         assert!(s.singular_values.iter().any(|v| !v.is_finite()) || !s.converged);

@@ -1,59 +1,37 @@
-//! The reference legs of the snapshot tests and the expansion benchmark.
+//! The reference legs of the snapshot tests and the expansion benchmark:
+//! the very declarations the examples and the integration tests compile,
+//! read from their files as tokens.
 
-use quote::quote;
+use proc_macro2::TokenStream;
 
-pub(crate) fn paper_rpr() -> proc_macro2::TokenStream {
-    quote! {
-        /// The paper's R-P-R leg (docs/math.md, "The paper's example").
-        pub planar leg PaperRpr {
-            param bx, by, x1, x2, x3;
-            translate(bx, by);
-            revolute theta about z;
-            translate(x1, 0.0);
-            prismatic rho along x, active;
-            translate(x2, 0.0);
-            revolute psi about z;
-            translate(x3, 0.0);
-        }
-    }
+/// The tokens of the `leg!` invocation declaring `name` in `source`.
+fn declaration(source: &str, name: &str) -> TokenStream {
+    let file = syn::parse_file(source).unwrap_or_else(|e| panic!("fixture file: {e}"));
+    file.items
+        .into_iter()
+        .find_map(|item| match item {
+            syn::Item::Macro(m)
+                if m.mac.path.segments.last().is_some_and(|s| s.ident == "leg")
+                    && m.mac.tokens.to_string().contains(&format!("leg {name} {{")) =>
+            {
+                Some(m.mac.tokens)
+            }
+            _ => None,
+        })
+        .unwrap_or_else(|| panic!("no `leg {name}` in the fixture file"))
 }
 
-pub(crate) fn ups() -> proc_macro2::TokenStream {
-    quote! {
-        /// The U-P-S leg of a Stewart-Gough platform.
-        pub spatial leg Ups {
-            param bx, by, bz, px, py, pz;
-            translate(bx, by, bz);
-            revolute u1 about x;
-            revolute u2 about y;
-            prismatic d along z, active;
-            revolute s1 about x;
-            revolute s2 about y;
-            revolute s3 about z;
-            translate(-px, -py, -pz);
-        }
-    }
+const EXAMPLE_LEGS: &str = include_str!("../../../../examples/three_rpr/legs.rs");
+const FIXTURE_LEGS: &str = include_str!("../../../../tests/fixtures/legs.rs");
+
+pub(crate) fn paper_rpr() -> TokenStream {
+    declaration(EXAMPLE_LEGS, "PaperRpr")
 }
 
-pub(crate) fn ur5() -> proc_macro2::TokenStream {
-    quote! {
-        /// A 6R arm with UR5 constants (standard DH, metres).
-        pub spatial leg Ur5 {
-            revolute q1 about z, active;
-            translate(0, 0, 0.089159);
-            rotate(x, pi / 2);
-            revolute q2 about z, active;
-            translate(-0.425, 0, 0);
-            revolute q3 about z, active;
-            translate(-0.39225, 0, 0);
-            revolute q4 about z, active;
-            translate(0, 0, 0.10915);
-            rotate(x, pi / 2);
-            revolute q5 about z, active;
-            translate(0, 0, 0.09465);
-            rotate(x, -pi / 2);
-            revolute q6 about z, active;
-            translate(0, 0, 0.0823);
-        }
-    }
+pub(crate) fn ups() -> TokenStream {
+    declaration(FIXTURE_LEGS, "Ups")
+}
+
+pub(crate) fn ur5() -> TokenStream {
+    declaration(FIXTURE_LEGS, "Ur5")
 }
