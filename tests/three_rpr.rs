@@ -443,6 +443,24 @@ fn jacobian_partials_against_finite_differences() {
             );
         }
     }
+    // An index past the actuators is an error with the numbers, not a zero.
+    let (_, q_c) = random_pose(&mut rng);
+    let e = ThreeRpr::jacobian_partial(&q_c, 3, &params, 1e-8);
+    assert_eq!(
+        e,
+        Err(KinematicsError::NoSuchJoint {
+            index: 3,
+            active_joints: 3
+        })
+    );
+    let err = e.map(|_| ()).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "no active joint 3: the mechanism has 3 (0 to 2)"
+    );
+    // A standard error, for `?` into `Box<dyn Error>` and error crates.
+    let boxed: Box<dyn std::error::Error> = Box::new(err);
+    assert!(boxed.source().is_none());
 }
 
 #[test]

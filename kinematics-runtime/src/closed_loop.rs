@@ -97,7 +97,8 @@ pub trait Kinematics<
         Self::differential_from(&c, &qr, q_c, &trig, q_a_dot, params, singular_threshold)
     }
 
-    /// `∂J_c/∂q_a,i`: `J̇_c` along `q̇_a = e_i`.
+    /// `∂J_c/∂q_a,i`: `J̇_c` along `q̇_a = e_i`. `NoSuchJoint` when `i` is
+    /// not under `NA`.
     fn jacobian_partial<T: RealField + Copy>(
         q_c: &SVector<T, NC>,
         i: usize,
@@ -105,9 +106,13 @@ pub trait Kinematics<
         singular_threshold: T,
     ) -> Result<SMatrix<T, K, NA>, KinematicsError<T>> {
         let mut e = SVector::<T, NA>::zeros();
-        if let Some(slot) = e.get_mut(i) {
-            *slot = T::one();
-        }
+        let Some(slot) = e.get_mut(i) else {
+            return Err(KinematicsError::NoSuchJoint {
+                index: i,
+                active_joints: NA,
+            });
+        };
+        *slot = T::one();
         Ok(Self::differential(q_c, Some(&e), params, singular_threshold)?.jacobian_dot)
     }
 

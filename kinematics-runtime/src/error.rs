@@ -33,6 +33,13 @@ pub enum KinematicsError<T> {
         /// The threshold it fell under.
         threshold: T,
     },
+    /// An index names no active joint.
+    NoSuchJoint {
+        /// The index given.
+        index: usize,
+        /// How many active joints there are.
+        active_joints: usize,
+    },
 }
 
 impl<T: fmt::Display> fmt::Display for KinematicsError<T> {
@@ -48,6 +55,16 @@ impl<T: fmt::Display> fmt::Display for KinematicsError<T> {
                 write!(
                     f,
                     "Type II singularity: σ_min(B_p) = {sigma_min} < {threshold}"
+                )
+            }
+            KinematicsError::NoSuchJoint {
+                index,
+                active_joints,
+            } => {
+                write!(
+                    f,
+                    "no active joint {index}: the mechanism has {active_joints} (0 to {})",
+                    active_joints.saturating_sub(1)
                 )
             }
         }

@@ -343,3 +343,36 @@ impl Default for Message {
         Self::new()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Message;
+
+    #[test]
+    fn messages_carry_their_numbers() {
+        const M: Message = Message::new()
+            .text("Loose: ")
+            .number(2)
+            .text(" closure equations for ")
+            .number(40_000)
+            .text(" passive joints");
+        assert_eq!(
+            M.as_str(),
+            "Loose: 2 closure equations for 40000 passive joints"
+        );
+        assert_eq!(Message::new().number(0).as_str(), "0");
+        assert_eq!(
+            Message::new().number(usize::MAX).as_str(),
+            usize::MAX.to_string()
+        );
+    }
+
+    #[test]
+    fn a_long_message_is_cut_at_a_whole_character() {
+        let long = "σ".repeat(200); // 400 bytes of two-byte characters
+        let m = Message::new().text("x").text(&long);
+        let s = m.as_str();
+        assert!(s.len() <= 240 && s.starts_with("xσ"), "{} bytes", s.len());
+        assert_eq!(s.chars().filter(|&c| c == 'σ').count(), 119);
+    }
+}
