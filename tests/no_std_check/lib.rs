@@ -1,5 +1,5 @@
-//! Declares legs through the facade and calls every generated function in
-//! `f32`, without `std`.
+//! Compiles the project's reference legs and 3-RPR through the facade and
+//! calls every generated function in `f32`, without `std`.
 #![no_std]
 
 use core::panic::PanicInfo;
@@ -8,52 +8,38 @@ use kinematics::__private::nalgebra::{Vector3, Vector6};
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
 use kinematics::{Control, FkOptions, IkOptions, Kinematics, Leg, PlanarPose};
 
-kinematics::leg! {
-    /// The paper's R-P-R leg.
-    planar leg Rpr {
-        param bx, by, a, b, c;
-        translate(bx, by);
-        revolute theta about z;
-        translate(a, 0.0);
-        prismatic rho along x, active;
-        translate(b, 0.0);
-        revolute psi about z;
-        translate(c, 0.0);
-    }
-}
+// The paper's R-P-R leg and the 3-RPR of the `three_rpr` example, and the
+// general U-P-S leg of the tests, as they are declared there.
+#[path = "../fixtures/legs.rs"]
+#[allow(dead_code)]
+mod fixtures;
+#[path = "../../examples/three_rpr/legs.rs"]
+#[allow(dead_code)]
+mod three_rpr;
 
-kinematics::leg! {
-    /// The U-P-S leg of a Stewart-Gough platform.
-    spatial leg Ups {
-        param bx, by, px, py;
-        translate(bx, by, 0);
-        revolute u1 about x;
-        revolute u2 about y;
-        prismatic d along z, active;
-        revolute s1 about x;
-        revolute s2 about y;
-        revolute s3 about z;
-        translate(-px, -py, 0);
-    }
-}
+use fixtures::{Ups, UpsParams};
+use three_rpr::{
+    PaperRpr, PaperRprParams, RprParams, ThreeRpr, ThreeRprJoints, ThreeRprParams,
+    ThreeRprPassiveJoints,
+};
 
 /// Every planar leg function, reduced to one number so none is optimised out.
 #[unsafe(no_mangle)]
 pub extern "C" fn rpr_check(theta: f32, rho: f32, psi: f32) -> f32 {
-    let params = RprParams {
+    let params = PaperRprParams {
         bx: 0.0,
         by: 0.0,
-        a: 0.5,
-        b: 0.5,
-        c: 1.0,
+        x1: 0.5,
+        x2: 0.5,
+        x3: 1.0,
     };
     let q = Vector3::new(theta, rho, psi);
     let q_dot = Vector3::new(0.1, -0.2, 0.3);
-    let pose = Rpr::pose(&q, &params);
-    let j = Rpr::jacobian(&q, &params);
-    let partials = Rpr::jacobian_partials(&q, &params);
-    let j_dot = Rpr::jacobian_dot(&q, &q_dot, &params);
-    let all = <Rpr as Leg<_, _>>::kinematics(&q, &q_dot, &params);
+    let pose = PaperRpr::pose(&q, &params);
+    let j = PaperRpr::jacobian(&q, &params);
+    let partials = PaperRpr::jacobian_partials(&q, &params);
+    let j_dot = PaperRpr::jacobian_dot(&q, &q_dot, &params);
+    let all = <PaperRpr as Leg<_, _>>::kinematics(&q, &q_dot, &params);
     pose.x + j.sum() + partials[2].sum() + j_dot.sum() + all.jacobian_dot.sum()
 }
 
@@ -63,8 +49,10 @@ pub extern "C" fn ups_check(d: f32) -> f32 {
     let params = UpsParams {
         bx: 1.0,
         by: 0.0,
+        bz: 0.0,
         px: 0.2,
         py: 0.1,
+        pz: 0.0,
     };
     let q = Vector6::new(0.1, -0.2, d, 0.3, 0.2, -0.1);
     let pose = Ups::pose(&q, &params);
@@ -78,26 +66,16 @@ pub extern "C" fn ups_check(d: f32) -> f32 {
         + all.jacobian_dot.sum()
 }
 
-kinematics::mechanism! {
-    /// A 3-RPR robot of three R-P-R legs.
-    planar mechanism ThreeRpr {
-        legs: Rpr, Rpr, Rpr;
-        task: x, y, phi;
-    }
-}
-
 /// The closed-loop entry points in `f32`: IK, FK, `J_c`, `J̇_c`, the
 /// singularity report.
 #[unsafe(no_mangle)]
 pub extern "C" fn three_rpr_check(x: f32, y: f32, phi: f32) -> f32 {
-    let leg = |bx, by| RprParams {
-        bx,
-        by,
-        a: 0.0,
-        b: 0.0,
-        c: 0.5,
-    };
-    let params = ThreeRprParams(leg(0.0, 0.0), leg(4.0, 0.0), leg(1.5, 3.0));
+    let leg = |bx, by, px, py| RprParams { bx, by, px, py };
+    let params = ThreeRprParams(
+        leg(0.0, 0.0, 0.0, 0.0),
+        leg(4.0, 0.0, 1.0, 0.0),
+        leg(1.5, 3.0, 0.4, 0.8),
+    );
     let target = PlanarPose::new(x, y, phi);
     let seed = ThreeRprJoints::<f32>::repeat(0.5);
     let Ok(ik) = ThreeRpr::inverse_kinematics(&target, &seed, &params, &IkOptions::default())
