@@ -1,7 +1,9 @@
 //! Singularity map of the general 3-RPR: `σ_min(B_p)` (Type II) and the
 //! smallest leg-Jacobian `σ_min` (Type I) over an x-y grid of its workspace
-//! at φ = 0.3, as SVG heat maps. Points the actuators (travel 0.4-3.6)
-//! cannot reach are grey, so the workspace boundary shows.
+//! at φ = 0.3, as SVG heat maps with their colour scales. Points the
+//! actuators (travel 0.4-3.6 m) cannot reach are grey, so the workspace
+//! boundary shows; the grey holes inside it are where one leg would be
+//! shorter than its 0.4 m.
 //!
 //! `cargo run --release --example singularity_map [output directory]`
 
@@ -71,57 +73,133 @@ fn colour(v: f64, max: f64) -> RGBColor {
     RGBColor(r, g, b)
 }
 
+/// One panel's value at a cell.
+type Pick = fn((f64, f64)) -> f64;
+
 fn draw(path: &str, cells: &[Vec<Cell>]) -> Result<(), Box<dyn std::error::Error>> {
-    let root = SVGBackend::new(path, (1200, 620)).into_drawing_area();
+    let root = SVGBackend::new(path, (1300, 720)).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(
-        &format!("3-RPR singularity map at φ = {PHI} (grey: out of the actuators' reach)"),
+        &format!("General 3-RPR: distance to singularity over x, y at φ = {PHI} rad"),
         ("sans-serif", 22),
     )?;
-    let panels = root.split_evenly((1, 2));
-    let (dx, dy) = ((X.1 - X.0) / N as f64, (Y.1 - Y.0) / N as f64);
-    for (panel, (title, pick)) in panels.iter().zip([
-        (
-            "Type II: σ_min(B_p)",
-            (|c: (f64, f64)| c.0) as fn((f64, f64)) -> f64,
-        ),
-        ("Type I: smallest leg σ_min", |c: (f64, f64)| c.1),
-    ]) {
+    let (maps, notes) = root.split_vertically(600);
+    let panels: [(&str, Pick); 2] = [
+        ("Type II (parallel): σ_min(B_p)", |c| c.0),
+        ("Type I (serial): smallest leg-Jacobian σ_min", |c| c.1),
+    ];
+    for (area, (title, pick)) in maps.split_evenly((1, 2)).iter().zip(panels) {
         let max = cells
             .iter()
             .flatten()
             .flatten()
             .map(|c| pick(*c))
             .fold(0.0, f64::max);
-        let mut chart = ChartBuilder::on(panel)
-            .caption(format!("{title} (max {max:.2})"), ("sans-serif", 18))
-            .margin(15)
-            .x_label_area_size(35)
-            .y_label_area_size(45)
-            .build_cartesian_2d(X.0..X.1, Y.0..Y.1)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("x [m]")
-            .y_desc("y [m]")
-            .draw()?;
-        chart.draw_series(cells.iter().enumerate().flat_map(|(j, row)| {
-            row.iter().enumerate().map(move |(i, cell)| {
-                let (x, y) = (X.0 + i as f64 * dx, Y.0 + j as f64 * dy);
-                let fill = match cell {
-                    Some(c) => colour(pick(*c), max).filled(),
-                    None => RGBColor(200, 200, 200).filled(),
-                };
-                Rectangle::new([(x, y), (x + dx, y + dy)], fill)
-            })
-        }))?;
-        // The bases, and the pose the other examples work around.
-        chart.draw_series(
-            [(0.0, 0.0), (4.0, 0.0), (1.5, 3.0)].map(|p| TriangleMarker::new(p, 8, BLACK.filled())),
-        )?;
-        chart.draw_series([Circle::new((1.5, 1.2), 5, BLUE.filled())])?;
+        let (map_area, bar_area) = area.split_horizontally(area.dim_in_pixel().0 - 95);
+        draw_map(&map_area, title, cells, pick, max)?;
+        draw_colour_bar(&bar_area, max)?;
+    }
+    // The key: what the markers, the grey and the scale mean.
+    let font = ("sans-serif", 15).into_font();
+    notes.draw(&TriangleMarker::new((30, 14), 7, BLACK.filled()))?;
+    notes.draw(&Text::new("base joints", (42, 6), font.clone()))?;
+    notes.draw(&Circle::new((160, 14), 5, BLUE.filled()))?;
+    notes.draw(&Text::new(
+        "the pose the other examples work around",
+        (172, 6),
+        font.clone(),
+    ))?;
+    notes.draw(&Rectangle::new(
+        [(490, 6), (506, 22)],
+        RGBColor(200, 200, 200).filled(),
+    ))?;
+    notes.draw(&Text::new(
+        "out of the actuators' reach: a leg would be shorter than 0.4 m or longer than 3.6 m",
+        (514, 6),
+        font.clone(),
+    ))?;
+    for (k, line) in [
+        "The grey holes inside the workspace are where one leg's platform point comes within 0.4 m of its base.",
+        "σ_min: the smallest singular value of B_p (Type II) or of the worst leg's Jacobian on x, y, φ (Type I), unweighted",
+        "(lengths in m, angles in rad); it is 0 at a singularity: the dark red bands, where J_c (Type II) or an actuator's effect (Type I) is lost.",
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        notes.draw(&Text::new(line, (22, 34 + 22 * k as i32), font.clone()))?;
     }
     root.present()?;
+    Ok(())
+}
+
+/// One heat map: the grid coloured by `pick`, the bases and the reference pose.
+fn draw_map(
+    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    title: &str,
+    cells: &[Vec<Cell>],
+    pick: Pick,
+    max: f64,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let (dx, dy) = ((X.1 - X.0) / N as f64, (Y.1 - Y.0) / N as f64);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(15)
+        .x_label_area_size(35)
+        .y_label_area_size(45)
+        .build_cartesian_2d(X.0..X.1, Y.0..Y.1)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("x [m]")
+        .y_desc("y [m]")
+        .draw()?;
+    chart.draw_series(cells.iter().enumerate().flat_map(|(j, row)| {
+        row.iter().enumerate().map(move |(i, cell)| {
+            let (x, y) = (X.0 + i as f64 * dx, Y.0 + j as f64 * dy);
+            let fill = match cell {
+                Some(c) => colour(pick(*c), max).filled(),
+                None => RGBColor(200, 200, 200).filled(),
+            };
+            Rectangle::new([(x, y), (x + dx, y + dy)], fill)
+        })
+    }))?;
+    chart.draw_series(
+        [(0.0, 0.0), (4.0, 0.0), (1.5, 3.0)].map(|p| TriangleMarker::new(p, 8, BLACK.filled())),
+    )?;
+    chart.draw_series([Circle::new((1.5, 1.2), 5, BLUE.filled())])?;
+    Ok(())
+}
+
+/// The colour scale of a map, from 0 to `max`.
+fn draw_colour_bar(
+    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    max: f64,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let mut bar = ChartBuilder::on(area)
+        .margin_top(48)
+        .margin_bottom(50)
+        .margin_right(10)
+        .y_label_area_size(45)
+        .build_cartesian_2d(0.0..1.0, 0.0..max)?;
+    bar.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_desc("σ_min")
+        .y_labels(6)
+        .y_label_style(("sans-serif", 13))
+        .axis_desc_style(("sans-serif", 14))
+        .draw()?;
+    const STEPS: usize = 100;
+    bar.draw_series((0..STEPS).map(|k| {
+        let (v0, v1) = (
+            max * k as f64 / STEPS as f64,
+            max * (k + 1) as f64 / STEPS as f64,
+        );
+        Rectangle::new(
+            [(0.0, v0), (1.0, v1)],
+            colour(0.5 * (v0 + v1), max).filled(),
+        )
+    }))?;
     Ok(())
 }
 
