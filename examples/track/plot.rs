@@ -123,7 +123,7 @@ pub(crate) fn write(path: &str, title: &str, all: &[Sample], d_max: f64) -> Resu
     chart
         .configure_mesh()
         .x_desc("t [s]")
-        .y_desc("q_a")
+        .y_desc("leg length q_a [m]")
         .draw()?;
     let n_actuators = samples.first().map_or(0, |s| s.q_a.len());
     for i in 0..n_actuators {
@@ -163,7 +163,7 @@ pub(crate) fn write(path: &str, title: &str, all: &[Sample], d_max: f64) -> Resu
     chart
         .configure_mesh()
         .x_desc("t [s]")
-        .y_desc("σ_min")
+        .y_desc("σ_min, λ (lengths in m, angles in rad)")
         .draw()?;
     for (label, color, get) in [
         (
