@@ -83,7 +83,7 @@ where
         );
         worst.round_trip = worst
             .round_trip
-            .max(M::task_error(&target, &fk.pose).amax());
+            .max(M::pose_error(&target, &fk.pose).amax());
 
         let q_a_dot = SVector::<f64, NA>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
         let d = M::differential(&fk.q_c, Some(&q_a_dot), params, 1e-8).unwrap();
@@ -97,7 +97,7 @@ where
             let mut e = SVector::<f64, NA>::zeros();
             e[i] = h;
             let (plus, minus) = (solve(&(ik.q_a + e)), solve(&(ik.q_a - e)));
-            fd.set_column(i, &(M::task_error(&plus.pose, &minus.pose) / (2.0 * h)));
+            fd.set_column(i, &(M::pose_error(&plus.pose, &minus.pose) / (2.0 * h)));
         }
         let scale = d.jacobian.amax().max(1.0);
         worst.jacobian = worst.jacobian.max((d.jacobian - fd).amax() / scale);

@@ -8,7 +8,9 @@ mod common;
 mod stewart;
 
 use common::Rng;
-use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, Mechanism, PlanarPose};
+use kinematics::{
+    FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, Mechanism, PlanarPose, Task,
+};
 use nalgebra::{SMatrix, SVector, Vector2};
 use stewart::{Stewart, params as stewart_params, seed as stewart_seed};
 
@@ -44,10 +46,17 @@ kinematics::mechanism! {
 
 #[test]
 fn five_bar_of_two_leg_types_closes_on_x_and_y() {
+    assert_eq!(FiveBar::CLOSURE, [0, 1]);
     assert_eq!(FiveBar::TASK, [0, 1]);
     assert_eq!(
-        (FiveBar::N_JOINTS, FiveBar::N_ACTIVE, FiveBar::CLOSURE_ROWS),
-        (4, 2, 2)
+        (
+            FiveBar::N_JOINTS,
+            FiveBar::N_ACTIVE,
+            FiveBar::CLOSURE_ROWS,
+            FiveBar::CLOSURE_EQUATIONS,
+            FiveBar::TASK_ROWS
+        ),
+        (4, 2, 2, 2, 2)
     );
     let target = PlanarPose::new(0.1, 1.5, 0.0);
     let seed = SVector::<f64, 4>::new(1.2, 1.0, 1.8, -1.0);
@@ -112,7 +121,7 @@ fn stewart_platform_ik_fk_round_trip_and_jacobian() {
         )
         .unwrap();
         assert_eq!(fk.status, FkStatus::Converged, "{fk:?}");
-        let err = Stewart::task_error(&target, &fk.pose);
+        let err = Stewart::pose_error(&target, &fk.pose);
         assert!(err.amax() < 1e-10, "pose error {err}");
 
         // J_c against central differences of the FK solve, angular rows
@@ -133,7 +142,7 @@ fn stewart_platform_ik_fk_round_trip_and_jacobian() {
                 .pose
             };
             let (plus, minus) = (solve(&(ik.q_a + e)), solve(&(ik.q_a - e)));
-            fd.set_column(i, &(Stewart::task_error(&plus, &minus) / (2.0 * h)));
+            fd.set_column(i, &(Stewart::pose_error(&plus, &minus) / (2.0 * h)));
         }
         assert!(
             (d.jacobian - fd).amax() < 1e-6 * d.jacobian.amax().max(1.0),

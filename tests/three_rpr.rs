@@ -398,7 +398,8 @@ fn selections_are_index_maps() {
         q_c
     );
     assert_eq!(ThreeRpr::N_JOINTS, 9);
-    assert_eq!(ThreeRpr::CLOSURE_ROWS, 6);
+    assert_eq!(ThreeRpr::CLOSURE_EQUATIONS, 6);
+    assert_eq!((ThreeRpr::CLOSURE_ROWS, ThreeRpr::TASK_ROWS), (3, 3));
 }
 
 #[test]

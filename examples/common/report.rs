@@ -47,7 +47,7 @@ pub(crate) fn print_report<
         Ok(fk) => return println!("  FK: {:?} after {} iterations", fk.status, fk.iterations),
         Err(e) => return println!("  FK: {e}"),
     };
-    let back = M::task_error(target, &fk.pose);
+    let back = M::pose_error(target, &fk.pose);
     println!(
         "  FK back from passive joints 0.02 off: {} iterations, residual {:.1e}, pose error {:.1e}",
         fk.iterations,

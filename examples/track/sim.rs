@@ -28,8 +28,9 @@ pub(crate) struct Sample {
     pub(crate) sigma_jacobian: f64,
 }
 
-/// What the loop needs besides the mechanism.
-pub(crate) struct Loop<const K: usize, const NA: usize> {
+/// What the loop needs besides the mechanism (`NT` task rows, `NA`
+/// actuators).
+pub(crate) struct Loop<const NT: usize, const NA: usize> {
     /// Control period, seconds.
     pub(crate) dt: f64,
     /// Proportional gain on `Δq_a`, 1/s.
@@ -37,7 +38,7 @@ pub(crate) struct Loop<const K: usize, const NA: usize> {
     /// Actuator travel.
     pub(crate) lower: SVector<f64, NA>,
     pub(crate) upper: SVector<f64, NA>,
-    pub(crate) options: ControlOptions<f64, K>,
+    pub(crate) options: ControlOptions<f64, NT>,
 }
 
 /// Runs the loop for `steps` cycles from the joints `q_c` (closed at the
@@ -51,17 +52,18 @@ pub(crate) fn run<
     const NA: usize,
     const NP: usize,
     const R: usize,
+    const NT: usize,
 >(
     _mechanism: M,
     params: &M::Params<f64>,
     mut q_c: SVector<f64, NC>,
-    setup: &Loop<K, NA>,
+    setup: &Loop<NT, NA>,
     steps: usize,
-    reference: impl Fn(f64) -> Reference<f64, M::Pose<f64>, K>,
+    reference: impl Fn(f64) -> Reference<f64, M::Pose<f64>, NT>,
     xy: impl Fn(&M::Pose<f64>) -> (f64, f64),
 ) -> (Vec<Sample>, Option<String>)
 where
-    M: Control<K, NC, NA, NP, R>,
+    M: Control<K, NC, NA, NP, R, NT>,
 {
     let mut samples = Vec::with_capacity(steps);
     let mut state = JointState {

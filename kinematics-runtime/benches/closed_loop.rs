@@ -32,14 +32,23 @@ fn group<'a>(
 /// cycle's output at `last`, and the same cycle through a tracker, back and
 /// forth between `last` and `state` so that every cycle is the same move
 /// from the last answer.
-fn n1_cycle<M, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>(
+#[allow(clippy::extra_unused_type_parameters)]
+fn n1_cycle<
+    M,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+    const NT: usize,
+>(
     g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
     state: &JointState<f64, NA>,
     q_c: &SVector<f64, NC>,
     params: &M::Params<f64>,
     opts: &FkOptions<f64>,
 ) where
-    M: Control<K, NC, NA, NP, R>,
+    M: Control<K, NC, NA, NP, R, NT>,
 {
     // The last cycle's N1, at q_c: this cycle moves the actuators to state.q.
     let last = JointState {
@@ -148,7 +157,7 @@ fn three_rpr(c: &mut Criterion) {
             fk.map(|fk| ThreeRpr::differential(&fk.q_c, Some(&q_dot), &params, 1e-8))
         })
     });
-    n1_cycle::<ThreeRpr, _, _, _, _, _>(&mut g, &state, &q_c, &params, &opts);
+    n1_cycle::<ThreeRpr, _, _, _, _, _, _>(&mut g, &state, &q_c, &params, &opts);
     g.bench_function("control step (N1 + clamp + N2)", |b| {
         b.iter(|| ThreeRpr::control_step(black_box(&reference), &state, &q_c, &params, &options))
     });
@@ -230,7 +239,7 @@ fn stewart(c: &mut Criterion) {
     g.bench_function("J_c + J̇_c", |b| {
         b.iter(|| Stewart::differential(black_box(&q_c), Some(&q_dot), &params, 1e-8))
     });
-    n1_cycle::<Stewart, _, _, _, _, _>(&mut g, &state, &q_c, &params, &opts);
+    n1_cycle::<Stewart, _, _, _, _, _, _>(&mut g, &state, &q_c, &params, &opts);
     g.bench_function("control step (N1 + clamp + N2)", |b| {
         b.iter(|| Stewart::control_step(black_box(&reference), &state, &q_c, &params, &options))
     });

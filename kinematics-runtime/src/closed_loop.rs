@@ -158,12 +158,13 @@ pub trait Kinematics<
         }
     }
 
-    /// `target ⊖ actual` on the task rows.
-    fn task_error<T: RealField + Copy>(
+    /// `target ⊖ actual` on the closure rows (planar: the angle wrapped;
+    /// spatial: the rotation as a rotation vector in the base frame).
+    fn pose_error<T: RealField + Copy>(
         target: &Self::Pose<T>,
         actual: &Self::Pose<T>,
     ) -> SVector<T, K> {
-        Self::pose_error(target, actual)
+        Self::closure_error(target, actual)
     }
 
     /// Evaluates every leg at `q_c` and assembles the closure: `r`, `B_a`,

@@ -45,14 +45,14 @@ pub use leg::{
     Planar, PoseOf, SpaceKind, Spatial, TaskSpace,
 };
 pub use linalg::SVD_MARGIN;
-pub use mechanism::{Closure, ClosureRates, Differential, Mechanism, SingularityReport};
+pub use mechanism::{Closure, ClosureRates, Differential, Mechanism, SingularityReport, Task};
 pub use pose::{PlanarPose, SpatialPose, TaskPose, log_so3, wrap_angle};
 pub use solve::{FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics};
 
 /// The traits to bring into scope to call everything on legs and
 /// mechanisms: `use kinematics::prelude::*;`.
 pub mod prelude {
-    pub use crate::{Control, Kinematics, Leg, Mechanism, TaskPose};
+    pub use crate::{Control, Kinematics, Leg, Mechanism, Task, TaskPose};
 }
 
 /// Paths used by generated code. Not part of the public API.

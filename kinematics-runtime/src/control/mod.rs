@@ -22,13 +22,22 @@ pub use weights::{TaskWeights, clamp};
 
 use crate::closed_loop::Kinematics;
 use crate::error::{Input, KinematicsError, check_finite};
-use crate::mechanism::Differential;
+use crate::leg::{select, task_rows};
+use crate::mechanism::{Differential, Task};
 use crate::solve::{FkOptions, Newton};
 
 /// N1, N2, the clamp, the control step and the torque mapping for every
-/// mechanism.
-pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>:
-    Kinematics<K, NC, NA, NP, R>
+/// mechanism. N1 gives the platform's motion on all of its closure rows
+/// (`K`); the reference, the clamp and N2 are on its task rows (`NT`, the
+/// mechanism's [`Task`]).
+pub trait Control<
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+    const NT: usize,
+>: Kinematics<K, NC, NA, NP, R> + Task<NT>
 {
     /// The forward block N1 (eqs. 4-6): `(q_a, q̇_a, q̈_a) → (x, ẋ, ẍ)`,
     /// forward kinematics from the passive joints of `q_c_guess`. The
@@ -77,16 +86,17 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
         Tracker::new(state, q_c_guess, params, options)
     }
 
-    /// One control step with the clamp out of the loop (eq. 48):
-    /// `Δx = clamp(x_ref ⊖ x)`, `Δẋ = ẋ_ref − ẋ`, `Δẍ = ẍ_ref − ẍ`, then N2.
-    /// N1 is [`forward_block`](Control::forward_block) from `q_c_guess`.
+    /// One control step with the clamp out of the loop (eq. 48), on the
+    /// task rows: `Δx = clamp(x_ref ⊖ x)`, `Δẋ = ẋ_ref − ẋ`,
+    /// `Δẍ = ẍ_ref − ẍ`, then N2 through the task rows of `J_c`. N1 is
+    /// [`forward_block`](Control::forward_block) from `q_c_guess`.
     fn control_step<T: RealField + Copy>(
-        reference: &Reference<T, Self::Pose<T>, K>,
+        reference: &Reference<T, Self::Pose<T>, NT>,
         state: &JointState<T, NA>,
         q_c_guess: &SVector<T, NC>,
         params: &Self::Params<T>,
-        options: &ControlOptions<T, K>,
-    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
+        options: &ControlOptions<T, NT>,
+    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT>, KinematicsError<T>> {
         Self::check_pose(&reference.pose, Input::Target)?;
         let forward = Self::forward_block(state, q_c_guess, params, &options.fk)?;
         Self::control_step_after(reference, &forward, options)
@@ -96,23 +106,27 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
     /// N2 of [`control_step`](Control::control_step), for a loop whose N1 is
     /// a [`Tracker`].
     fn control_step_after<T: RealField + Copy>(
-        reference: &Reference<T, Self::Pose<T>, K>,
+        reference: &Reference<T, Self::Pose<T>, NT>,
         forward: &ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>,
-        options: &ControlOptions<T, K>,
-    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
+        options: &ControlOptions<T, NT>,
+    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT>, KinematicsError<T>> {
         Self::check_pose(&reference.pose, Input::Target)?;
-        let dx = Self::task_error(&reference.pose, &forward.state.pose);
+        let task = &Self::TASK;
+        let dx = select(
+            &Self::pose_error(&reference.pose, &forward.state.pose),
+            task,
+        );
         let unclamped_norm = options.weights.apply(&dx).norm();
         let error = OperationalError {
             dx: clamp(&dx, options.d_max, &options.weights),
-            dx_dot: reference.velocity - forward.state.velocity,
-            dx_ddot: reference.acceleration - forward.state.acceleration,
+            dx_dot: reference.velocity - select(&forward.state.velocity, task),
+            dx_ddot: reference.acceleration - select(&forward.state.acceleration, task),
         };
         let d = &forward.differential;
         let (correction, inverse) = inverse_block(
             &error,
-            &d.jacobian,
-            &d.jacobian_dot,
+            &task_rows(&d.jacobian, task),
+            &task_rows(&d.jacobian_dot, task),
             options.damping,
             &options.weights,
         )?;
@@ -126,8 +140,9 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
     }
 
     /// The row weights of this mechanism's task with characteristic length `length`.
-    fn task_weights<T: RealField + Copy>(length: T) -> TaskWeights<T, K> {
-        TaskWeights::for_task(Self::SPACE, &Self::TASK, length)
+    fn task_weights<T: RealField + Copy>(length: T) -> TaskWeights<T, NT> {
+        let rows = Self::TASK.map(|c| Self::CLOSURE.get(c).copied().unwrap_or(usize::MAX));
+        TaskWeights::for_task(Self::SPACE, &rows, length)
     }
 
     /// Torque mapping (eqs. 46-47): the torque measured at the active joints,
@@ -141,9 +156,16 @@ pub trait Control<const K: usize, const NC: usize, const NA: usize, const NP: us
     }
 }
 
-impl<M, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
-    Control<K, NC, NA, NP, R> for M
+impl<
+    M,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+    const NT: usize,
+> Control<K, NC, NA, NP, R, NT> for M
 where
-    M: Kinematics<K, NC, NA, NP, R>,
+    M: Kinematics<K, NC, NA, NP, R> + Task<NT>,
 {
 }

@@ -8,42 +8,52 @@ use super::inverse_block::{JointCorrection, OperationalError};
 use super::weights::TaskWeights;
 use crate::solve::FkOptions;
 
-/// A reference `[x_ref; ẋ_ref; ẍ_ref]` in operational space.
+/// A reference `[x_ref; ẋ_ref; ẍ_ref]` in operational space: a pose whose
+/// task rows are to be reached, and a velocity and an acceleration on the
+/// task rows.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Reference<T, P, const K: usize> {
-    /// Pose to reach.
+pub struct Reference<T, P, const NT: usize> {
+    /// Pose to reach (its rows outside the task are not commanded).
     pub pose: P,
-    /// Velocity to follow.
-    pub velocity: SVector<T, K>,
-    /// Acceleration to follow.
-    pub acceleration: SVector<T, K>,
+    /// Velocity to follow, on the task rows.
+    pub velocity: SVector<T, NT>,
+    /// Acceleration to follow, on the task rows.
+    pub acceleration: SVector<T, NT>,
 }
 
 /// Settings of the control step.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ControlOptions<T, const K: usize> {
+pub struct ControlOptions<T, const NT: usize> {
     /// `D_max` of the clamp, in weighted units (a length).
     pub d_max: T,
     /// How `J*` is damped.
     pub damping: Damping<T>,
-    /// Row weights (rotational rows times a characteristic length).
-    pub weights: TaskWeights<T, K>,
+    /// Task-row weights (rotational rows times a characteristic length).
+    pub weights: TaskWeights<T, NT>,
     /// Forward kinematics settings.
     pub fk: FkOptions<T>,
 }
 
 /// One control step (eq. 48): N1 at the joint state, the error to the
-/// reference with the clamp taken out of the loop, and N2.
+/// reference on the task rows with the clamp taken out of the loop, and N2.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ControlStep<T, P, const K: usize, const NC: usize, const NA: usize, const NP: usize> {
+pub struct ControlStep<
+    T,
+    P,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const NT: usize,
+> {
     /// The joint correction to apply.
     pub correction: JointCorrection<T, NA>,
-    /// The operational error after the clamp.
-    pub error: OperationalError<T, K>,
+    /// The operational error on the task rows, after the clamp.
+    pub error: OperationalError<T, NT>,
     /// `‖W Δx‖` before the clamp.
     pub unclamped_norm: T,
     /// N1's output and what it computed.
     pub forward: ForwardBlock<T, P, K, NC, NA, NP>,
-    /// The `J*` used, with its damping and `σ_min`.
-    pub inverse: DampedInverse<T, K, NA>,
+    /// The `J*` of the task rows of `J_c` used, with its damping and `σ_min`.
+    pub inverse: DampedInverse<T, NT, NA>,
 }

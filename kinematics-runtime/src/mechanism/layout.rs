@@ -51,8 +51,8 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
         params: &Self::Params<T>,
     ) -> ClosureRates<T, K, NA, R>;
 
-    /// `target ⊖ actual` on the task rows.
-    fn pose_error<T: RealField + Copy>(
+    /// `target ⊖ actual` on the closure rows.
+    fn closure_error<T: RealField + Copy>(
         target: &Self::Pose<T>,
         actual: &Self::Pose<T>,
     ) -> SVector<T, K>;
@@ -68,7 +68,7 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
         options: &IkOptions<T>,
     ) -> LegsIk<T>;
 
-    /// The worst-conditioned leg Jacobian (on the task rows) at `q_c`.
+    /// The worst-conditioned leg Jacobian (on the closure rows) at `q_c`.
     fn worst_leg<T: RealField + Copy>(
         q_c: &SVector<T, NC>,
         params: &Self::Params<T>,

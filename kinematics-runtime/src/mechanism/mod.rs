@@ -16,9 +16,12 @@
 //!
 //! Every size is a const generic:
 //!
-//! - `K`: task rows the mechanism closes on (and rows of `J_c`),
+//! - `K`: the closure rows, the rows of the platform pose on which the legs
+//!   meet (and the rows of `J_c`),
 //! - `NC`, `NA`, `NP`: all, active and passive joints (`NC = NA + NP`),
-//! - `R`: closure equations, `K · (legs − 1)`.
+//! - `R`: closure equations, `K · (legs − 1)`,
+//! - `NT` (for control, [`Task`]): the task rows, those of the closure rows
+//!   that the controller commands.
 //!
 //! `mechanism!` names the types sized for each mechanism (`ThreeRprJoints`,
 //! `ThreeRprTracker`, …), so that user code need not spell them.
@@ -39,9 +42,10 @@ pub use singularity::SingularityReport;
 
 use crate::leg::SpaceKind;
 
-/// A parallel manipulator of `NC` joints (`NA` active, `NP` passive) closing
-/// on `K` task rows with `R` closure equations: its description, which
-/// `mechanism!` writes. Its kinematics are [`Kinematics`](crate::Kinematics).
+/// A parallel manipulator of `NC` joints (`NA` active, `NP` passive) whose
+/// legs meet on `K` rows of the platform pose, in `R` closure equations:
+/// its description, which `mechanism!` writes. Its kinematics are
+/// [`Kinematics`](crate::Kinematics).
 pub trait Mechanism<
     const K: usize,
     const NC: usize,
@@ -65,11 +69,23 @@ pub trait Mechanism<
     const ACTIVE: [usize; NA];
     /// Index in `q_c` of each passive joint, in `q_p` order (the map `S_p`).
     const PASSIVE: [usize; NP];
-    /// Which of the legs' task rows the mechanism closes on.
-    const TASK: [usize; K];
+    /// The closure rows: which rows of the legs' pose (planar `x, y, φ`;
+    /// spatial `x, y, z` then the rotation's) the legs meet on.
+    const CLOSURE: [usize; K];
     /// Index in `q_c` of each leg's first joint (the maps `S_j`).
     const LEG_OFFSETS: &'static [usize];
     /// Which joints of `q_c` are revolute (those at which the legs take
     /// sines and cosines, [`JointTrig`](crate::JointTrig)).
     const REVOLUTE: [bool; NC];
+}
+
+/// The task of a mechanism: the `NT` coordinates its controller commands,
+/// chosen among its closure rows (all of them unless the declaration says
+/// otherwise). The closure rows outside the task are the platform's
+/// parasitic motion, which forward kinematics and `J_c` still report.
+/// Written by `mechanism!`.
+pub trait Task<const NT: usize> {
+    /// Which of the closure rows are the task's, in the order the task
+    /// lists them (indices into [`Mechanism::CLOSURE`]).
+    const TASK: [usize; NT];
 }

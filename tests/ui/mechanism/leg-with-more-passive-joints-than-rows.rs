@@ -1,10 +1,8 @@
 kinematics::leg! {
-    planar leg Rrr {
+    planar leg Rr {
         revolute a about z, active;
         translate(1.0, 0.0);
         revolute b about z;
-        translate(1.0, 0.0);
-        revolute c about z;
     }
 }
 
@@ -22,26 +20,12 @@ kinematics::leg! {
     }
 }
 
-kinematics::leg! {
-    planar leg Rr {
-        revolute a about z, active;
-        translate(1.0, 0.0);
-        revolute b about z;
-    }
-}
-
-kinematics::leg! {
-    planar leg Passive {
-        revolute a about z;
-        translate(1.0, 0.0);
-    }
-}
-
-// 9 closure equations for 8 passive joints, but the second leg's 4 passive
-// joints meet the others only on its own 3 rows: never all determined.
+// 6 closure equations for 6 passive joints and 3 actuators for 3 task rows,
+// but the second leg's 4 passive joints meet the others only on its own 3
+// rows: never all determined.
 kinematics::mechanism! {
     planar mechanism Crowded {
-        legs: Rrr, Rrrrr, Rr, Passive;
+        legs: Rr, Rrrrr, Rr;
         task: x, y, phi;
     }
 }

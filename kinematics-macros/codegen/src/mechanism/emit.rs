@@ -6,10 +6,10 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 use syn::Index;
 
-use super::parse::MechanismDecl;
+use super::parse::{MechanismDecl, Rows};
 use crate::model::Space;
 
-pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
+pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
     let krate = &decl.krate;
     let na = quote!(#krate::__private::nalgebra);
     let pv = quote!(#krate::__private);
@@ -22,16 +22,17 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             .into_compile_error();
     }
     let nl = Literal::usize_unsuffixed(legs.len());
-    let k = Literal::usize_unsuffixed(task.len());
+    let k = Literal::usize_unsuffixed(rows.closure.len());
+    let nt = Literal::usize_unsuffixed(rows.task.len());
     let m = Literal::usize_unsuffixed(decl.space.task_rows());
     let (space, pose) = match decl.space {
         Space::Planar => (quote!(Planar), quote!(#krate::PlanarPose<T>)),
         Space::Spatial => (quote!(Spatial), quote!(#krate::SpatialPose<T>)),
     };
-    let sizes = quote!({ #name::TASK_ROWS }, { #name::N_JOINTS }, { #name::N_ACTIVE }, { #name::N_PASSIVE }, { #name::CLOSURE_ROWS });
+    let sizes = quote!({ #name::CLOSURE_ROWS }, { #name::N_JOINTS }, { #name::N_ACTIVE }, { #name::N_PASSIVE }, { #name::CLOSURE_EQUATIONS });
     let nc = quote!({ #name::N_JOINTS });
-    let kk = quote!({ #name::TASK_ROWS });
-    let r = quote!({ #name::CLOSURE_ROWS });
+    let kk = quote!({ #name::CLOSURE_ROWS });
+    let r = quote!({ #name::CLOSURE_EQUATIONS });
     let offsets: Vec<TokenStream> = (0..legs.len())
         .map(|i| {
             let before = &legs[..i];
@@ -58,7 +59,8 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
     let rest_offsets = &offsets[1..];
     let rest_slots = &slots[1..];
     let rest_idx = &idx[1..];
-    let task_rows = task.iter().map(|&t| Literal::usize_unsuffixed(t));
+    let closure_rows = rows.closure.iter().map(|&t| Literal::usize_unsuffixed(t));
+    let task_rows = rows.task.iter().map(|&t| Literal::usize_unsuffixed(t));
     let name_str = name.to_string();
     let aliases = aliases(decl, &sizes, &pose);
     let checks = checks(decl, &name_str, &pv);
@@ -91,10 +93,13 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             pub const N_ACTIVE: usize = 0 #(+ #legs::N_ACTIVE)*;
             /// Passive joints, `n_p`.
             pub const N_PASSIVE: usize = Self::N_JOINTS - Self::N_ACTIVE;
-            /// Task rows the legs close on (rows of `J_c`).
-            pub const TASK_ROWS: usize = #k;
-            /// Closure equations: task rows for each leg after the first.
-            pub const CLOSURE_ROWS: usize = #k * (#nl - 1);
+            /// Closure rows: the rows of the platform pose the legs meet on
+            /// (rows of `J_c`).
+            pub const CLOSURE_ROWS: usize = #k;
+            /// Closure equations: the closure rows for each leg after the first.
+            pub const CLOSURE_EQUATIONS: usize = #k * (#nl - 1);
+            /// Task rows: the closure rows the controller commands.
+            pub const TASK_ROWS: usize = #nt;
             const ACTIVE_FLAGS: [bool; #name::N_JOINTS] = #pv::concat_flags::<{ #name::N_JOINTS }>(&[#(&#legs::ACTIVE),*]);
             const REVOLUTE_FLAGS: [bool; #name::N_JOINTS] = #pv::concat_flags::<{ #name::N_JOINTS }>(&[#(&#legs::REVOLUTE),*]);
         }
@@ -115,9 +120,13 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
             const N_LEGS: usize = #nl;
             const ACTIVE: [usize; #name::N_ACTIVE] = #pv::indices::<#nc, { #name::N_ACTIVE }>(&#name::ACTIVE_FLAGS, true);
             const PASSIVE: [usize; #name::N_PASSIVE] = #pv::indices::<#nc, { #name::N_PASSIVE }>(&#name::ACTIVE_FLAGS, false);
-            const TASK: [usize; #name::TASK_ROWS] = [#(#task_rows),*];
+            const CLOSURE: [usize; #name::CLOSURE_ROWS] = [#(#closure_rows),*];
             const REVOLUTE: [bool; #name::N_JOINTS] = #name::REVOLUTE_FLAGS;
             const LEG_OFFSETS: &'static [usize] = &[#(#offsets),*];
+        }
+
+        impl #krate::Task<{ #name::TASK_ROWS }> for #name {
+            const TASK: [usize; #name::TASK_ROWS] = [#(#task_rows),*];
         }
 
         impl #pv::Layout<#sizes> for #name {
@@ -127,7 +136,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 params: &#params<T>,
                 c: &mut #krate::Closure<T, #pose, #kk, #na_, #np_, #r>,
             ) {
-                let task = <Self as #krate::Mechanism<#sizes>>::TASK;
+                let task = <Self as #krate::Mechanism<#sizes>>::CLOSURE;
                 c.add_leg::<#first, #m, #first_n>(
                     0, &#pv::slice::<T, #first_n, #nc>(q_c, #first_offset), &#pv::slice_trig::<T, #first_n, #nc>(trig, #first_offset), #first_slot, &params.0, &task,
                 );
@@ -143,7 +152,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 dq_c: &#na::SMatrix<T, #nc, #na_>,
                 params: &#params<T>,
             ) -> #krate::ClosureRates<T, #kk, #na_, #r> {
-                let task = <Self as #krate::Mechanism<#sizes>>::TASK;
+                let task = <Self as #krate::Mechanism<#sizes>>::CLOSURE;
                 type Rates<T> = #krate::ClosureRates<T, #kk, #na_, #r>;
                 let first = Rates::<T>::leg_share::<#first, #m, #first_n, #nc>(q_c, trig, q_c_dot, dq_c, #first_offset, &params.0, &task);
                 let others = [#(Rates::<T>::leg_share::<#rest, #m, #rest_n, #nc>(q_c, trig, q_c_dot, dq_c, #rest_offsets, &params.#rest_idx, &task)),*];
@@ -161,9 +170,9 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 angles
             }
 
-            fn pose_error<T: #na::RealField + Copy>(target: &#pose, actual: &#pose) -> #na::SVector<T, #kk> {
+            fn closure_error<T: #na::RealField + Copy>(target: &#pose, actual: &#pose) -> #na::SVector<T, #kk> {
                 let e = <#pose as #krate::TaskPose<T, #m>>::error(target, actual);
-                let task = <Self as #krate::Mechanism<#sizes>>::TASK;
+                let task = <Self as #krate::Mechanism<#sizes>>::CLOSURE;
                 #na::SVector::from_fn(|i, _| e[task[i]])
             }
 
@@ -177,7 +186,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 params: &#params<T>,
                 options: &#krate::IkOptions<T>,
             ) -> #krate::LegsIk<T> {
-                let task = <Self as #krate::Mechanism<#sizes>>::TASK;
+                let task = <Self as #krate::Mechanism<#sizes>>::CLOSURE;
                 let mut summary = #krate::LegsIk::new();
                 #(summary.add(#idx, &#pv::leg_ik::<#legs, T, #m, #leg_n, #nc, #kk>(target, q_c, #offsets, &params.#idx, &task, options));)*
                 summary
@@ -187,7 +196,7 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
                 q_c: &#na::SVector<T, #nc>,
                 params: &#params<T>,
             ) -> #krate::LegConditioning<T> {
-                let task = <Self as #krate::Mechanism<#sizes>>::TASK;
+                let task = <Self as #krate::Mechanism<#sizes>>::CLOSURE;
                 let all = [#(#pv::leg_jacobian_conditioning::<#legs, T, #m, #leg_n, #nc, #kk>(q_c, #offsets, &params.#idx, &task)),*];
                 #pv::worst_of(&all)
             }
@@ -198,6 +207,11 @@ pub(crate) fn emit(decl: &MechanismDecl, task: &[usize]) -> TokenStream {
 /// The compile-time checks of the declaration's counts, each a constant
 /// whose evaluation fails with the numbers that explain it, pointing at the
 /// part of the declaration it is about.
+///
+/// With `R` closure equations for `NP` passive joints and `NA` actuators,
+/// the passive joints are determined only if `R ≥ NP`, and the platform
+/// has `NA − (R − NP)` degrees of freedom, which must cover the task rows.
+/// `R > NP` is redundant actuation, not solved yet.
 fn checks(decl: &MechanismDecl, name: &str, pv: &TokenStream) -> TokenStream {
     let mechanism = &decl.name;
     let m = Literal::usize_unsuffixed(decl.space.task_rows());
@@ -208,35 +222,72 @@ fn checks(decl: &MechanismDecl, name: &str, pv: &TokenStream) -> TokenStream {
             ::core::panic!("{}", #pv::Message::new() #parts .as_str())
         }
     };
-    let dof = fail(
-        decl.task_kw.span(),
-        quote! {
-            .text(#name).text(": ").number(active).text(" active joints for ").number(rows)
-            .text(" task rows: a mechanism is driven on as many task rows as it has actuators")
-        },
-    );
-    let closure = fail(
-        decl.legs_kw.span(),
+    let legs_span = decl.legs_kw.span();
+    let closure_span = decl.closure.as_ref().map_or(legs_span, |(kw, _)| kw.span());
+    let undetermined = fail(
+        closure_span,
         quote! {
             .text(#name).text(": ").number(equations).text(" closure equations for ").number(passive)
             .text(" passive joints (each leg after the first closes on the ").number(rows)
-            .text(" task rows), so the passive joints are not determined")
+            .text(" closure rows), so the passive joints are not determined")
         },
     );
-    let mut out = quote_spanned! {decl.task_kw.span()=>
+    let redundant = fail(
+        closure_span,
+        quote! {
+            .text(#name).text(": ").number(equations).text(" closure equations for ").number(passive)
+            .text(" passive joints: the ").number(active).text(" actuators are redundant, ")
+            .number(freedom).text(if freedom == 1 { " degree" } else { " degrees" })
+            .text(" of freedom, which this version does not solve")
+        },
+    );
+    let too_few = fail(
+        decl.task_kw.span(),
+        quote! {
+            .text(#name).text(": ").number(freedom)
+            .text(if freedom == 1 { " degree" } else { " degrees" }).text(" of freedom (")
+            .number(active).text(" actuators, ").number(equations).text(" closure equations for ")
+            .number(passive).text(" passive joints) for ").number(task).text(" task rows")
+        },
+    );
+    // Counted only when every leg is of the mechanism's space: otherwise
+    // that is the error, and the counts mean nothing.
+    let legs = &decl.legs;
+    let counts = quote! {
+        let (equations, passive, active, task) = (
+            #mechanism::CLOSURE_EQUATIONS,
+            #mechanism::N_PASSIVE,
+            #mechanism::N_ACTIVE,
+            #mechanism::TASK_ROWS,
+        );
+        let rows = #mechanism::CLOSURE_ROWS;
+        let freedom = (active + passive).saturating_sub(equations);
+        let space_ok = true #(&& #legs::TASK_ROWS == #m)*;
+    };
+    let mut out = quote_spanned! {closure_span=>
+        #[allow(unused_variables)]
         const _: () = {
-            let (active, rows) = (#mechanism::N_ACTIVE, #mechanism::TASK_ROWS);
-            if active != rows {
-                #dof
+            #counts
+            if space_ok && equations < passive {
+                #undetermined
             }
         };
     };
-    out.extend(quote_spanned! {decl.legs_kw.span()=>
+    out.extend(quote_spanned! {decl.task_kw.span()=>
+        #[allow(unused_variables)]
         const _: () = {
-            let (equations, passive, rows) =
-                (#mechanism::CLOSURE_ROWS, #mechanism::N_PASSIVE, #mechanism::TASK_ROWS);
-            if equations < passive {
-                #closure
+            #counts
+            if space_ok && equations >= passive && freedom < task {
+                #too_few
+            }
+        };
+    });
+    out.extend(quote_spanned! {closure_span=>
+        #[allow(unused_variables)]
+        const _: () = {
+            #counts
+            if space_ok && equations > passive && freedom >= task {
+                #redundant
             }
         };
     });
@@ -257,13 +308,13 @@ fn checks(decl: &MechanismDecl, name: &str, pv: &TokenStream) -> TokenStream {
             quote! {
                 .text(#name).text(": leg ").number(#j + 1).text(" (`").text(#leg_name).text("`) has ")
                 .number(passive).text(" passive joints for the ").number(rows)
-                .text(" task rows it closes on, so they are never determined")
+                .text(" closure rows it meets the others on, so they are never determined")
             },
         );
         out.extend(quote_spanned! {span=>
             const _: () = {
                 let (passive, rows) =
-                    (#leg::N_JOINTS.saturating_sub(#leg::N_ACTIVE), #mechanism::TASK_ROWS);
+                    (#leg::N_JOINTS.saturating_sub(#leg::N_ACTIVE), #mechanism::CLOSURE_ROWS);
                 if passive > rows {
                     #crowded
                 }
@@ -280,13 +331,14 @@ fn aliases(decl: &MechanismDecl, sizes: &TokenStream, pose: &TokenStream) -> Tok
     let (name, vis) = (&decl.name, &decl.vis);
     let na = quote!(#krate::__private::nalgebra);
     let (k, nc, na_, np) = (
-        quote!({ #name::TASK_ROWS }),
+        quote!({ #name::CLOSURE_ROWS }),
         quote!({ #name::N_JOINTS }),
         quote!({ #name::N_ACTIVE }),
         quote!({ #name::N_PASSIVE }),
     );
-    let r = quote!({ #name::CLOSURE_ROWS });
-    let table: [(&str, &str, TokenStream); 14] = [
+    let r = quote!({ #name::CLOSURE_EQUATIONS });
+    let nt = quote!({ #name::TASK_ROWS });
+    let table: [(&str, &str, TokenStream); 15] = [
         (
             "Joints",
             "All joints `q_c` (active and passive, leg by leg)",
@@ -303,9 +355,14 @@ fn aliases(decl: &MechanismDecl, sizes: &TokenStream, pose: &TokenStream) -> Tok
             quote!(#na::SVector<T, #np>),
         ),
         (
-            "TaskVector",
-            "A vector on the task rows (`ẋ`, `Δx`, a weight per row)",
+            "ClosureVector",
+            "A vector on the closure rows (`ẋ` of the platform, `x ⊖ y`)",
             quote!(#na::SVector<T, #k>),
+        ),
+        (
+            "TaskVector",
+            "A vector on the task rows (the reference's `ẋ`, `Δx`, a weight per row)",
+            quote!(#na::SVector<T, #nt>),
         ),
         (
             "Closure",
@@ -335,12 +392,12 @@ fn aliases(decl: &MechanismDecl, sizes: &TokenStream, pose: &TokenStream) -> Tok
         (
             "Reference",
             "An operational-space reference `(x, ẋ, ẍ)`",
-            quote!(#krate::control::Reference<T, #pose, #k>),
+            quote!(#krate::control::Reference<T, #pose, #nt>),
         ),
         (
             "ControlOptions",
             "The settings of the control step",
-            quote!(#krate::control::ControlOptions<T, #k>),
+            quote!(#krate::control::ControlOptions<T, #nt>),
         ),
         (
             "ForwardBlock",
@@ -350,7 +407,7 @@ fn aliases(decl: &MechanismDecl, sizes: &TokenStream, pose: &TokenStream) -> Tok
         (
             "ControlStep",
             "One control step's output",
-            quote!(#krate::control::ControlStep<T, #pose, #k, #nc, #na_, #np>),
+            quote!(#krate::control::ControlStep<T, #pose, #k, #nc, #na_, #np, #nt>),
         ),
         (
             "Tracker",

@@ -1,6 +1,6 @@
 //! The `mechanism!` macro: legs on one platform, laid out at compile time.
 //!
-//! Parses `vis (planar | spatial) mechanism Name { legs: A, B, C; task: x, y, phi; }`
+//! Parses `vis (planar | spatial) mechanism Name { legs: A, B, C; [closure: …;] task: x, y, phi; }`
 //! and emits the struct, its parameter tuple, its sizes as constants, the
 //! types sized for it, its `Mechanism` description and the hidden `Layout`
 //! whose few functions evaluate each leg. The algorithms live in the
@@ -19,9 +19,9 @@ use quote::quote;
 /// cascade of "cannot find type" errors.
 pub(crate) fn expand(input: TokenStream) -> TokenStream {
     let result = syn::parse2::<parse::MechanismDecl>(input.clone())
-        .and_then(|decl| parse::check(&decl).map(|task| (decl, task)));
+        .and_then(|decl| parse::check(&decl).map(|rows| (decl, rows)));
     match result {
-        Ok((decl, task)) => emit::emit(&decl, &task),
+        Ok((decl, rows)) => emit::emit(&decl, &rows),
         Err(e) => {
             let errors = e.into_compile_error();
             let stub = syn::parse2::<parse::Header>(input)

@@ -13,6 +13,9 @@ pub(crate) struct MechanismDecl {
     /// The `legs` keyword, where leg-level compile-time checks point.
     pub(crate) legs_kw: Ident,
     pub(crate) legs: Vec<Path>,
+    /// `closure: …;`, when written: its keyword and the rows the legs meet
+    /// on (else they meet on the task rows).
+    pub(crate) closure: Option<(Ident, Vec<Ident>)>,
     /// The `task` keyword, where the degree-of-freedom check points.
     pub(crate) task_kw: Ident,
     pub(crate) task: Vec<Ident>,
@@ -37,6 +40,19 @@ impl Parse for Header {
         input.parse::<proc_macro2::TokenStream>()?;
         Ok(Header { vis, name })
     }
+}
+
+/// A `;`-terminated list of row names, `;` included.
+fn rows(input: ParseStream) -> Result<Vec<Ident>> {
+    let mut rows = Vec::new();
+    while !input.peek(Token![;]) {
+        rows.push(input.parse::<Ident>()?);
+        if !input.peek(Token![;]) {
+            input.parse::<Token![,]>()?;
+        }
+    }
+    input.parse::<Token![;]>()?;
+    Ok(rows)
 }
 
 fn expect_word(input: ParseStream, word: &str, hint: &str) -> Result<Ident> {
@@ -72,20 +88,20 @@ impl Parse for MechanismDecl {
             }
         }
         content.parse::<Token![;]>()?;
+        let closure = if content.peek(Ident) && content.fork().parse::<Ident>()? == "closure" {
+            let keyword: Ident = content.parse()?;
+            content.parse::<Token![:]>()?;
+            Some((keyword, rows(&content)?))
+        } else {
+            None
+        };
         let task_kw = expect_word(
             &content,
             "task",
-            "expected `task: x, y, phi;` (the rows the legs close on)",
+            "expected `task: x, y, phi;` (the rows the controller commands), after `legs: …;` and an optional `closure: …;`",
         )?;
         content.parse::<Token![:]>()?;
-        let mut task = Vec::new();
-        while !content.peek(Token![;]) {
-            task.push(content.parse::<Ident>()?);
-            if !content.peek(Token![;]) {
-                content.parse::<Token![,]>()?;
-            }
-        }
-        content.parse::<Token![;]>()?;
+        let task = rows(&content)?;
         if !content.is_empty() {
             return Err(content.error("expected the end of the mechanism after `task: …;`"));
         }
@@ -99,6 +115,7 @@ impl Parse for MechanismDecl {
             name,
             legs_kw,
             legs,
+            closure,
             task_kw,
             task,
             krate,
@@ -106,9 +123,17 @@ impl Parse for MechanismDecl {
     }
 }
 
-/// Resolves the task rows to indices into the legs' rows: planar `x, y, phi`;
-/// spatial `x, y, z` (position) and `rx, ry, rz` (rotation).
-pub(crate) fn check(decl: &MechanismDecl) -> Result<Vec<usize>> {
+/// The rows a declaration names, resolved: the closure rows as indices
+/// into the legs' pose rows (planar `x, y, phi`; spatial `x, y, z`, then
+/// `rx, ry, rz` of the rotation), and the task rows as indices into the
+/// closure rows.
+pub(crate) struct Rows {
+    pub(crate) closure: Vec<usize>,
+    pub(crate) task: Vec<usize>,
+}
+
+/// Resolves and checks the closure and task rows.
+pub(crate) fn check(decl: &MechanismDecl) -> Result<Rows> {
     let mut errors = Errors::default();
     if decl.legs.len() < 2 {
         errors.at(&decl.name, "a parallel mechanism needs at least two legs");
@@ -117,23 +142,51 @@ pub(crate) fn check(decl: &MechanismDecl) -> Result<Vec<usize>> {
         Space::Planar => &["x", "y", "phi"],
         Space::Spatial => &["x", "y", "z", "rx", "ry", "rz"],
     };
-    let mut rows = Vec::new();
-    for t in &decl.task {
-        match names.iter().position(|n| t == n) {
-            Some(i) if rows.contains(&i) => errors.at(t, format!("task row `{t}` is listed twice")),
-            Some(i) => rows.push(i),
+    let resolve = |what: &str, rows: &[Ident], errors: &mut Errors| {
+        let mut out = Vec::new();
+        for t in rows {
+            match names.iter().position(|n| t == n) {
+                Some(i) if out.contains(&i) => {
+                    errors.at(t, format!("{what} row `{t}` is listed twice"))
+                }
+                Some(i) => out.push(i),
+                None => errors.at(
+                    t,
+                    format!(
+                        "unknown {what} row `{t}`: expected one of {}",
+                        names.join(", ")
+                    ),
+                ),
+            }
+        }
+        out
+    };
+    let task_pose_rows = resolve("task", &decl.task, &mut errors);
+    if decl.task.is_empty() {
+        errors.at(&decl.name, "the task needs at least one row");
+    }
+    let closure = match &decl.closure {
+        None => task_pose_rows.clone(),
+        Some((keyword, rows)) => {
+            if rows.is_empty() {
+                errors.at(keyword, "the closure needs at least one row");
+            }
+            resolve("closure", rows, &mut errors)
+        }
+    };
+    let mut task = Vec::new();
+    for (t, row) in decl.task.iter().zip(&task_pose_rows) {
+        match closure.iter().position(|c| c == row) {
+            Some(i) => task.push(i),
             None => errors.at(
                 t,
                 format!(
-                    "unknown task row `{t}`: expected one of {}",
-                    names.join(", ")
+                    "task row `{t}` is not among the closure rows ({}): the controller commands rows the legs meet on",
+                    closure.iter().map(|&c| names[c]).collect::<Vec<_>>().join(", ")
                 ),
             ),
         }
     }
-    if decl.task.is_empty() {
-        errors.at(&decl.name, "the task needs at least one row");
-    }
     errors.finish()?;
-    Ok(rows)
+    Ok(Rows { closure, task })
 }
