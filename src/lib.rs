@@ -72,13 +72,14 @@
 //! ```text
 //! pub planar mechanism ThreeRpr {   // `planar` or `spatial`, as its legs
 //!     legs: Rpr, Rpr, Rpr;          // any leg types, in `q_c` order
-//!     task: x, y, phi;              // the rows the legs close on: planar x, y, phi;
+//!     closure: x, y, phi;           // optional: the rows the legs meet on (default: the task's)
+//!     task: x, y, phi;              // the rows the controller commands: planar x, y, phi;
 //! }                                 // spatial x, y, z, rx, ry, rz
 //! ```
 //!
 //! It generates the unit struct `ThreeRpr`, a `ThreeRprParams<T>` tuple of
 //! each leg's parameters, the sizes as constants (`N_JOINTS`, `N_ACTIVE`,
-//! `N_PASSIVE`, `TASK_ROWS`, `CLOSURE_ROWS`, all computed by the compiler
+//! `N_PASSIVE`, `CLOSURE_ROWS`, `CLOSURE_EQUATIONS`, `TASK_ROWS`, all computed by the compiler
 //! from the legs' own constants, so no heap is ever needed), the types sized
 //! for it, and its [`Mechanism`] description. Every mechanism has the
 //! closed-loop kinematics of [`Kinematics`] (`use kinematics::Kinematics;`
@@ -119,9 +120,12 @@
 //!
 //! The active and passive joints are index maps ([`Mechanism::ACTIVE`],
 //! [`Mechanism::PASSIVE`]); `selection_active`/`selection_passive` build
-//! `S_a`/`S_p` as matrices for inspection. A mechanism whose actuators do not
-//! match its task rows, or whose closure leaves passive joints undetermined,
-//! is a compile error at the declaration that says the numbers.
+//! `S_a`/`S_p` as matrices for inspection. A mechanism whose closure leaves
+//! passive joints undetermined, or whose degrees of freedom do not cover its
+//! task rows, is a compile error at the declaration that says the numbers;
+//! closure rows outside the task are the platform's parasitic motion, which
+//! forward kinematics and `J_c` report and the control step leaves to the
+//! legs.
 //!
 //! # Examples
 //!
