@@ -161,7 +161,8 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
     use nalgebra::{Rotation3, Vector3};
     let opts = FkOptions::default();
     match name {
-        "3rpr/fk_warm" | "3rpr/fk_jc_jdot" | "3rpr/cycle" | "3rpr/tracker" | "3rpr/legs" => {
+        "3rpr/fk_warm" | "3rpr/fk_jc_jdot" | "3rpr/cycle" | "3rpr/tracker" | "3rpr/legs"
+        | "3rpr/step" => {
             let params = rpr_params();
             let seed = SVector::<f64, 9>::from_column_slice(&[
                 0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7,
@@ -193,8 +194,32 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             let Ok(mut tracker) = ThreeRpr::tracker(&last, &q_c, &params, &opts) else {
                 return false;
             };
+            // The rest of a control step after N1: the clamp and N2, to a
+            // reference 2 mm and 1 mrad away.
+            let reference = kinematics_runtime::control::Reference {
+                pose: PlanarPose::new(1.502, 1.2, 0.301),
+                velocity: Vector3::new(0.01, 0.0, 0.0),
+                acceleration: Vector3::zeros(),
+            };
+            let control = kinematics_runtime::control::ControlOptions {
+                d_max: 0.05,
+                damping: kinematics_runtime::control::Damping::Adaptive {
+                    lambda_max: 0.05,
+                    epsilon: 0.01,
+                },
+                weights: ThreeRpr::task_weights(0.5),
+                fk: opts,
+            };
             for i in 0..n {
                 match name {
+                    "3rpr/step" => {
+                        black_box(ThreeRpr::control_step_after(
+                            black_box(&reference),
+                            &previous,
+                            &control,
+                        ))
+                        .ok();
+                    }
                     "3rpr/tracker" => {
                         // Back and forth between the two actuator states:
                         // every cycle the same move from the last answer.
