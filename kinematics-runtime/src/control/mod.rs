@@ -7,6 +7,7 @@
 mod damping;
 mod forward_block;
 mod inverse_block;
+mod null_space;
 mod step;
 mod tracker;
 mod weights;
@@ -16,6 +17,7 @@ use nalgebra::{RealField, SVector};
 pub use damping::{DampedInverse, Damping, damped_inverse};
 pub use forward_block::{ForwardBlock, JointState, OperationalState};
 pub use inverse_block::{JointCorrection, OperationalError, inverse_block};
+pub use null_space::{SecondaryMotion, null_space_projector};
 pub use step::{ControlOptions, ControlStep, Reference};
 pub use tracker::Tracker;
 pub use weights::{TaskWeights, clamp};
@@ -137,6 +139,30 @@ pub trait Control<
             forward: *forward,
             inverse,
         })
+    }
+
+    /// [`control_step_after`](Control::control_step_after) with a secondary
+    /// objective in the joint motions the task leaves free (docs/math.md,
+    /// "Task redundancy"): `Δq̇_a += N q̇_0` and `Δq̈_a += N q̈_0`, with
+    /// `N = I − J_T⁺ J_T` the null-space projector of the task rows of
+    /// `J_c` (singular values under `√ε` of the largest count as zero). The
+    /// task's own correction is unchanged, and the secondary motion does not
+    /// move the task rows (`J_T N = 0`). Where the task takes every degree
+    /// of freedom, `N = 0` and this is `control_step_after`.
+    fn control_step_after_with<T: RealField + Copy>(
+        reference: &Reference<T, Self::Pose<T>, NT>,
+        forward: &ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>,
+        options: &ControlOptions<T, NT>,
+        secondary: &SecondaryMotion<T, NA>,
+    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT>, KinematicsError<T>> {
+        check_finite(secondary.q_dot.as_slice(), Input::JointRates)?;
+        check_finite(secondary.q_ddot.as_slice(), Input::JointRates)?;
+        let mut step = Self::control_step_after(reference, forward, options)?;
+        let jacobian = task_rows(&forward.differential.jacobian, &Self::TASK);
+        let n = null_space_projector(&jacobian, T::default_epsilon().sqrt());
+        step.correction.dq_dot += n * secondary.q_dot;
+        step.correction.dq_ddot += n * secondary.q_ddot;
+        Ok(step)
     }
 
     /// The row weights of this mechanism's task with characteristic length `length`.
