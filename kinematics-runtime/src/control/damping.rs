@@ -76,7 +76,9 @@ pub fn damped_inverse<T: RealField + Copy, const K: usize, const NA: usize>(
     };
     let l2 = lambda * lambda;
     let mut inverse = SMatrix::<T, NA, K>::zeros();
-    for (i, &s) in svd.singular_values.iter().enumerate() {
+    // A wide J (fewer rows than columns) has at most K singular values: the
+    // SVD's others are zero up to rounding, and are not inverted.
+    for (i, &s) in svd.singular_values.iter().enumerate().take(rank_bound) {
         let factor = if l2 > T::zero() {
             s / (s * s + l2)
         } else if s > tolerance && s > T::zero() {
@@ -94,4 +96,34 @@ pub fn damped_inverse<T: RealField + Copy, const K: usize, const NA: usize>(
         lambda,
         sigma_min,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::TestRng;
+
+    #[test]
+    fn a_wide_jacobian_gets_its_pseudo_inverse() {
+        let mut rng = TestRng::new(8);
+        for _ in 0..200 {
+            let j: SMatrix<f64, 2, 3> = rng.matrix();
+            let expected = j.pseudo_inverse(1e-14).unwrap_or_default();
+            for damping in [
+                Damping::PseudoInverse { tolerance: 0.0 },
+                Damping::Fixed { lambda: 0.0 },
+                Damping::Adaptive {
+                    lambda_max: 0.1,
+                    epsilon: 1e-6,
+                },
+            ] {
+                let j_star = damped_inverse(&j, damping).unwrap_or_else(|e| panic!("{e}"));
+                assert!(
+                    (j_star.inverse - expected).amax() < 1e-9 * expected.amax().max(1.0),
+                    "{damping:?}: {}{expected}",
+                    j_star.inverse
+                );
+            }
+        }
+    }
 }
