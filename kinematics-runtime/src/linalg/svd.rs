@@ -3,8 +3,12 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-/// Singular values and vectors of an `R × C` matrix, `R ≥ C`, by one-sided
-/// Jacobi rotations: `A = U Σ Vᵀ` with `U` `R × C`.
+/// Singular values and vectors of an `R × C` matrix by one-sided Jacobi
+/// rotations of its columns: `A V = U Σ`, `V` orthogonal. For `R ≥ C`,
+/// `A = U Σ Vᵀ` with `U` `R × C`. For a wide matrix (`R < C`) only the
+/// first `R` singular values can be non-zero (the others are zero to
+/// rounding, with meaningless columns of `U`), and the last `C − R` columns
+/// of `V` span its null space.
 #[derive(Clone, Copy, Debug)]
 pub struct Svd<T, const R: usize, const C: usize> {
     /// Left singular vectors (columns), paired with `singular_values`.
