@@ -51,7 +51,7 @@ pub(crate) fn pose(u: [f64; 3]) -> SpatialPose<f64> {
 
 /// Arms down-and-out (shoulder 0.5 rad), forearms down-and-in (bent a
 /// further 1.7 rad in the leg's plane).
-pub(crate) fn seed() -> SVector<f64, 9> {
+pub(crate) fn seed() -> DeltaJoints<f64> {
     SVector::from_fn(|i, _| match i % 3 {
         0 => 0.5,
         1 => 0.0,

@@ -2,7 +2,6 @@
 // position of their common distal joint.
 
 use kinematics::PlanarPose;
-use nalgebra::SVector;
 
 kinematics::leg! {
     /// One arm: shoulder on the base line, upper arm, elbow, forearm.
@@ -45,6 +44,6 @@ pub(crate) fn pose(u: [f64; 2]) -> PlanarPose<f64> {
 }
 
 /// Elbows out: the left arm's elbow to the left, the right one's to the right.
-pub(crate) fn seed() -> SVector<f64, 4> {
-    SVector::<f64, 4>::new(2.0, -1.2, 1.1, 1.2)
+pub(crate) fn seed() -> FiveBarJoints<f64> {
+    FiveBarJoints::new(2.0, -1.2, 1.1, 1.2)
 }

@@ -56,6 +56,6 @@ pub(crate) fn pose(u: [f64; 6]) -> SpatialPose<f64> {
 }
 
 /// Every leg straight up at unit length.
-pub(crate) fn seed() -> SVector<f64, 36> {
+pub(crate) fn seed() -> StewartJoints<f64> {
     SVector::from_fn(|i, _| if i % 6 == 2 { 1.0 } else { 0.0 })
 }

@@ -74,6 +74,6 @@ pub(crate) fn general_params() -> ThreeRprParams<f64> {
 
 /// Joints near the pose (1.5, 1.2, 0.3): a seed that puts leg IK on the
 /// assembly mode every example and test works in.
-pub(crate) fn general_seed() -> nalgebra::SVector<f64, 9> {
-    nalgebra::SVector::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7])
+pub(crate) fn general_seed() -> ThreeRprJoints<f64> {
+    ThreeRprJoints::from_column_slice(&[0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7])
 }

@@ -5,7 +5,7 @@ use core::f64::consts::{FRAC_PI_3, PI};
 
 use kinematics::linalg::Svd;
 use kinematics::{FkOptions, FkStatus, IkOptions, Kinematics, PlanarPose};
-use nalgebra::{Matrix3, SVector, Vector3};
+use nalgebra::{Matrix3, Vector3};
 use serde_json::{Value, json};
 
 use super::legs::*;
@@ -74,7 +74,9 @@ fn paper() -> Value {
 
     // F_c for q_a = (1, 1, 1), started from Table 1's passive joints.
     let q_a = Vector3::new(1.0, 1.0, 1.0);
-    let q_p = SVector::<f64, 6>::from_fn(|i, _| TABLE_1[i / 2][if i % 2 == 0 { 0 } else { 2 }]);
+    let q_p = PaperThreeRprPassiveJoints::<f64>::from_fn(|i, _| {
+        TABLE_1[i / 2][if i % 2 == 0 { 0 } else { 2 }]
+    });
     let fk = PaperThreeRpr::forward_kinematics(&q_a, &q_p, &params, &FkOptions::default());
     let fk = match fk {
         Ok(fk) => fk,
@@ -143,7 +145,7 @@ fn general() -> Value {
         Err(e) => return json!({ "error": e.to_string() }),
     };
     // FK back, from passive joints 0.05 off the IK answer.
-    let guess = ThreeRpr::passive(&ik.q_c) + SVector::<f64, 6>::repeat(0.05);
+    let guess = ThreeRpr::passive(&ik.q_c) + ThreeRprPassiveJoints::<f64>::repeat(0.05);
     let fk = match ThreeRpr::forward_kinematics(&ik.q_a, &guess, &params, &FkOptions::default()) {
         Ok(fk) if fk.status == FkStatus::Converged => fk,
         Ok(fk) => return json!({ "error": format!("FK: {:?}", fk.status) }),

@@ -51,7 +51,7 @@ pub(crate) fn pose(u: [f64; 3]) -> PlanarPose<f64> {
 }
 
 /// Elbows bent to the same side: shoulders aim left of the platform joint.
-pub(crate) fn seed() -> SVector<f64, 9> {
+pub(crate) fn seed() -> ThreeRrrJoints<f64> {
     let mut s = SVector::zeros();
     for (j, deg) in [90.0f64, 210.0, 330.0].iter().enumerate() {
         let inward = (deg + 180.0).to_radians();

@@ -6,7 +6,7 @@ use kinematics::control::{ControlOptions, Damping, Reference};
 use kinematics::{Control, FkOptions, IkOptions, Kinematics, PlanarPose, SpatialPose};
 use nalgebra::{Rotation3, SVector, Vector3, Vector6};
 
-use super::legs::{ThreeRpr, ThreeRprParams, ThreeRprReference};
+use super::legs::{ThreeRpr, ThreeRprJoints, ThreeRprParams, ThreeRprReference};
 use super::sim::{Loop, Sample, run};
 use super::stewart;
 
@@ -93,7 +93,7 @@ pub(crate) fn three_rpr_loop(damping: Damping<f64>, lower: f64, upper: f64) -> T
 }
 
 /// The joints closed at the reference's start, by IK.
-fn start_three_rpr(pose: &PlanarPose<f64>) -> Option<SVector<f64, 9>> {
+fn start_three_rpr(pose: &PlanarPose<f64>) -> Option<ThreeRprJoints<f64>> {
     let seed = super::legs::general_seed();
     ThreeRpr::inverse_kinematics(pose, &seed, &three_rpr_params(), &IkOptions::default())
         .ok()
