@@ -77,7 +77,8 @@ fn the_secondary_motion_leaves_the_task_where_it_is() {
         q_ddot: Vector3::new(-0.5, 0.4, 0.1),
     };
     let with =
-        ThreeRprXy::control_step_after_with(&reference, &forward, &options(), &secondary).unwrap();
+        ThreeRprXy::control_step_after_with(&reference, &forward, &state, &options(), &secondary)
+            .unwrap();
     // The task's correction is the same, and what is added moves the task
     // rows by nothing: J_T (Δq̇ − Δq̇_plain) = 0.
     assert_eq!(with.correction.dq, plain.correction.dq);
@@ -91,14 +92,21 @@ fn the_secondary_motion_leaves_the_task_where_it_is() {
     assert!((j_task * added).amax() < 1e-12, "{}", j_task * added);
     let added = with.correction.dq_ddot - plain.correction.dq_ddot;
     assert!((j_task * added).amax() < 1e-12);
-    // Zero secondary motion: the plain step, bit for bit.
-    let none = SecondaryMotion {
-        q_dot: Vector3::zeros(),
-        q_ddot: Vector3::zeros(),
+    // After the step the free part of the rates is the secondary motion's:
+    // N (q̇_a + Δq̇_a) = N q̇_0, with N = I − J_T⁺ J_T.
+    let n = kinematics::control::null_space_projector(&j_task, 1e-12);
+    let after = n * (state.q_dot + with.correction.dq_dot) - n * secondary.q_dot;
+    assert!(after.amax() < 1e-12, "{after}");
+    let after = n * (state.q_ddot + with.correction.dq_ddot) - n * secondary.q_ddot;
+    assert!(after.amax() < 1e-12, "{after}");
+    // A secondary motion equal to the joints' own free motion adds nothing.
+    let own = SecondaryMotion {
+        q_dot: state.q_dot,
+        q_ddot: state.q_ddot,
     };
-    let same =
-        ThreeRprXy::control_step_after_with(&reference, &forward, &options(), &none).unwrap();
-    assert_eq!(same, plain);
+    let same = ThreeRprXy::control_step_after_with(&reference, &forward, &state, &options(), &own)
+        .unwrap();
+    assert!((same.correction.dq_dot - plain.correction.dq_dot).amax() < 1e-15);
 }
 
 #[test]
@@ -135,8 +143,9 @@ fn a_task_that_takes_every_degree_of_freedom_leaves_nothing_free() {
         q_dot: Vector3::new(0.3, -0.1, 0.2),
         q_ddot: Vector3::new(0.1, 0.1, 0.1),
     };
-    let with = legs::ThreeRpr::control_step_after_with(&reference, &forward, &options, &secondary)
-        .unwrap();
+    let with =
+        legs::ThreeRpr::control_step_after_with(&reference, &forward, &state, &options, &secondary)
+            .unwrap();
     assert!((with.correction.dq_dot - plain.correction.dq_dot).amax() < 1e-12);
     assert!((with.correction.dq_ddot - plain.correction.dq_ddot).amax() < 1e-12);
 }
@@ -179,9 +188,14 @@ fn hold(centre: bool) -> (f64, f64) {
                 q_ddot: Vector3::zeros(),
             }
         };
-        let step =
-            ThreeRprXy::control_step_after_with(&reference, &forward, &options(), &secondary)
-                .unwrap();
+        let step = ThreeRprXy::control_step_after_with(
+            &reference,
+            &forward,
+            &state,
+            &options(),
+            &secondary,
+        )
+        .unwrap();
         q_c = step.forward.fk.q_c;
         error = step.unclamped_norm;
         q += (step.correction.dq_dot + step.correction.dq * gain) * dt;
@@ -204,4 +218,23 @@ fn the_free_degree_of_freedom_centres_the_actuators_and_the_task_holds() {
         spread_centred < 0.2 * spread_held,
         "the actuators from mid-travel: {spread_centred} with centring, {spread_held} without"
     );
+}
+
+#[path = "../examples/task_redundant/main.rs"]
+#[allow(dead_code)]
+mod example;
+
+#[test]
+fn the_example_keeps_away_from_the_singularities_the_plain_loop_meets() {
+    let (plain, guided) = (example::run(false).unwrap(), example::run(true).unwrap());
+    let ((plain_margin, plain_error), (guided_margin, guided_error)) =
+        (example::summary(&plain), example::summary(&guided));
+    // Measured: σ_min(B_p) down to 0.000 and task error up to 1.3e-2 m
+    // without the objective; at least 0.029, and 1.0e-4 m, with it.
+    assert!(plain_margin < 0.005, "{plain_margin}");
+    assert!(
+        guided_margin > 0.02 && guided_error < 2e-4,
+        "{guided_margin} {guided_error}"
+    );
+    assert!(plain_error > 10.0 * guided_error);
 }

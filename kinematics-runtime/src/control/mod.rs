@@ -27,6 +27,7 @@ use crate::error::{Input, KinematicsError, check_finite};
 use crate::leg::{select, task_rows};
 use crate::mechanism::{Differential, Task};
 use crate::solve::{FkOptions, Newton};
+use forward_block::check_state;
 
 /// N1, N2, the clamp, the control step and the torque mapping for every
 /// mechanism. N1 gives the platform's motion on all of its closure rows
@@ -143,25 +144,30 @@ pub trait Control<
 
     /// [`control_step_after`](Control::control_step_after) with a secondary
     /// objective in the joint motions the task leaves free (docs/math.md,
-    /// "Task redundancy"): `Δq̇_a += N q̇_0` and `Δq̈_a += N q̈_0`, with
-    /// `N = I − J_T⁺ J_T` the null-space projector of the task rows of
-    /// `J_c` (singular values under `√ε` of the largest count as zero). The
-    /// task's own correction is unchanged, and the secondary motion does not
-    /// move the task rows (`J_T N = 0`). Where the task takes every degree
-    /// of freedom, `N = 0` and this is `control_step_after`.
+    /// "Task redundancy"), `state` being the joint state N1 was at: the
+    /// corrections of the rates and accelerations also take their free
+    /// part to the secondary motion's, `Δq̇_a += N (q̇_0 − q̇_a)` and
+    /// `Δq̈_a += N (q̈_0 − q̈_a)`, with `N = I − J_T⁺ J_T` the null-space
+    /// projector of the task rows of `J_c` (singular values under `√ε` of
+    /// the largest count as zero). The task's own correction is unchanged,
+    /// and what is added does not move the task rows (`J_T N = 0`). Where
+    /// the task takes every degree of freedom, `N = 0` and this is
+    /// `control_step_after`.
     fn control_step_after_with<T: RealField + Copy>(
         reference: &Reference<T, Self::Pose<T>, NT>,
         forward: &ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>,
+        state: &JointState<T, NA>,
         options: &ControlOptions<T, NT>,
         secondary: &SecondaryMotion<T, NA>,
     ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT>, KinematicsError<T>> {
         check_finite(secondary.q_dot.as_slice(), Input::JointRates)?;
         check_finite(secondary.q_ddot.as_slice(), Input::JointRates)?;
+        check_state(state)?;
         let mut step = Self::control_step_after(reference, forward, options)?;
         let jacobian = task_rows(&forward.differential.jacobian, &Self::TASK);
         let n = null_space_projector(&jacobian, T::default_epsilon().sqrt());
-        step.correction.dq_dot += n * secondary.q_dot;
-        step.correction.dq_ddot += n * secondary.q_ddot;
+        step.correction.dq_dot += n * (secondary.q_dot - state.q_dot);
+        step.correction.dq_ddot += n * (secondary.q_ddot - state.q_ddot);
         Ok(step)
     }
 

@@ -7,8 +7,8 @@ use nalgebra::{RealField, SMatrix, SVector};
 use crate::linalg::Svd;
 
 /// A secondary objective's joint rates and accelerations, `q̇_0` and
-/// `q̈_0`, which the control step adds in the null space of the task:
-/// `Δq̇_a += (I − J⁺J) q̇_0`, `Δq̈_a += (I − J⁺J) q̈_0`. Typically the
+/// `q̈_0`: what the control step takes the joints' free motion (in the null
+/// space of the task) to, `q̇_a = J⁺ ẋ + (I − J⁺J) q̇_0`. Typically the
 /// gradient of a joint-space objective times a gain, as
 /// [`centring`](SecondaryMotion::centring) is.
 #[derive(Clone, Copy, Debug, PartialEq)]
