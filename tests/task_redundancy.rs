@@ -2,24 +2,16 @@
 //! meeting on `x, y, φ`. The free degree of freedom carries a secondary
 //! objective (the actuators kept mid-travel) without moving the task.
 
-#[path = "../examples/three_rpr/legs.rs"]
+// The mechanism and the run of the `task_redundant` example.
+#[path = "../examples/task_redundant/main.rs"]
 #[allow(dead_code)]
-mod legs;
+mod example;
 
+use example::legs::{self, general_params, general_seed};
+use example::{ThreeRprXy, ThreeRprXyControlOptions, ThreeRprXyJoints, ThreeRprXyParams};
 use kinematics::control::{ControlOptions, Damping, JointState, Reference, SecondaryMotion};
 use kinematics::{Control, FkOptions, IkOptions, Kinematics, Mechanism, PlanarPose, Task};
-use legs::{general_params, general_seed};
 use nalgebra::{Vector2, Vector3};
-
-kinematics::mechanism! {
-    /// The well-conditioned 3-RPR, its controller commanding the position
-    /// only.
-    planar mechanism ThreeRprXy {
-        legs: legs::Rpr, legs::Rpr, legs::Rpr;
-        closure: x, y, phi;
-        task: x, y;
-    }
-}
 
 fn params() -> ThreeRprXyParams<f64> {
     let p = general_params();
@@ -219,10 +211,6 @@ fn the_free_degree_of_freedom_centres_the_actuators_and_the_task_holds() {
         "the actuators from mid-travel: {spread_centred} with centring, {spread_held} without"
     );
 }
-
-#[path = "../examples/task_redundant/main.rs"]
-#[allow(dead_code)]
-mod example;
 
 #[test]
 fn the_example_keeps_away_from_the_singularities_the_plain_loop_meets() {

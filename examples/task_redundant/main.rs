@@ -9,7 +9,7 @@
 
 #[path = "../three_rpr/legs.rs"]
 #[allow(dead_code)]
-mod legs;
+pub(crate) mod legs;
 
 use core::f64::consts::PI;
 
