@@ -11,12 +11,12 @@ mod common;
 #[path = "../examples/three_prs/mechanism.rs"]
 mod three_prs;
 
-use common::{Rng, log_map};
-use kinematics::control::{ControlOptions, Damping, JointState, Reference};
+use common::{Rng, TestPose};
+use kinematics::control::{ControlOptions, Damping, Reference};
 use kinematics::{
     Control, FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, Mechanism, SpatialPose, Task,
 };
-use nalgebra::{Vector3, Vector6};
+use nalgebra::Vector3;
 use three_prs::*;
 
 const POSES: usize = 10_000;
@@ -37,13 +37,6 @@ fn fk(q_a: &Vector3<f64>) -> ThreePrsForwardKinematics<f64> {
     .expect("finite");
     assert_eq!(fk.status, FkStatus::Converged, "{q_a}");
     fk
-}
-
-/// `a ⊖ b` on all six rows, the rotation as a world-frame rotation vector.
-fn minus(a: &SpatialPose<f64>, b: &SpatialPose<f64>) -> Vector6<f64> {
-    let w = log_map(&(a.rotation * b.rotation.inverse()));
-    let p = a.position - b.position;
-    Vector6::new(p.x, p.y, p.z, w.x, w.y, w.z)
 }
 
 #[test]
@@ -114,7 +107,7 @@ fn jacobian_against_finite_differences_of_forward_kinematics() {
         for i in 0..3 {
             let e = Vector3::ith(i, h);
             let (plus, minus_) = (fk(&(q_a + e)), fk(&(q_a - e)));
-            fd.set_column(i, &(minus(&plus.pose, &minus_.pose) / (2.0 * h)));
+            fd.set_column(i, &(plus.pose.minus(&minus_.pose) / (2.0 * h)));
         }
         let err = (d.jacobian - fd).amax();
         assert!(
@@ -190,24 +183,13 @@ fn the_control_step_drives_the_task_rows_and_lets_the_parasitic_ones_follow() {
         weights: ThreePrs::task_weights(0.2),
         fk: FkOptions::default(),
     };
-    let mut q_c = home(0.6);
-    let mut state = JointState {
-        q: ThreePrs::active(&q_c),
-        q_dot: Vector3::zeros(),
-        q_ddot: Vector3::zeros(),
-    };
-    let mut last = f64::INFINITY;
-    for _ in 0..20 {
-        let step = ThreePrs::control_step(&reference, &state, &q_c, &p, &options).unwrap();
-        q_c = step.forward.fk.q_c;
-        last = step.unclamped_norm;
-        state.q += step.correction.dq;
-    }
+    let (q_a, _, last) =
+        common::drive::<ThreePrs, _, _, _, _, _, _>(&reference, home(0.6), &p, &options, 20);
     assert!(last < 1e-10, "task error {last}");
     // Where it ended: the task rows on target, x, y and rz wherever the
     // legs put them (not the target's zeros), consistent with the closure.
-    let end = fk(&state.q);
-    let e = minus(&target, &end.pose);
+    let end = fk(&q_a);
+    let e = target.minus(&end.pose);
     assert!(e.fixed_rows::<3>(2).amax() < 1e-9, "{e}");
     assert!(e.fixed_rows::<2>(0).amax() > 1e-4, "parasitic x, y: {e}");
 }

@@ -10,12 +10,12 @@ mod common;
 #[allow(dead_code)]
 mod tricept;
 
-use common::{Rng, log_map};
-use kinematics::control::{ControlOptions, Damping, JointState, Reference};
+use common::{Rng, TestPose, log_map};
+use kinematics::control::{ControlOptions, Damping, Reference};
 use kinematics::{
     Control, FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, Mechanism, SpatialPose, Task,
 };
-use nalgebra::{Vector3, Vector6};
+use nalgebra::Vector3;
 use tricept::*;
 
 const POSES: usize = 10_000;
@@ -42,12 +42,6 @@ fn fk(q_a: &Vector3<f64>, home: &TriceptJoints<f64>) -> TriceptForwardKinematics
     .expect("finite");
     assert_eq!(fk.status, FkStatus::Converged, "{q_a}");
     fk
-}
-
-fn minus(a: &SpatialPose<f64>, b: &SpatialPose<f64>) -> Vector6<f64> {
-    let w = log_map(&(a.rotation * b.rotation.inverse()));
-    let p = a.position - b.position;
-    Vector6::new(p.x, p.y, p.z, w.x, w.y, w.z)
 }
 
 #[test]
@@ -104,7 +98,7 @@ fn jacobian_and_its_rate_against_finite_differences() {
         for i in 0..3 {
             let e = Vector3::ith(i, h);
             let (plus, minus_) = (fk(&(q_a + e), &home), fk(&(q_a - e), &home));
-            fd.set_column(i, &(minus(&plus.pose, &minus_.pose) / (2.0 * h)));
+            fd.set_column(i, &(plus.pose.minus(&minus_.pose) / (2.0 * h)));
         }
         let err = (d.jacobian - fd).amax();
         assert!(
@@ -142,7 +136,7 @@ fn inverse_kinematics_returns_the_struts() {
 
 #[test]
 fn the_control_step_brings_the_tool_to_a_position() {
-    let (mut q_c, p) = (home(), params());
+    let (q_c, p) = (home(), params());
     let target = SpatialPose::new(
         Vector3::new(0.03, -0.02, 0.82),
         *level(0.0).rotation.matrix(),
@@ -158,21 +152,11 @@ fn the_control_step_brings_the_tool_to_a_position() {
         weights: Tricept::task_weights(0.2),
         fk: FkOptions::default(),
     };
-    let mut state = JointState {
-        q: Tricept::active(&q_c),
-        q_dot: Vector3::zeros(),
-        q_ddot: Vector3::zeros(),
-    };
-    let mut last = f64::INFINITY;
-    for _ in 0..20 {
-        let step = Tricept::control_step(&reference, &state, &q_c, &p, &options).unwrap();
-        q_c = step.forward.fk.q_c;
-        last = step.unclamped_norm;
-        state.q += step.correction.dq;
-    }
+    let (q_a, q_c, last) =
+        common::drive::<Tricept, _, _, _, _, _, _>(&reference, q_c, &p, &options, 20);
     assert!(last < 1e-10, "task error {last}");
     // On position; tilted as the column must be to get there.
-    let end = fk(&state.q, &q_c).pose;
+    let end = fk(&q_a, &q_c).pose;
     assert!((end.position - target.position).amax() < 1e-9);
     assert!(log_map(&end.rotation).norm() > 1e-3);
 }

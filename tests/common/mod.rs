@@ -2,7 +2,8 @@
 //! and the pose differences finite-difference checks need.
 #![allow(dead_code, unreachable_pub, missing_docs)]
 
-use kinematics::{PlanarPose, SpatialPose};
+use kinematics::control::{ControlOptions, JointState, Reference};
+use kinematics::{Control, PlanarPose, SpatialPose};
 use nalgebra::{Rotation3, SVector, Unit, Vector3};
 
 mod rng;
@@ -112,4 +113,41 @@ pub fn log_map(r: &Rotation3<f64>) -> Vector3<f64> {
 /// `max(1, |x|)`: the scale relative tolerances are taken against.
 pub fn scale(x: f64) -> f64 {
     x.abs().max(1.0)
+}
+
+/// `steps` control steps toward a still `reference` from the joints `q_c`,
+/// each correction `Δq_a` applied whole to the actuators: the actuators,
+/// the joints and the task error (before the clamp) of the last step.
+#[allow(clippy::type_complexity)]
+pub fn drive<
+    M,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+    const NT: usize,
+>(
+    reference: &Reference<f64, M::Pose<f64>, NT>,
+    mut q_c: SVector<f64, NC>,
+    params: &M::Params<f64>,
+    options: &ControlOptions<f64, NT>,
+    steps: usize,
+) -> (SVector<f64, NA>, SVector<f64, NC>, f64)
+where
+    M: Control<K, NC, NA, NP, R, NT>,
+{
+    let mut state = JointState {
+        q: M::active(&q_c),
+        q_dot: SVector::zeros(),
+        q_ddot: SVector::zeros(),
+    };
+    let mut last = f64::INFINITY;
+    for _ in 0..steps {
+        let step = M::control_step(reference, &state, &q_c, params, options).expect("a step");
+        q_c = step.forward.fk.q_c;
+        last = step.unclamped_norm;
+        state.q += step.correction.dq;
+    }
+    (state.q, q_c, last)
 }

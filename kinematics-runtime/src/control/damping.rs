@@ -117,7 +117,9 @@ mod tests {
                     epsilon: 1e-6,
                 },
             ] {
-                let j_star = damped_inverse(&j, damping).unwrap_or_else(|e| panic!("{e}"));
+                let result = damped_inverse(&j, damping);
+                assert!(result.is_ok(), "{damping:?}: {result:?}");
+                let Ok(j_star) = result else { continue };
                 assert!(
                     (j_star.inverse - expected).amax() < 1e-9 * expected.amax().max(1.0),
                     "{damping:?}: {}{expected}",
