@@ -51,7 +51,14 @@ pub fn damped_inverse<T: RealField + Copy, const K: usize, const NA: usize>(
     damping: Damping<T>,
 ) -> Result<DampedInverse<T, K, NA>, KinematicsError<T>> {
     check_finite(j.as_slice(), Input::JointValues)?;
-    let svd = Svd::new(*j);
+    damped_inverse_of(&Svd::new(*j), damping)
+}
+
+/// [`damped_inverse`] of the matrix whose SVD `svd` is.
+pub(super) fn damped_inverse_of<T: RealField + Copy, const K: usize, const NA: usize>(
+    svd: &Svd<T, K, NA>,
+    damping: Damping<T>,
+) -> Result<DampedInverse<T, K, NA>, KinematicsError<T>> {
     let rank_bound = K.min(NA);
     let sigma_min = if rank_bound == 0 {
         T::zero()

@@ -12,12 +12,15 @@ mod step;
 mod tracker;
 mod weights;
 
-use nalgebra::{RealField, SVector};
+use nalgebra::{RealField, SMatrix, SVector};
 
 pub use damping::{DampedInverse, Damping, damped_inverse};
 pub use forward_block::{ForwardBlock, JointState, OperationalState};
 pub use inverse_block::{JointCorrection, OperationalError, inverse_block};
 pub use null_space::{SecondaryMotion, null_space_projector};
+
+use inverse_block::inverse_block_svd;
+use null_space::null_space_of;
 pub use step::{ControlOptions, ControlStep, Reference};
 pub use tracker::Tracker;
 pub use weights::{TaskWeights, clamp};
@@ -113,26 +116,10 @@ pub trait Control<
         forward: &ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>,
         options: &ControlOptions<T, NT>,
     ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT>, KinematicsError<T>> {
-        Self::check_pose(&reference.pose, Input::Target)?;
-        let task = &Self::TASK;
-        let dx = select(
-            &Self::pose_error(&reference.pose, &forward.state.pose),
-            task,
-        );
-        let unclamped_norm = options.weights.apply(&dx).norm();
-        let error = OperationalError {
-            dx: clamp(&dx, options.d_max, &options.weights),
-            dx_dot: reference.velocity - select(&forward.state.velocity, task),
-            dx_ddot: reference.acceleration - select(&forward.state.acceleration, task),
-        };
-        let d = &forward.differential;
-        let (correction, inverse) = inverse_block(
-            &error,
-            &task_rows(&d.jacobian, task),
-            &task_rows(&d.jacobian_dot, task),
-            options.damping,
-            &options.weights,
-        )?;
+        let (error, unclamped_norm, j, j_dot) =
+            task_error::<Self, T, K, NC, NA, NP, R, NT>(reference, forward, options)?;
+        let (correction, inverse) =
+            inverse_block(&error, &j, &j_dot, options.damping, &options.weights)?;
         Ok(ControlStep {
             correction,
             error,
@@ -163,12 +150,22 @@ pub trait Control<
         check_finite(secondary.q_dot.as_slice(), Input::JointRates)?;
         check_finite(secondary.q_ddot.as_slice(), Input::JointRates)?;
         check_state(state)?;
-        let mut step = Self::control_step_after(reference, forward, options)?;
-        let jacobian = task_rows(&forward.differential.jacobian, &Self::TASK);
-        let n = null_space_projector(&jacobian, T::default_epsilon().sqrt());
-        step.correction.dq_dot += n * (secondary.q_dot - state.q_dot);
-        step.correction.dq_ddot += n * (secondary.q_ddot - state.q_ddot);
-        Ok(step)
+        // The null space of the task rows of J_c is that of the weighted ones,
+        // whose SVD N2 has taken.
+        let (error, unclamped_norm, j, j_dot) =
+            task_error::<Self, T, K, NC, NA, NP, R, NT>(reference, forward, options)?;
+        let (mut correction, inverse, svd) =
+            inverse_block_svd(&error, &j, &j_dot, options.damping, &options.weights)?;
+        let n = null_space_of(&svd, T::default_epsilon().sqrt());
+        correction.dq_dot += n * (secondary.q_dot - state.q_dot);
+        correction.dq_ddot += n * (secondary.q_ddot - state.q_ddot);
+        Ok(ControlStep {
+            correction,
+            error,
+            unclamped_norm,
+            forward: *forward,
+            inverse,
+        })
     }
 
     /// The row weights of this mechanism's task with characteristic length `length`.
@@ -200,4 +197,52 @@ impl<
 where
     M: Kinematics<K, NC, NA, NP, R> + Task<NT>,
 {
+}
+
+/// The operational error of the control step on the task rows (clamped),
+/// its norm before the clamp, and the task rows of `J_c` and `J̇_c`.
+#[allow(clippy::type_complexity)]
+#[inline(always)]
+fn task_error<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+    const NT: usize,
+>(
+    reference: &Reference<T, M::Pose<T>, NT>,
+    forward: &ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>,
+    options: &ControlOptions<T, NT>,
+) -> Result<
+    (
+        OperationalError<T, NT>,
+        T,
+        SMatrix<T, NT, NA>,
+        SMatrix<T, NT, NA>,
+    ),
+    KinematicsError<T>,
+>
+where
+    M: Kinematics<K, NC, NA, NP, R> + Task<NT>,
+    T: RealField + Copy,
+{
+    M::check_pose(&reference.pose, Input::Target)?;
+    let task = &M::TASK;
+    let dx = select(&M::pose_error(&reference.pose, &forward.state.pose), task);
+    let unclamped_norm = options.weights.apply(&dx).norm();
+    let error = OperationalError {
+        dx: clamp(&dx, options.d_max, &options.weights),
+        dx_dot: reference.velocity - select(&forward.state.velocity, task),
+        dx_ddot: reference.acceleration - select(&forward.state.acceleration, task),
+    };
+    let d = &forward.differential;
+    Ok((
+        error,
+        unclamped_norm,
+        task_rows(&d.jacobian, task),
+        task_rows(&d.jacobian_dot, task),
+    ))
 }

@@ -51,7 +51,14 @@ pub fn null_space_projector<T: RealField + Copy, const K: usize, const NA: usize
     j: &SMatrix<T, K, NA>,
     tolerance: T,
 ) -> SMatrix<T, NA, NA> {
-    let svd = Svd::new(*j);
+    null_space_of(&Svd::new(*j), tolerance)
+}
+
+/// [`null_space_projector`] of the matrix whose SVD `svd` is.
+pub(super) fn null_space_of<T: RealField + Copy, const K: usize, const NA: usize>(
+    svd: &Svd<T, K, NA>,
+    tolerance: T,
+) -> SMatrix<T, NA, NA> {
     let cut = tolerance * svd.sigma_max();
     let mut projector = SMatrix::<T, NA, NA>::identity();
     for (i, &s) in svd.singular_values.iter().enumerate() {
