@@ -94,7 +94,16 @@ pub trait Kinematics<
         check_finite(c.b_a.as_slice(), Input::Parameters)?;
         check_finite(c.b_p.as_slice(), Input::Parameters)?;
         let qr = BlockQr::<T, Self, K, R, NP>::new(&c.b_p);
-        Self::differential_from(&c, &qr, q_c, &trig, q_a_dot, params, singular_threshold)
+        Self::differential_from(
+            &c,
+            &qr,
+            q_c,
+            &trig,
+            q_a_dot,
+            None,
+            params,
+            singular_threshold,
+        )
     }
 
     /// `∂J_c/∂q_a,i`: `J̇_c` along `q̇_a = e_i`. `NoSuchJoint` when `i` is

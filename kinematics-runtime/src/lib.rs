@@ -45,7 +45,10 @@ pub use leg::{
     Planar, PoseOf, SpaceKind, Spatial, TaskSpace,
 };
 pub use linalg::SVD_MARGIN;
-pub use mechanism::{Closure, ClosureRates, Differential, Mechanism, SingularityReport, Task};
+pub use mechanism::{
+    Actuation, Closure, ClosureRates, Differential, InverseJacobian, Mechanism, SingularityReport,
+    Task,
+};
 pub use pose::{PlanarPose, SpatialPose, TaskPose, log_so3, wrap_angle};
 pub use solve::{FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics};
 

@@ -91,6 +91,7 @@ where
             &self.q_c,
             &self.trig,
             Some(&state.q_dot),
+            Some(&state.q_ddot),
             params,
             options.singular_threshold,
         )

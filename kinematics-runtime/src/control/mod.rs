@@ -28,7 +28,7 @@ pub use weights::{TaskWeights, clamp};
 use crate::closed_loop::Kinematics;
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::leg::{select, task_rows};
-use crate::mechanism::{Differential, Task};
+use crate::mechanism::{Actuation, Differential, Task};
 use crate::solve::{FkOptions, Newton};
 use forward_block::check_state;
 
@@ -118,8 +118,11 @@ pub trait Control<
     ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT>, KinematicsError<T>> {
         let (error, unclamped_norm, j, j_dot) =
             task_error::<Self, T, K, NC, NA, NP, R, NT>(reference, forward, options)?;
-        let (correction, inverse) =
+        let (mut correction, inverse) =
             inverse_block(&error, &j, &j_dot, options.damping, &options.weights)?;
+        if R > NP {
+            correct_actuation(&mut correction, &forward.differential.actuation);
+        }
         Ok(ControlStep {
             correction,
             error,
@@ -156,7 +159,13 @@ pub trait Control<
             task_error::<Self, T, K, NC, NA, NP, R, NT>(reference, forward, options)?;
         let (mut correction, inverse, svd) =
             inverse_block_svd(&error, &j, &j_dot, options.damping, &options.weights)?;
-        let n = null_space_of(&svd, T::default_epsilon().sqrt());
+        let mut n = null_space_of(&svd, T::default_epsilon().sqrt());
+        if R > NP {
+            // The null space of J_T N holds the forbidden rates, P, which the
+            // free motion must not take.
+            n -= forward.differential.actuation.forbidden;
+            correct_actuation(&mut correction, &forward.differential.actuation);
+        }
         correction.dq_dot += n * (secondary.q_dot - state.q_dot);
         correction.dq_ddot += n * (secondary.q_ddot - state.q_ddot);
         Ok(ControlStep {
@@ -199,8 +208,24 @@ where
 {
 }
 
+/// N2's correction with the actuation's added: the actuator values and
+/// accelerations taken back to those that keep the loop closed.
+#[inline]
+fn correct_actuation<T: RealField + Copy, const NA: usize>(
+    correction: &mut JointCorrection<T, NA>,
+    actuation: &Actuation<T, NA>,
+) {
+    correction.dq += actuation.position_correction;
+    correction.dq_ddot += actuation.acceleration_correction;
+}
+
 /// The operational error of the control step on the task rows (clamped),
-/// its norm before the clamp, and the task rows of `J_c` and `J̇_c`.
+/// its norm before the clamp, and the task rows of `J_c` and `J̇_c`. With
+/// redundant actuators (docs/math.md, "Redundant actuation"), the task rows
+/// of `J_c N` instead, along which N2's corrections keep the loop closed,
+/// and the errors from the state made consistent: the pose and
+/// acceleration errors less what the actuation's corrections (which
+/// [`correct_actuation`] adds to N2's) move the task by.
 #[allow(clippy::type_complexity)]
 #[inline(always)]
 fn task_error<
@@ -233,16 +258,18 @@ where
     let task = &M::TASK;
     let dx = select(&M::pose_error(&reference.pose, &forward.state.pose), task);
     let unclamped_norm = options.weights.apply(&dx).norm();
-    let error = OperationalError {
+    let mut error = OperationalError {
         dx: clamp(&dx, options.d_max, &options.weights),
         dx_dot: reference.velocity - select(&forward.state.velocity, task),
         dx_ddot: reference.acceleration - select(&forward.state.acceleration, task),
     };
     let d = &forward.differential;
-    Ok((
-        error,
-        unclamped_norm,
-        task_rows(&d.jacobian, task),
-        task_rows(&d.jacobian_dot, task),
-    ))
+    let mut j = task_rows(&d.jacobian, task);
+    if R > NP {
+        let a = &d.actuation;
+        error.dx -= j * a.position_correction;
+        error.dx_ddot -= j * a.acceleration_correction;
+        j *= SMatrix::<T, NA, NA>::identity() - a.forbidden;
+    }
+    Ok((error, unclamped_norm, j, task_rows(&d.jacobian_dot, task)))
 }

@@ -126,6 +126,39 @@ impl<T: RealField + Copy, const R: usize, const C: usize> Svd<T, R, C> {
         }
     }
 
+    /// How many singular values, of the first `bound`, are over
+    /// `tolerance` times the largest: the numerical rank, at most `bound`.
+    pub fn rank(&self, bound: usize, tolerance: T) -> usize {
+        let cut = tolerance * self.sigma_max();
+        self.singular_values
+            .iter()
+            .take(bound)
+            .take_while(|&&s| s > cut && s > T::zero())
+            .count()
+    }
+
+    /// The pseudo-inverse of the matrix cut to its first `rank` singular
+    /// triplets, `Σ v_i u_iᵀ / σ_i`.
+    pub fn pseudo_inverse(&self, rank: usize) -> SMatrix<T, C, R> {
+        let mut inverse = SMatrix::<T, C, R>::zeros();
+        for (i, &s) in self.singular_values.iter().enumerate().take(rank) {
+            inverse += self.v.column(i) * (self.u.column(i).transpose() / s);
+        }
+        inverse
+    }
+
+    /// The orthogonal projector onto the span of the first `rank` right
+    /// singular vectors, `Σ v_i v_iᵀ`: the row space of the matrix cut to
+    /// that rank.
+    pub fn row_space(&self, rank: usize) -> SMatrix<T, C, C> {
+        let mut projector = SMatrix::<T, C, C>::zeros();
+        for i in 0..rank.min(C) {
+            let v = self.v.column(i);
+            projector += v * v.transpose();
+        }
+        projector
+    }
+
     /// `σ_max / σ_min` (infinite when `σ_min` is zero).
     pub fn condition_number(&self) -> T {
         let min = self.sigma_min();

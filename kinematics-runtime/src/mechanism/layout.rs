@@ -5,6 +5,7 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
+use super::differential::{Actuation, admissible};
 use super::{Closure, ClosureRates, Differential, Mechanism};
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::leg::{IkOptions, JointTrig, LegConditioning, LegsIk, select};
@@ -151,8 +152,10 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
 
     /// [`Differential`] from the closure `c` at `q_c` and its factored
     /// `B_p` (`trig` the sines and cosines of the legs' angles at `q_c`;
-    /// docs/math.md, "`J_c`" and "`J̇_c`"). Fails when
-    /// `σ_min(B_p) < singular_threshold`: there `J_c` does not exist.
+    /// docs/math.md, "`J_c`", "`J̇_c`" and "Redundant actuation"), along
+    /// `q̇_a` and, for the second-order closure of redundant actuators,
+    /// `q̈_a` when given. Fails when `σ_min(B_p) < singular_threshold`:
+    /// there `J_c` does not exist.
     #[allow(clippy::too_many_arguments)]
     fn differential_from<T: RealField + Copy>(
         c: &Closure<T, Self::Pose<T>, K, NA, NP, R>,
@@ -160,6 +163,7 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
         q_c: &SVector<T, NC>,
         trig: &JointTrig<T, NC>,
         q_a_dot: Option<&SVector<T, NA>>,
+        q_a_ddot: Option<&SVector<T, NA>>,
         params: &Self::Params<T>,
         singular_threshold: T,
     ) -> Result<Differential<T, K, NA, NP>, KinematicsError<T>> {
@@ -171,28 +175,36 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
                 threshold: singular_threshold,
             });
         }
-        // M = B_p⁻¹ B_a; ∂q_p/∂q_a = −M; J_c = W Q = W_a − W_p M.
+        // M = B_p⁻¹ B_a (B_p⁺ B_a in least squares when B_p is tall);
+        // ∂q_p/∂q_a = −M; J_c = W Q = W_a − W_p M.
         let m = qr.solve(&c.b_a);
-        let jacobian = c.w_a - c.w_p * m;
-        let (jacobian_dot, q_p_dot) = match q_a_dot {
-            None => (SMatrix::zeros(), SVector::zeros()),
-            Some(q_a_dot) => {
-                let q_p_dot = -(m * q_a_dot);
-                let q_c_dot = Self::compose_joints(q_a_dot, &q_p_dot);
-                let dq_c = Self::joint_columns(&-m);
-                let rates = Self::fill_rates(q_c, trig, &q_c_dot, &dq_c, params);
-                // B Q = 0 along the motion: B_p Ṁ = Ḃ Q for Q̇ = [0; −Ṁ], and
-                // J̇_c = Ẇ Q − W_p Ṁ.
-                let m_dot = qr.solve(&rates.b_q);
-                (rates.w_q - c.w_p * m_dot, q_p_dot)
-            }
-        };
-        let out = Differential {
+        let mut out = Differential {
             dqp_dqa: -m,
-            jacobian,
-            jacobian_dot,
-            q_p_dot,
+            jacobian: c.w_a - c.w_p * m,
+            jacobian_dot: SMatrix::zeros(),
+            q_p_dot: SVector::zeros(),
+            actuation: Actuation::free(),
         };
+        // −(I − B_p B_p⁺) Ḃ Q q̇_a: what the closure's second order asks of
+        // redundant actuators.
+        let mut drift = SVector::<T, R>::zeros();
+        if let Some(q_a_dot) = q_a_dot {
+            let q_p_dot = -(m * q_a_dot);
+            let q_c_dot = Self::compose_joints(q_a_dot, &q_p_dot);
+            let dq_c = Self::joint_columns(&out.dqp_dqa);
+            let rates = Self::fill_rates(q_c, trig, &q_c_dot, &dq_c, params);
+            // B Q = 0 along the motion: B_p Ṁ = Ḃ Q for Q̇ = [0; −Ṁ], and
+            // J̇_c = Ẇ Q − W_p Ṁ.
+            let m_dot = qr.solve(&rates.b_q);
+            out.jacobian_dot = rates.w_q - c.w_p * m_dot;
+            out.q_p_dot = q_p_dot;
+            if R > NP {
+                drift = (c.b_p * m_dot - rates.b_q) * q_a_dot;
+            }
+        }
+        if R > NP {
+            out.actuation = admissible(&c.b_a, &c.b_p, &m, &c.residual, &drift, q_a_ddot);
+        }
         check_finite(out.jacobian.as_slice(), Input::Parameters)?;
         Ok(out)
     }

@@ -1,5 +1,6 @@
 //! Forward kinematics: Newton on the closure from a guess of the passive
-//! joints (docs/math.md, "Forward kinematics"), bounded, with a typed
+//! joints (docs/math.md, "Forward kinematics"), Gauss-Newton in least
+//! squares when the actuators are redundant, bounded, with a typed
 //! outcome.
 
 use nalgebra::{RealField, SMatrix, SVector};
@@ -50,6 +51,14 @@ pub enum FkStatus {
     /// the sign of `det B_p` flipped (only from
     /// [`Kinematics::forward_kinematics_tracking`](crate::Kinematics::forward_kinematics_tracking)).
     AssemblyModeChanged,
+    /// The actuator values are inconsistent: with more actuators than
+    /// degrees of freedom (closure equations outnumbering the passive
+    /// joints), no passive joints close the loop at these `q_a` to the
+    /// tolerance. The answer is the least-squares one, where the
+    /// Gauss-Newton step has stopped (the part of the residual it can still
+    /// reduce, `‖B_p Δq_p‖`, is within the tolerance), and `residual` is
+    /// how far it is from closing.
+    Inconsistent,
 }
 
 /// The answer of forward kinematics, with how it was reached.
@@ -185,6 +194,12 @@ where
                 // Newton step exists.
                 check_finite(c.b_p.as_slice(), Input::Parameters)?;
                 break FkStatus::Singular;
+            }
+            // With more equations than unknowns, the step stops where the
+            // residual is orthogonal to the columns of B_p: the least-squares
+            // answer, which closes the loop only if the actuators agree.
+            if R > NP && (c.b_p * step).norm() <= options.tolerance {
+                break FkStatus::Inconsistent;
             }
             for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
                 if let Some(slot) = self.q_c.get_mut(at) {

@@ -211,7 +211,8 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
 /// With `R` closure equations for `NP` passive joints and `NA` actuators,
 /// the passive joints are determined only if `R ≥ NP`, and the platform
 /// has `NA − (R − NP)` degrees of freedom, which must cover the task rows.
-/// `R > NP` is redundant actuation, not solved yet.
+/// `R > NP` is redundant actuation: more actuators than degrees of
+/// freedom, which the runtime solves in least squares and reports.
 fn checks(decl: &MechanismDecl, name: &str, pv: &TokenStream) -> TokenStream {
     let mechanism = &decl.name;
     let m = Literal::usize_unsuffixed(decl.space.task_rows());
@@ -230,15 +231,6 @@ fn checks(decl: &MechanismDecl, name: &str, pv: &TokenStream) -> TokenStream {
             .text(#name).text(": ").number(equations).text(" closure equations for ").number(passive)
             .text(" passive joints (each leg after the first closes on the ").number(rows)
             .text(" closure rows), so the passive joints are not determined")
-        },
-    );
-    let redundant = fail(
-        closure_span,
-        quote! {
-            .text(#name).text(": ").number(equations).text(" closure equations for ").number(passive)
-            .text(" passive joints: the ").number(active).text(" actuators are redundant, ")
-            .number(freedom).text(if freedom == 1 { " degree" } else { " degrees" })
-            .text(" of freedom, which this version does not solve")
         },
     );
     let too_few = fail(
@@ -279,15 +271,6 @@ fn checks(decl: &MechanismDecl, name: &str, pv: &TokenStream) -> TokenStream {
             #counts
             if space_ok && equations >= passive && freedom < task {
                 #too_few
-            }
-        };
-    });
-    out.extend(quote_spanned! {closure_span=>
-        #[allow(unused_variables)]
-        const _: () = {
-            #counts
-            if space_ok && equations > passive && freedom >= task {
-                #redundant
             }
         };
     });
