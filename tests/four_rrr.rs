@@ -127,7 +127,7 @@ fn inconsistent_motor_angles_are_reported_with_their_least_squares_pose() {
         let x = random_pose(&mut rng);
         let consistent = motors(&x);
         let d = FourRrr::differential(&fk(&consistent).q_c, None, &params, 1e-8).expect("regular");
-        let p = d.actuation.forbidden;
+        let p = d.actuation.expect("redundant").forbidden;
         // One millirad of disagreement, in the direction that opens the loop.
         let dir = Vector4::from_fn(|_, _| rng.uniform(-1.0, 1.0));
         let forbidden = (p * dir).normalize() * 1e-3;
@@ -154,7 +154,7 @@ fn inconsistent_motor_angles_are_reported_with_their_least_squares_pose() {
         // The actuation's correction takes the motors back to agreement to
         // first order: what is left is second order in the millirad.
         let back = FourRrr::differential(&out.q_c, None, &params, 1e-8).expect("regular");
-        let corrected = q_a + back.actuation.position_correction;
+        let corrected = q_a + back.actuation.expect("redundant").position_correction;
         let again = FourRrr::forward_kinematics(
             &corrected,
             &FourRrr::passive(&out.q_c),
@@ -194,8 +194,8 @@ fn jacobians_hold_along_every_motion_that_keeps_the_loop_closed() {
         let (q_dot, q_ddot) = motor_rates(&x, &v, &zero, h);
         let q_c = fk(&motors(&x)).q_c;
         let d = FourRrr::differential(&q_c, Some(&q_dot), &params, 1e-8).expect("regular");
-        let a = &d.actuation;
-        assert_eq!(a.degrees_of_freedom, 3);
+        let a = d.actuation.expect("redundant");
+        assert_eq!((a.degrees_of_freedom, d.degrees_of_freedom()), (3, 3));
         // The projector has rank one (one redundant actuator), and the
         // motion's rates are out of it.
         assert!((a.forbidden.trace() - 1.0).abs() < 1e-12);
@@ -247,7 +247,7 @@ fn the_jacobian_is_that_of_forward_kinematics_in_least_squares() {
         let q_c = fk(&motors(&x)).q_c;
         let d = FourRrr::differential(&q_c, None, &params, 1e-8).expect("regular");
         let dir = Vector4::from_fn(|_, _| rng.uniform(-1.0, 1.0));
-        let q_dot = (Matrix4::identity() - d.actuation.forbidden) * dir;
+        let q_dot = (Matrix4::identity() - d.actuation.expect("redundant").forbidden) * dir;
         let at = |s: f64| {
             FourRrr::forward_kinematics(
                 &(FourRrr::active(&q_c) + q_dot * s),
@@ -288,10 +288,10 @@ fn motor_torques_hold_the_wrench_by_virtual_work_and_the_preload_is_internal() {
         // and does not reach the platform; the wrench's torques have
         // minimum norm (no internal part).
         let internal = preloaded - tau;
-        assert!((internal - d.actuation.forbidden * preload).amax() < 1e-9);
+        assert!((internal - d.actuation.expect("redundant").forbidden * preload).amax() < 1e-9);
         assert!((inverse.internal * tau).amax() < 1e-9 * tau.amax().max(1.0));
         // A preload along the forbidden direction is kept whole.
-        let antagonistic = d.actuation.forbidden * preload;
+        let antagonistic = d.actuation.expect("redundant").forbidden * preload;
         let kept = inverse.torques(&Vector3::zeros(), &antagonistic);
         assert!((kept - antagonistic).amax() < 1e-9 * antagonistic.amax().max(1.0));
     }

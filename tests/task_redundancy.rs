@@ -225,4 +225,14 @@ fn the_example_keeps_away_from_the_singularities_the_plain_loop_meets() {
         "{guided_margin} {guided_error}"
     );
     assert!(plain_error > 10.0 * guided_error);
+    // What `--json` prints is the same summary.
+    let j = example::json(&plain, &guided);
+    assert_eq!(j["runs"][0]["min_sigma_min_b_p"], plain_margin);
+    assert_eq!(j["runs"][1]["max_task_error_m"], guided_error);
+    assert_eq!(j["runs"][1]["cycles"], guided.len());
+    let phi = |run: usize, end: usize| j["runs"][run]["phi_range_rad"][end].as_f64();
+    assert!(
+        phi(1, 0).zip(phi(1, 1)).is_some_and(|(lo, hi)| lo < hi),
+        "{j}"
+    );
 }

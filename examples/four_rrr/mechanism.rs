@@ -64,6 +64,7 @@ pub(crate) fn params() -> FourRrrParams<f64> {
 
 /// A pose in the workspace for each point of `[0, 1]³`: `x, y` within
 /// ±0.15 m, `φ` within ±0.3 rad.
+#[allow(dead_code)]
 pub(crate) fn pose(u: [f64; 3]) -> PlanarPose<f64> {
     PlanarPose::new(
         0.15 * (2.0 * u[0] - 1.0),
@@ -110,4 +111,20 @@ pub(crate) fn motor_angles(pose: &PlanarPose<f64>) -> Option<Vector4<f64>> {
         out[j] = d.y.atan2(d.x) - half;
     }
     Some(out)
+}
+
+kinematics::mechanism! {
+    /// The same robot without its fourth leg: the 3-RRR the fourth
+    /// actuator is added to, for comparison.
+    pub planar mechanism ThreeOfFour {
+        legs: Rrr, Rrr, Rrr;
+        task: x, y, phi;
+    }
+}
+
+/// The first three legs' parameters.
+#[allow(dead_code)]
+pub(crate) fn three_params() -> ThreeOfFourParams<f64> {
+    let p = params();
+    ThreeOfFourParams(p.0, p.1, p.2)
 }

@@ -6,6 +6,8 @@
 //! objective, drawn side by side.
 //!
 //! `cargo run --release --example task_redundant [output directory]`
+//! draws them; `cargo run --release --example task_redundant -- --json`
+//! prints the runs' numbers as JSON instead.
 
 #[path = "../three_rpr/legs.rs"]
 #[allow(dead_code)]
@@ -335,14 +337,60 @@ fn legend<'a, 'b: 'a, CT: plotters::coord::CoordTranslate>(
     Ok(())
 }
 
+/// Each run's numbers: the smallest `σ_min(B_p)` and the largest task
+/// error after the first 0.1 s, and the range `φ` swept.
+pub(crate) fn json(plain: &[Sample], guided: &[Sample]) -> serde_json::Value {
+    let runs: Vec<serde_json::Value> = [
+        ("none", plain),
+        ("up the gradient of sigma_min(B_p)", guided),
+    ]
+    .iter()
+    .map(|(objective, samples)| {
+        let (margin, error) = summary(samples);
+        let (lo, hi) = samples
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
+                (lo.min(s.phi), hi.max(s.phi))
+            });
+        serde_json::json!({
+            "objective": objective,
+            "cycles": samples.len(),
+            "min_sigma_min_b_p": margin,
+            "max_task_error_m": error,
+            "phi_range_rad": [lo, hi],
+        })
+    })
+    .collect();
+    serde_json::json!({
+        "mechanism": "3-RPR",
+        "closure_rows": ["x", "y", "phi"],
+        "task_rows": ["x", "y"],
+        "cycle_s": DT,
+        "seconds": SECONDS,
+        "reference": "circle of radius 0.2 m about (1.5, 1.2) m, once in 4 s",
+        "runs": runs,
+    })
+}
+
 fn main() {
-    let dir = std::env::args()
-        .nth(1)
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let json_out = args.iter().any(|a| a == "--json");
+    let dir = args
+        .iter()
+        .find(|a| !a.starts_with("--"))
+        .cloned()
         .unwrap_or_else(|| "examples/pictures".to_string());
     let (plain, guided) = match (run(false), run(true)) {
         (Ok(p), Ok(g)) => (p, g),
         (Err(e), _) | (_, Err(e)) => return eprintln!("the loop stopped: {e}"),
     };
+    if json_out {
+        match serde_json::to_string_pretty(&json(&plain, &guided)) {
+            Ok(s) => println!("{s}"),
+            Err(e) => eprintln!("could not format the report: {e}"),
+        }
+        return;
+    }
     for (name, samples) in [
         ("φ free, no objective", &plain),
         ("φ up the gradient of σ_min(B_p)", &guided),

@@ -120,8 +120,8 @@ pub trait Control<
             task_error::<Self, T, K, NC, NA, NP, R, NT>(reference, forward, options)?;
         let (mut correction, inverse) =
             inverse_block(&error, &j, &j_dot, options.damping, &options.weights)?;
-        if R > NP {
-            correct_actuation(&mut correction, &forward.differential.actuation);
+        if let Some(actuation) = &forward.differential.actuation {
+            correct_actuation(&mut correction, actuation);
         }
         Ok(ControlStep {
             correction,
@@ -160,11 +160,11 @@ pub trait Control<
         let (mut correction, inverse, svd) =
             inverse_block_svd(&error, &j, &j_dot, options.damping, &options.weights)?;
         let mut n = null_space_of(&svd, T::default_epsilon().sqrt());
-        if R > NP {
+        if let Some(actuation) = &forward.differential.actuation {
             // The null space of J_T N holds the forbidden rates, P, which the
             // free motion must not take.
-            n -= forward.differential.actuation.forbidden;
-            correct_actuation(&mut correction, &forward.differential.actuation);
+            n -= actuation.forbidden;
+            correct_actuation(&mut correction, actuation);
         }
         correction.dq_dot += n * (secondary.q_dot - state.q_dot);
         correction.dq_ddot += n * (secondary.q_ddot - state.q_ddot);
@@ -265,8 +265,7 @@ where
     };
     let d = &forward.differential;
     let mut j = task_rows(&d.jacobian, task);
-    if R > NP {
-        let a = &d.actuation;
+    if let Some(a) = &d.actuation {
         error.dx -= j * a.position_correction;
         error.dx_ddot -= j * a.acceleration_correction;
         j *= SMatrix::<T, NA, NA>::identity() - a.forbidden;

@@ -25,16 +25,15 @@ pub struct Differential<T, const K: usize, const NA: usize, const NP: usize> {
     pub jacobian_dot: SMatrix<T, K, NA>,
     /// `q̇_p = ∂q_p/∂q_a q̇_a` (zero when no `q̇_a` was given).
     pub q_p_dot: SVector<T, NP>,
-    /// Which actuator motions keep the loop closed: all of them unless the
-    /// actuators are redundant.
-    pub actuation: Actuation<T, NA>,
+    /// Which actuator motions keep the loop closed, when the actuators are
+    /// redundant (more of them than degrees of freedom); `None` when every
+    /// actuator motion does.
+    pub actuation: Option<Actuation<T, NA>>,
 }
 
-/// The actuator motions that keep the loop closed (docs/math.md,
-/// "Redundant actuation"). With no more actuators than degrees of freedom
-/// they all do: `P` and the corrections are zero. With redundant
-/// actuators, only those in a subspace do, and the actuator values
-/// themselves must agree.
+/// The actuator motions that keep the loop closed when the actuators are
+/// redundant (docs/math.md, "Redundant actuation"): only those in a
+/// subspace do, and the actuator values themselves must agree.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Actuation<T, const NA: usize> {
     /// `P`: the orthogonal projector onto the actuator rates that would
@@ -53,18 +52,6 @@ pub struct Actuation<T, const NA: usize> {
     /// The mechanism's degrees of freedom here: `NA` less the rank of the
     /// actuators' closure constraint `C` (`NA − (R − NP)` in general).
     pub degrees_of_freedom: usize,
-}
-
-impl<T: RealField + Copy, const NA: usize> Actuation<T, NA> {
-    /// Every actuator motion keeps the loop closed.
-    pub fn free() -> Self {
-        Actuation {
-            forbidden: SMatrix::zeros(),
-            position_correction: SVector::zeros(),
-            acceleration_correction: SVector::zeros(),
-            degrees_of_freedom: NA,
-        }
-    }
 }
 
 /// The admissible actuator motions of a redundantly actuated closure
@@ -111,7 +98,8 @@ pub struct InverseJacobian<T, const K: usize, const NA: usize> {
     /// actuated on all its degrees of freedom and no more; exact for
     /// every `ẋ` the mechanism can make.
     pub matrix: SMatrix<T, NA, K>,
-    /// `A = J_c N`: `J_c` on the admissible actuator rates.
+    /// `A = J_c N`: `J_c` on the admissible actuator rates (`J_c` unless
+    /// the actuators are redundant).
     pub admissible_jacobian: SMatrix<T, K, NA>,
     /// `I − A⁺A`: the projector onto the actuator torques that do no work
     /// on any admissible motion (internal forces, the antagonistic preload
@@ -124,6 +112,12 @@ pub struct InverseJacobian<T, const K: usize, const NA: usize> {
 impl<T: RealField + Copy, const K: usize, const NA: usize, const NP: usize>
     Differential<T, K, NA, NP>
 {
+    /// The mechanism's degrees of freedom at this configuration: `NA`
+    /// unless the actuators are redundant.
+    pub fn degrees_of_freedom(&self) -> usize {
+        self.actuation.map_or(NA, |a| a.degrees_of_freedom)
+    }
+
     /// The inverse Jacobian, or `Singular` when `A = J_c N` has a singular
     /// value, of the `min(K, degrees of freedom)` that must not vanish,
     /// under `singular_threshold` (a Type I singularity).
@@ -132,10 +126,14 @@ impl<T: RealField + Copy, const K: usize, const NA: usize, const NP: usize>
         singular_threshold: T,
     ) -> Result<InverseJacobian<T, K, NA>, KinematicsError<T>> {
         check_finite(self.jacobian.as_slice(), Input::JointValues)?;
-        let admissible = SMatrix::<T, NA, NA>::identity() - self.actuation.forbidden;
-        let a = self.jacobian * admissible;
+        let a = match &self.actuation {
+            Some(actuation) => {
+                self.jacobian * (SMatrix::<T, NA, NA>::identity() - actuation.forbidden)
+            }
+            None => self.jacobian,
+        };
         let svd = Svd::new(a);
-        let rank = K.min(self.actuation.degrees_of_freedom);
+        let rank = K.min(self.degrees_of_freedom());
         let sigma_min = match rank {
             0 => T::zero(),
             r => svd.singular_values[r - 1],

@@ -5,7 +5,7 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use super::differential::{Actuation, admissible};
+use super::differential::admissible;
 use super::{Closure, ClosureRates, Differential, Mechanism};
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::leg::{IkOptions, JointTrig, LegConditioning, LegsIk, select};
@@ -183,7 +183,7 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
             jacobian: c.w_a - c.w_p * m,
             jacobian_dot: SMatrix::zeros(),
             q_p_dot: SVector::zeros(),
-            actuation: Actuation::free(),
+            actuation: None,
         };
         // −(I − B_p B_p⁺) Ḃ Q q̇_a: what the closure's second order asks of
         // redundant actuators.
@@ -203,7 +203,14 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
             }
         }
         if R > NP {
-            out.actuation = admissible(&c.b_a, &c.b_p, &m, &c.residual, &drift, q_a_ddot);
+            out.actuation = Some(admissible(
+                &c.b_a,
+                &c.b_p,
+                &m,
+                &c.residual,
+                &drift,
+                q_a_ddot,
+            ));
         }
         check_finite(out.jacobian.as_slice(), Input::Parameters)?;
         Ok(out)
