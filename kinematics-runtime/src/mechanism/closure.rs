@@ -113,6 +113,7 @@ impl<T: RealField + Copy, P, const K: usize, const NA: usize, const NP: usize, c
     /// All zeros at `pose`: what [`add_leg`](Closure::add_leg) fills.
     /// The blocks that the closure's structure leaves zero stay so, so a
     /// closure can be filled again in place at the next configuration.
+    #[inline]
     pub fn zeroed(pose: P) -> Self {
         Closure {
             pose,
