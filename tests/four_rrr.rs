@@ -399,3 +399,83 @@ fn out_of_reach_and_non_finite_inputs_are_typed() {
         "{err:?}"
     );
 }
+
+#[test]
+fn loss_of_rank_is_typed_with_sigma_min() {
+    let params = params();
+    // Type II: turned about its centre, the symmetric platform reaches the
+    // angle at which every distal link points at the centre (found here by
+    // bisection on leg 1's), and the platform turns with the motors locked.
+    let pointing = |phi: f64| {
+        let x = PlanarPose::new(0.0, 0.0, phi);
+        let a = corner(0);
+        let theta = motors(&x)[0];
+        let base = nalgebra::Vector2::new(a.cos(), a.sin()) * BASE_RADIUS;
+        let elbow = base + nalgebra::Vector2::new(theta.cos(), theta.sin()) * LINK;
+        let (s, c) = phi.sin_cos();
+        let local = nalgebra::Vector2::new(a.cos(), a.sin()) * PLATFORM_RADIUS;
+        let joint = nalgebra::Vector2::new(c * local.x - s * local.y, s * local.x + c * local.y);
+        let link = joint - elbow;
+        link.x * joint.y - link.y * joint.x
+    };
+    let (mut lo, mut hi) = (0.4, 0.9);
+    assert!(pointing(lo) * pointing(hi) < 0.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if pointing(lo) * pointing(mid) <= 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let x = PlanarPose::new(0.0, 0.0, 0.5 * (lo + hi));
+    // At the pose itself, B_p has lost rank; forward kinematics, which near
+    // there moves along the curve of closed poses, lands within a few 1e-8
+    // of it and says so with a threshold over that.
+    let ik =
+        FourRrr::inverse_kinematics(&x, &seed(), &params, &IkOptions::default()).expect("finite");
+    let at = FourRrr::singularities(&ik.q_c, &params).type_two.sigma_min;
+    assert!(at < 1e-9, "σ_min(B_p) = {at}");
+    let err = FourRrr::differential(&ik.q_c, None, &params, 1e-8);
+    assert!(
+        matches!(err, Err(KinematicsError::Singular { sigma_min, .. }) if sigma_min < 1e-9),
+        "{err:?}"
+    );
+    let options = FkOptions {
+        singular_threshold: 1e-6,
+        ..FkOptions::default()
+    };
+    let fk =
+        FourRrr::forward_kinematics(&motors(&x), &FourRrr::passive(&ik.q_c), &params, &options)
+            .expect("finite");
+    assert_eq!(fk.status, FkStatus::Singular, "{fk:?}");
+    assert!(fk.sigma_min.is_some_and(|s| s < 1e-6), "{fk:?}");
+
+    // Type I: leg 1 stretched (its links in line), so no motor speed moves
+    // the platform joint along the leg: the inverse Jacobian does not
+    // exist there, and the closer to it, the smaller σ_min of `J_c N`.
+    let reach = (2.0 * LINK - (BASE_RADIUS - PLATFORM_RADIUS)) / 2f64.sqrt();
+    let regular = FourRrr::differential(&ik_at(-0.5 * reach), None, &params, 1e-8)
+        .expect("regular")
+        .inverse_jacobian(1e-3);
+    assert!(regular.is_ok(), "{regular:?}");
+    let stretched = FourRrr::differential(&ik_at(-(reach - 1e-9)), None, &params, 1e-8)
+        .expect("B_p regular")
+        .inverse_jacobian(1e-3);
+    assert!(
+        matches!(stretched, Err(KinematicsError::Singular { sigma_min, threshold }) if sigma_min < 1e-3 && threshold == 1e-3),
+        "{stretched:?}"
+    );
+}
+
+/// The joints at the level pose `(s, s, 0)`, by inverse kinematics.
+fn ik_at(s: f64) -> FourRrrJoints<f64> {
+    let x = PlanarPose::new(s, s, 0.0);
+    let ik =
+        FourRrr::inverse_kinematics(&x, &seed(), &params(), &IkOptions::default()).expect("finite");
+    assert!(
+        matches!(ik.status, IkStatus::Converged | IkStatus::Singular { .. }),
+        "{ik:?}"
+    );
+    ik.q_c
+}

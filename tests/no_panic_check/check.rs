@@ -1,8 +1,8 @@
 //! Every closed-loop entry point a controller calls each cycle, in `f64`
-//! on the general 3-RPR, marked `#[no_panic]`: if any can panic, linking
-//! this binary fails and names it.
+//! on the general 3-RPR and on the redundantly actuated 4-RRR, marked
+//! `#[no_panic]`: if any can panic, linking this binary fails and names it.
 
-use kinematics::__private::nalgebra::{SVector, Vector3};
+use kinematics::__private::nalgebra::{SVector, Vector3, Vector4};
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
 use kinematics::{Control, FkOptions, IkOptions, Kinematics, Leg, PlanarPose};
 use no_panic::no_panic;
@@ -13,6 +13,12 @@ use no_panic::no_panic;
 mod legs;
 use legs::{Rpr, RprParams, ThreeRpr, ThreeRprJointState, ThreeRprJoints, ThreeRprParams};
 use legs::{ThreeRprControlOptions, ThreeRprReference};
+
+// The 4-RRR, as its example declares it.
+#[path = "../../examples/four_rrr/mechanism.rs"]
+#[allow(dead_code)]
+mod four_rrr;
+use four_rrr::{FourRrr, FourRrrControlOptions, FourRrrJoints, FourRrrParams, FourRrrReference};
 
 #[no_panic]
 fn leg(q: &Vector3<f64>, p: &RprParams<f64>) -> f64 {
@@ -88,6 +94,36 @@ fn tracked(
     }
 }
 
+#[no_panic]
+fn redundant_forward(q_a: &Vector4<f64>, q_p: &SVector<f64, 8>, p: &FourRrrParams<f64>) -> f64 {
+    FourRrr::forward_kinematics(q_a, q_p, p, &FkOptions::default())
+        .map_or(f64::NAN, |fk| fk.residual)
+}
+
+#[no_panic]
+fn redundant_statics(
+    q_c: &FourRrrJoints<f64>,
+    rates: &Vector4<f64>,
+    p: &FourRrrParams<f64>,
+) -> f64 {
+    match FourRrr::differential(q_c, Some(rates), p, 1e-8).and_then(|d| d.inverse_jacobian(1e-8)) {
+        Ok(inverse) => inverse.torques(&Vector3::repeat(1.0), rates).sum(),
+        Err(_) => f64::NAN,
+    }
+}
+
+#[no_panic]
+fn redundant_step(
+    reference: &FourRrrReference<f64>,
+    state: &JointState<f64, 4>,
+    q_c: &FourRrrJoints<f64>,
+    p: &FourRrrParams<f64>,
+    options: &FourRrrControlOptions<f64>,
+) -> f64 {
+    FourRrr::control_step(reference, state, q_c, p, options)
+        .map_or(f64::NAN, |s| s.correction.dq_ddot.sum())
+}
+
 fn main() {
     // Inputs the optimiser cannot see through.
     let n = std::env::args().count() as f64;
@@ -119,8 +155,25 @@ fn main() {
         q_dot: q,
         q_ddot: q,
     };
+    let redundant = {
+        let p = four_rrr::params();
+        let q = Vector4::repeat(n);
+        let q_c = SVector::<f64, 12>::repeat(n);
+        let options = ControlOptions {
+            weights: FourRrr::task_weights(0.25),
+            ..options
+        };
+        let state = JointState {
+            q,
+            q_dot: q,
+            q_ddot: q,
+        };
+        redundant_forward(&q, &SVector::repeat(n), &p)
+            + redundant_statics(&q_c, &q, &p)
+            + redundant_step(&reference, &state, &q_c, &p, &options)
+    };
     println!(
-        "{} {} {} {} {} {} {} {} {}",
+        "{} {} {} {} {} {} {} {} {} {redundant}",
         leg(&q, &p.0),
         forward(&q, &SVector::repeat(n), &p),
         differential(&q_c, &q, &p),
