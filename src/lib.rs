@@ -184,7 +184,7 @@
 //! A five-bar: two arms closing on the position of their common joint.
 //!
 //! ```
-//! use kinematics::{FkOptions, FkStatus, IkOptions, Kinematics, PlanarPose};
+//! use kinematics::{DifferentialOptions, FkOptions, FkStatus, IkOptions, Kinematics, PlanarPose};
 //!
 //! kinematics::leg! {
 //!     planar leg Arm {
@@ -212,7 +212,7 @@
 //! let fk = FiveBar::forward_kinematics(&ik.q_a, &FiveBar::passive(&ik.q_c), &params, &FkOptions::default())?;
 //! assert_eq!(fk.status, FkStatus::Converged);
 //! assert!((fk.pose.y - 1.5).abs() < 1e-10);
-//! let d = FiveBar::differential(&fk.q_c, None, &params, 1e-8)?;
+//! let d = FiveBar::differential(&fk.q_c, None, &params, &DifferentialOptions::default())?;
 //! assert_eq!(d.jacobian.shape(), (2, 2)); // J_c: (ẋ, ẏ) from the two shoulders
 //! # Ok(())
 //! # }

@@ -5,6 +5,7 @@
 mod common;
 
 use common::Rng;
+use kinematics::DifferentialOptions;
 use kinematics::control::{
     ControlOptions, Damping, JointState, OperationalError, Reference, TaskWeights, clamp,
     damped_inverse, inverse_block,
@@ -51,8 +52,13 @@ fn n2_after_n1_returns_the_joint_errors() {
             rng.uniform(0.2, 0.5),
         );
         let q_c = q_c_at(&pose);
-        let d =
-            ThreeRpr::differential(&q_c, Some(&random_v3(&mut rng, 1.0)), &params(), 1e-8).unwrap();
+        let d = ThreeRpr::differential(
+            &q_c,
+            Some(&random_v3(&mut rng, 1.0)),
+            &params(),
+            &DifferentialOptions::default(),
+        )
+        .unwrap();
         let (dq, dq_dot, dq_ddot) = (
             random_v3(&mut rng, 0.1),
             random_v3(&mut rng, 0.1),
@@ -176,7 +182,7 @@ fn the_papers_3_2_block_is_wrong_and_the_corrected_one_is_right() {
             &FkOptions::default(),
         )
         .unwrap();
-        ThreeRpr::differential(&fk.q_c, Some(&v), &params, 1e-8).unwrap()
+        ThreeRpr::differential(&fk.q_c, Some(&v), &params, &DifferentialOptions::default()).unwrap()
     };
     let h = 1e-5;
     let dx_dot = |t: f64| at(t).jacobian * (a + b * t);
@@ -234,7 +240,8 @@ fn torque_mapping_satisfies_virtual_work() {
             rng.uniform(0.2, 0.5),
         );
         let q_c = q_c_at(&pose);
-        let d = ThreeRpr::differential(&q_c, None, &params, 1e-8).unwrap();
+        let d =
+            ThreeRpr::differential(&q_c, None, &params, &DifferentialOptions::default()).unwrap();
         let tau_a = random_v3(&mut rng, 10.0);
         let tau_p = SVector::<f64, 6>::from_fn(|_, _| rng.uniform(-10.0, 10.0));
         let q_a_dot = random_v3(&mut rng, 1.0);
@@ -339,7 +346,13 @@ fn assert_matches_separate_calls(block: &Block, previous: &Block, state: &ThreeR
     )
     .unwrap();
     assert!((fk.q_c - block.fk.q_c).amax() < 1e-10);
-    let d = ThreeRpr::differential(&block.fk.q_c, Some(&state.q_dot), &params, 1e-8).unwrap();
+    let d = ThreeRpr::differential(
+        &block.fk.q_c,
+        Some(&state.q_dot),
+        &params,
+        &DifferentialOptions::default(),
+    )
+    .unwrap();
     assert!((d.jacobian - block.differential.jacobian).amax() < 1e-12);
     assert!((d.jacobian_dot - block.differential.jacobian_dot).amax() < 1e-12);
     assert!((d.dqp_dqa - block.differential.dqp_dqa).amax() < 1e-12);
@@ -482,7 +495,7 @@ fn tracker_keeps_the_last_answer_after_a_failed_cycle() {
     assert_eq!(
         tracker.step(&bad, &params, &options).unwrap_err(),
         KinematicsError::NonFinite {
-            input: kinematics::Input::JointRates,
+            input: kinematics::Input::ActiveRates,
             index: 1,
         }
     );
@@ -490,13 +503,15 @@ fn tracker_keeps_the_last_answer_after_a_failed_cycle() {
     // Geometry that is not finite: found by the legs' poses, mid-cycle.
     let mut broken = params;
     broken.1.px = f64::INFINITY;
-    assert!(matches!(
-        tracker.step(&trajectory_state(1), &broken, &options),
-        Err(KinematicsError::NonFinite {
-            input: kinematics::Input::Parameters,
-            ..
-        })
-    ));
+    assert_eq!(
+        tracker
+            .step(&trajectory_state(1), &broken, &options)
+            .unwrap_err(),
+        KinematicsError::NonFinite {
+            input: kinematics::Input::Parameter { leg: 1, name: "px" },
+            index: 0,
+        }
+    );
     assert_eq!(tracker.block(), &last);
     // The next good cycle starts from the last answer, its sines and
     // cosines computed afresh (the failed cycle left the workspace at

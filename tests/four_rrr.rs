@@ -15,6 +15,7 @@ mod four_rrr;
 
 use common::Rng;
 use four_rrr::*;
+use kinematics::DifferentialOptions;
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
 use kinematics::{
     Control, FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, KinematicsError, PlanarPose,
@@ -126,7 +127,13 @@ fn inconsistent_motor_angles_are_reported_with_their_least_squares_pose() {
     for _ in 0..POSES / 10 {
         let x = random_pose(&mut rng);
         let consistent = motors(&x);
-        let d = FourRrr::differential(&fk(&consistent).q_c, None, &params, 1e-8).expect("regular");
+        let d = FourRrr::differential(
+            &fk(&consistent).q_c,
+            None,
+            &params,
+            &DifferentialOptions::default(),
+        )
+        .expect("regular");
         let p = d.actuation.expect("redundant").forbidden;
         // One millirad of disagreement, in the direction that opens the loop.
         let dir = Vector4::from_fn(|_, _| rng.uniform(-1.0, 1.0));
@@ -153,7 +160,8 @@ fn inconsistent_motor_angles_are_reported_with_their_least_squares_pose() {
         assert!(pose_error(&out.pose, &x) < 1e-2);
         // The actuation's correction takes the motors back to agreement to
         // first order: what is left is second order in the millirad.
-        let back = FourRrr::differential(&out.q_c, None, &params, 1e-8).expect("regular");
+        let back = FourRrr::differential(&out.q_c, None, &params, &DifferentialOptions::default())
+            .expect("regular");
         let corrected = q_a + back.actuation.expect("redundant").position_correction;
         let again = FourRrr::forward_kinematics(
             &corrected,
@@ -193,7 +201,8 @@ fn jacobians_hold_along_every_motion_that_keeps_the_loop_closed() {
         let zero = Vector3::zeros();
         let (q_dot, q_ddot) = motor_rates(&x, &v, &zero, h);
         let q_c = fk(&motors(&x)).q_c;
-        let d = FourRrr::differential(&q_c, Some(&q_dot), &params, 1e-8).expect("regular");
+        let d = FourRrr::differential(&q_c, Some(&q_dot), &params, &DifferentialOptions::default())
+            .expect("regular");
         let a = d.actuation.expect("redundant");
         assert_eq!((a.degrees_of_freedom, d.degrees_of_freedom()), (3, 3));
         // The projector has rank one (one redundant actuator), and the
@@ -206,7 +215,9 @@ fn jacobians_hold_along_every_motion_that_keeps_the_loop_closed() {
         );
         // ẋ = J_c q̇_a, and J_inv ẋ = q̇_a.
         assert!((d.jacobian * q_dot - v).amax() < 1e-7, "{x:?}");
-        let inverse = d.inverse_jacobian(1e-8).expect("regular");
+        let inverse = d
+            .inverse_jacobian(&DifferentialOptions::default())
+            .expect("regular");
         assert!((inverse.matrix * v - q_dot).amax() < 1e-7, "{x:?}");
         // ẍ = 0 along the line: J_c q̈_a + J̇_c q̇_a = 0, and the
         // acceleration keeps the loop closed, P q̈_a = q̈_c.
@@ -223,7 +234,7 @@ fn jacobians_hold_along_every_motion_that_keeps_the_loop_closed() {
         // J̇_c q̇_a is the derivative of J_c along the motion.
         let jacobian_at = |t: f64| {
             let q_c = fk(&motors(&along(&x, &v, &zero, t))).q_c;
-            FourRrr::differential(&q_c, None, &params, 1e-8)
+            FourRrr::differential(&q_c, None, &params, &DifferentialOptions::default())
                 .expect("regular")
                 .jacobian
         };
@@ -245,7 +256,8 @@ fn the_jacobian_is_that_of_forward_kinematics_in_least_squares() {
     for _ in 0..POSES {
         let x = random_pose(&mut rng);
         let q_c = fk(&motors(&x)).q_c;
-        let d = FourRrr::differential(&q_c, None, &params, 1e-8).expect("regular");
+        let d = FourRrr::differential(&q_c, None, &params, &DifferentialOptions::default())
+            .expect("regular");
         let dir = Vector4::from_fn(|_, _| rng.uniform(-1.0, 1.0));
         let q_dot = (Matrix4::identity() - d.actuation.expect("redundant").forbidden) * dir;
         let at = |s: f64| {
@@ -272,8 +284,11 @@ fn motor_torques_hold_the_wrench_by_virtual_work_and_the_preload_is_internal() {
         let v = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0));
         let (q_dot, _) = motor_rates(&x, &v, &Vector3::zeros(), 1e-5);
         let q_c = fk(&motors(&x)).q_c;
-        let d = FourRrr::differential(&q_c, None, &params, 1e-8).expect("regular");
-        let inverse = d.inverse_jacobian(1e-8).expect("regular");
+        let d = FourRrr::differential(&q_c, None, &params, &DifferentialOptions::default())
+            .expect("regular");
+        let inverse = d
+            .inverse_jacobian(&DifferentialOptions::default())
+            .expect("regular");
         let wrench = Vector3::from_fn(|_, _| rng.uniform(-10.0, 10.0));
         let preload = Vector4::from_fn(|_, _| rng.uniform(-5.0, 5.0));
         let tau = inverse.torques(&wrench, &Vector4::zeros());
@@ -436,7 +451,7 @@ fn loss_of_rank_is_typed_with_sigma_min() {
         FourRrr::inverse_kinematics(&x, &seed(), &params, &IkOptions::default()).expect("finite");
     let at = FourRrr::singularities(&ik.q_c, &params).type_two.sigma_min;
     assert!(at < 1e-9, "σ_min(B_p) = {at}");
-    let err = FourRrr::differential(&ik.q_c, None, &params, 1e-8);
+    let err = FourRrr::differential(&ik.q_c, None, &params, &DifferentialOptions::default());
     assert!(
         matches!(err, Err(KinematicsError::Singular { sigma_min, .. }) if sigma_min < 1e-9),
         "{err:?}"
@@ -455,15 +470,29 @@ fn loss_of_rank_is_typed_with_sigma_min() {
     // the platform joint along the leg: the inverse Jacobian does not
     // exist there, and the closer to it, the smaller σ_min of `J_c N`.
     let reach = (2.0 * LINK - (BASE_RADIUS - PLATFORM_RADIUS)) / 2f64.sqrt();
-    let regular = FourRrr::differential(&ik_at(-0.5 * reach), None, &params, 1e-8)
-        .expect("regular")
-        .inverse_jacobian(1e-3);
+    let regular = FourRrr::differential(
+        &ik_at(-0.5 * reach),
+        None,
+        &params,
+        &DifferentialOptions::default(),
+    )
+    .expect("regular")
+    .inverse_jacobian(&DifferentialOptions {
+        singular_threshold: 1e-3,
+    });
     assert!(regular.is_ok(), "{regular:?}");
-    let stretched = FourRrr::differential(&ik_at(-(reach - 1e-9)), None, &params, 1e-8)
-        .expect("B_p regular")
-        .inverse_jacobian(1e-3);
+    let stretched = FourRrr::differential(
+        &ik_at(-(reach - 1e-9)),
+        None,
+        &params,
+        &DifferentialOptions::default(),
+    )
+    .expect("B_p regular")
+    .inverse_jacobian(&DifferentialOptions {
+        singular_threshold: 1e-3,
+    });
     assert!(
-        matches!(stretched, Err(KinematicsError::Singular { sigma_min, threshold }) if sigma_min < 1e-3 && threshold == 1e-3),
+        matches!(stretched, Err(KinematicsError::ActuationSingular { sigma_min, threshold }) if sigma_min < 1e-3 && threshold == 1e-3),
         "{stretched:?}"
     );
 }

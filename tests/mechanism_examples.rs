@@ -14,6 +14,7 @@ mod stewart;
 mod three_rrr;
 
 use common::{Rng, TestPose};
+use kinematics::DifferentialOptions;
 use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Kinematics};
 use nalgebra::{SMatrix, SVector};
 
@@ -86,7 +87,13 @@ where
             .max(M::pose_error(&target, &fk.pose).amax());
 
         let q_a_dot = SVector::<f64, NA>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
-        let d = M::differential(&fk.q_c, Some(&q_a_dot), params, 1e-8).unwrap();
+        let d = M::differential(
+            &fk.q_c,
+            Some(&q_a_dot),
+            params,
+            &DifferentialOptions::default(),
+        )
+        .unwrap();
         let solve = |q_a: &SVector<f64, NA>| {
             let fk = M::forward_kinematics(q_a, &M::passive(&fk.q_c), params, &fk_opts).unwrap();
             assert_eq!(fk.status, FkStatus::Converged);
@@ -103,9 +110,14 @@ where
         worst.jacobian = worst.jacobian.max((d.jacobian - fd).amax() / scale);
 
         let jacobian_at = |q_a: &SVector<f64, NA>| {
-            M::differential(&solve(q_a).q_c, None, params, 1e-8)
-                .unwrap()
-                .jacobian
+            M::differential(
+                &solve(q_a).q_c,
+                None,
+                params,
+                &DifferentialOptions::default(),
+            )
+            .unwrap()
+            .jacobian
         };
         let step = q_a_dot * h;
         let fd_dot = (jacobian_at(&(ik.q_a + step)) - jacobian_at(&(ik.q_a - step))) / (2.0 * h);

@@ -8,6 +8,7 @@ mod common;
 mod stewart;
 
 use common::Rng;
+use kinematics::DifferentialOptions;
 use kinematics::{
     FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, Mechanism, PlanarPose, Task,
 };
@@ -81,7 +82,13 @@ fn five_bar_of_two_leg_types_closes_on_x_and_y() {
         "{fk:?}"
     );
 
-    let d = FiveBar::differential(&fk.q_c, None, &FiveBarParams((), ()), 1e-8).unwrap();
+    let d = FiveBar::differential(
+        &fk.q_c,
+        None,
+        &FiveBarParams((), ()),
+        &DifferentialOptions::default(),
+    )
+    .unwrap();
     let h = 1e-6;
     let mut fd = SMatrix::<f64, 2, 2>::zeros();
     for i in 0..2 {
@@ -126,7 +133,8 @@ fn stewart_platform_ik_fk_round_trip_and_jacobian() {
 
         // J_c against central differences of the FK solve, angular rows
         // through the log map of the rotation.
-        let d = Stewart::differential(&fk.q_c, None, &params, 1e-8).unwrap();
+        let d =
+            Stewart::differential(&fk.q_c, None, &params, &DifferentialOptions::default()).unwrap();
         let mut fd = SMatrix::<f64, 6, 6>::zeros();
         for i in 0..6 {
             let mut e = SVector::<f64, 6>::zeros();

@@ -14,6 +14,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+use kinematics::DifferentialOptions;
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
 use kinematics::{Control, FkOptions, IkOptions, Kinematics, PlanarPose};
 use legs::ThreeRpr;
@@ -152,7 +153,7 @@ fn no_runtime_call_allocates() {
         &fk.q_c,
         Some(&SVector::repeat(0.01)),
         &stewart_params,
-        1e-8,
+        &DifferentialOptions::default(),
     ) else {
         panic!("Stewart J_c failed")
     };

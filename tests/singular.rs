@@ -17,6 +17,7 @@ mod stewart;
 #[allow(dead_code)]
 mod three_rrr;
 
+use kinematics::DifferentialOptions;
 use kinematics::linalg::Svd;
 use kinematics::{
     FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, KinematicsError, PlanarPose, SpatialPose,
@@ -66,7 +67,7 @@ fn stewart_platform_rotated_90_degrees_is_type_two_singular() {
             fk.q_c.iter().all(|v| v.is_finite()) && fk.pose.position.iter().all(|v| v.is_finite())
         );
         assert!(matches!(
-            Stewart::differential(&ik.q_c, None, &params, 1e-8),
+            Stewart::differential(&ik.q_c, None, &params, &DifferentialOptions::default()),
             Err(KinematicsError::Singular { sigma_min, .. }) if sigma_min < 1e-12
         ));
     }
@@ -78,7 +79,7 @@ fn stewart_platform_rotated_90_degrees_is_type_two_singular() {
     let ik = Stewart::inverse_kinematics(&pose, &seed(), &params, &IkOptions::default()).unwrap();
     let sigma = Stewart::singularities(&ik.q_c, &params).type_two.sigma_min;
     assert!((1e-3..1e-2).contains(&sigma), "σ_min at 89° = {sigma:e}");
-    assert!(Stewart::differential(&ik.q_c, None, &params, 1e-8).is_ok());
+    assert!(Stewart::differential(&ik.q_c, None, &params, &DifferentialOptions::default()).is_ok());
 }
 
 #[test]
@@ -123,7 +124,7 @@ fn three_rpr_type_two_pose_by_bisection() {
     let (r, _) = rank(closure.b_p, 1e-6);
     assert_eq!(r, 5);
     assert!(matches!(
-        ThreeRpr::differential(&q_c, None, &params, 1e-8),
+        ThreeRpr::differential(&q_c, None, &params, &DifferentialOptions::default()),
         Err(KinematicsError::Singular { .. })
     ));
     let fk = ThreeRpr::forward_kinematics(
@@ -209,7 +210,14 @@ fn crossing_a_type_two_singularity_is_reported_as_an_assembly_mode_change() {
     // silently (its pose parts from the IK poses once those cross over).
     let mut fk = first;
     for (_, q_c) in &joints[1..] {
-        let Ok(d) = ThreeRpr::differential(&fk.q_c, None, &params, 1e-12) else {
+        let Ok(d) = ThreeRpr::differential(
+            &fk.q_c,
+            None,
+            &params,
+            &DifferentialOptions {
+                singular_threshold: 1e-12,
+            },
+        ) else {
             break;
         };
         let next = ThreeRpr::forward_kinematics_tracking(

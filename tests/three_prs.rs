@@ -12,6 +12,7 @@ mod common;
 mod three_prs;
 
 use common::{Rng, TestPose};
+use kinematics::DifferentialOptions;
 use kinematics::control::{ControlOptions, Damping, Reference};
 use kinematics::{
     Control, FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, Mechanism, SpatialPose, Task,
@@ -84,7 +85,8 @@ fn the_head_moves_parasitically_when_it_tilts() {
     // away from the home pose, and forward kinematics shows the offset.
     let fk = fk(&Vector3::new(0.26, 0.22, 0.21));
     assert!(fk.pose.position.xy().norm() > 1e-4, "{}", fk.pose.position);
-    let d = ThreePrs::differential(&fk.q_c, None, &params(), 1e-8).unwrap();
+    let d =
+        ThreePrs::differential(&fk.q_c, None, &params(), &DifferentialOptions::default()).unwrap();
     assert!(
         d.jacobian.fixed_rows::<2>(0).amax() > 1e-2,
         "{}",
@@ -102,7 +104,7 @@ fn jacobian_against_finite_differences_of_forward_kinematics() {
     for _ in 0..POSES {
         let q_a = random_sliders(&mut rng);
         let at = fk(&q_a);
-        let d = ThreePrs::differential(&at.q_c, None, &p, 1e-8).unwrap();
+        let d = ThreePrs::differential(&at.q_c, None, &p, &DifferentialOptions::default()).unwrap();
         let mut fd = d.jacobian.map(|_| 0.0);
         for i in 0..3 {
             let e = Vector3::ith(i, h);
@@ -126,9 +128,10 @@ fn jacobian_rate_against_finite_differences_of_the_jacobian() {
         let q_a = random_sliders(&mut rng);
         let rates = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0));
         let at = fk(&q_a);
-        let d = ThreePrs::differential(&at.q_c, Some(&rates), &p, 1e-8).unwrap();
+        let d = ThreePrs::differential(&at.q_c, Some(&rates), &p, &DifferentialOptions::default())
+            .unwrap();
         let j = |q: &Vector3<f64>| {
-            ThreePrs::differential(&fk(q).q_c, None, &p, 1e-8)
+            ThreePrs::differential(&fk(q).q_c, None, &p, &DifferentialOptions::default())
                 .unwrap()
                 .jacobian
         };

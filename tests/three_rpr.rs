@@ -6,6 +6,7 @@ mod common;
 
 use common::Rng;
 use core::f64::consts::{FRAC_PI_3, PI};
+use kinematics::DifferentialOptions;
 use kinematics::{
     FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, KinematicsError, Mechanism, PlanarPose,
 };
@@ -79,9 +80,14 @@ fn fk_from(q_a: &V3, q_p: &SVector<f64, 6>) -> ThreeRprForwardKinematics<f64> {
 fn jacobian_at(q_a: &V3, q_p: &SVector<f64, 6>) -> SMatrix<f64, 3, 3> {
     let fk = fk_from(q_a, q_p);
     assert_eq!(fk.status, FkStatus::Converged);
-    ThreeRpr::differential(&fk.q_c, None, &general_params(), 1e-8)
-        .unwrap()
-        .jacobian
+    ThreeRpr::differential(
+        &fk.q_c,
+        None,
+        &general_params(),
+        &DifferentialOptions::default(),
+    )
+    .unwrap()
+    .jacobian
 }
 
 fn rel(a: f64, scale: f64) -> f64 {
@@ -117,7 +123,12 @@ fn paper_architecture_closes_at_table_1_and_reports_the_singularity() {
     let report = PaperThreeRpr::singularities(&fk.q_c, &paper_params());
     assert!(report.type_two.sigma_min < 1e-12);
     assert!(matches!(
-        PaperThreeRpr::differential(&fk.q_c, None, &paper_params(), 1e-8),
+        PaperThreeRpr::differential(
+            &fk.q_c,
+            None,
+            &paper_params(),
+            &DifferentialOptions::default()
+        ),
         Err(KinematicsError::Singular { .. })
     ));
 }
@@ -144,7 +155,8 @@ fn general_ik_fk_round_trip_and_jacobians() {
     assert!((5.0..100.0).contains(&cond), "cond(B_p) = {cond}");
 
     // J_c against central differences of the FK solve.
-    let d = ThreeRpr::differential(&fk.q_c, None, &params, 1e-8).unwrap();
+    let d =
+        ThreeRpr::differential(&fk.q_c, None, &params, &DifferentialOptions::default()).unwrap();
     let h = 1e-6;
     let q_a = ThreeRpr::active(&fk.q_c);
     let mut fd = SMatrix::<f64, 3, 3>::zeros();
@@ -185,7 +197,13 @@ fn jacobians_against_finite_differences_on_10000_poses() {
             rng.uniform(-1.0, 1.0),
             rng.uniform(-1.0, 1.0),
         );
-        let d = ThreeRpr::differential(&q_c, Some(&q_a_dot), &params, 1e-8).unwrap();
+        let d = ThreeRpr::differential(
+            &q_c,
+            Some(&q_a_dot),
+            &params,
+            &DifferentialOptions::default(),
+        )
+        .unwrap();
 
         let mut fd = SMatrix::<f64, 3, 3>::zeros();
         for i in 0..3 {
@@ -247,7 +265,8 @@ fn warm_started_fk_along_a_trajectory_takes_at_most_3_iterations() {
         )
     };
     let mut q_c = ik(&pose_at(0.0));
-    let mut d = ThreeRpr::differential(&q_c, None, &params, 1e-8).unwrap();
+    let mut d =
+        ThreeRpr::differential(&q_c, None, &params, &DifferentialOptions::default()).unwrap();
     let mut worst = 0;
     for k in 1..=steps {
         let target = pose_at(k as f64 / steps as f64);
@@ -265,7 +284,7 @@ fn warm_started_fk_along_a_trajectory_takes_at_most_3_iterations() {
         assert!((fk.pose.to_vector() - target.to_vector()).amax() < 1e-10);
         worst = worst.max(fk.iterations);
         q_c = fk.q_c;
-        d = ThreeRpr::differential(&q_c, None, &params, 1e-8).unwrap();
+        d = ThreeRpr::differential(&q_c, None, &params, &DifferentialOptions::default()).unwrap();
     }
     assert!(worst <= 3, "a warm-started step took {worst} iterations");
 }
@@ -324,30 +343,33 @@ fn every_failure_outcome() {
     assert_eq!(
         err,
         KinematicsError::NonFinite {
-            input: kinematics::Input::JointValues,
+            input: kinematics::Input::ActiveJoints,
             index: 1
         }
     );
     let mut bad_p = q_p;
     bad_p[4] = f64::INFINITY;
-    assert!(matches!(
-        ThreeRpr::forward_kinematics(&q_a, &bad_p, &params, &opts),
-        Err(KinematicsError::NonFinite { index: 4, .. })
-    ));
+    assert_eq!(
+        ThreeRpr::forward_kinematics(&q_a, &bad_p, &params, &opts).unwrap_err(),
+        KinematicsError::NonFinite {
+            input: kinematics::Input::PassiveJoints,
+            index: 4
+        }
+    );
     let mut bad_params = params;
     bad_params.2.px = f64::NAN;
-    assert!(matches!(
-        ThreeRpr::forward_kinematics(&q_a, &q_p, &bad_params, &opts),
-        Err(KinematicsError::NonFinite {
-            input: kinematics::Input::Parameters,
-            ..
-        })
-    ));
+    assert_eq!(
+        ThreeRpr::forward_kinematics(&q_a, &q_p, &bad_params, &opts).unwrap_err(),
+        KinematicsError::NonFinite {
+            input: kinematics::Input::Parameter { leg: 2, name: "px" },
+            index: 0
+        }
+    );
     let nan_pose = PlanarPose::new(f64::NAN, 0.0, 0.0);
     assert!(matches!(
         ThreeRpr::inverse_kinematics(&nan_pose, &q_c, &params, &IkOptions::default()),
         Err(KinematicsError::NonFinite {
-            input: kinematics::Input::Target,
+            input: kinematics::Input::TargetPose,
             ..
         })
     ));
@@ -434,7 +456,8 @@ fn jacobian_partials_against_finite_differences() {
         let (_, q_c) = random_pose(&mut rng);
         let (q_a, q_p) = (ThreeRpr::active(&q_c), ThreeRpr::passive(&q_c));
         for i in 0..3 {
-            let dj = ThreeRpr::jacobian_partial(&q_c, i, &params, 1e-8).unwrap();
+            let dj = ThreeRpr::jacobian_partial(&q_c, i, &params, &DifferentialOptions::default())
+                .unwrap();
             let mut e = V3::zeros();
             e[i] = h;
             let fd = (jacobian_at(&(q_a + e), &q_p) - jacobian_at(&(q_a - e), &q_p)) / (2.0 * h);
@@ -446,7 +469,7 @@ fn jacobian_partials_against_finite_differences() {
     }
     // An index past the actuators is an error with the numbers, not a zero.
     let (_, q_c) = random_pose(&mut rng);
-    let e = ThreeRpr::jacobian_partial(&q_c, 3, &params, 1e-8);
+    let e = ThreeRpr::jacobian_partial(&q_c, 3, &params, &DifferentialOptions::default());
     assert_eq!(
         e,
         Err(KinematicsError::NoSuchJoint {
@@ -470,17 +493,18 @@ fn differential_refuses_non_finite_input() {
     let mut q_c = ik(&PlanarPose::new(1.5, 1.2, 0.3));
     let rates = V3::new(0.0, f64::NAN, 0.0);
     assert_eq!(
-        ThreeRpr::differential(&q_c, Some(&rates), &params, 1e-8).unwrap_err(),
+        ThreeRpr::differential(&q_c, Some(&rates), &params, &DifferentialOptions::default())
+            .unwrap_err(),
         KinematicsError::NonFinite {
-            input: kinematics::Input::JointRates,
+            input: kinematics::Input::ActiveRates,
             index: 1
         }
     );
     q_c[7] = f64::NEG_INFINITY;
     assert_eq!(
-        ThreeRpr::differential(&q_c, None, &params, 1e-8).unwrap_err(),
+        ThreeRpr::differential(&q_c, None, &params, &DifferentialOptions::default()).unwrap_err(),
         KinematicsError::NonFinite {
-            input: kinematics::Input::JointValues,
+            input: kinematics::Input::AllJoints,
             index: 7
         }
     );
@@ -505,8 +529,17 @@ fn f32_closed_loop_agrees_with_f64() {
         assert_eq!(fk.status, FkStatus::Converged, "{fk:?}");
         let pose = PlanarPose::new(fk.pose.x as f64, fk.pose.y as f64, fk.pose.phi as f64);
         assert!(same_pose(&pose, &target, 1e-4), "{pose:?} vs {target:?}");
-        let d32 = ThreeRpr::differential(&fk.q_c, None, &p32, 1e-3).unwrap();
-        let d64 = ThreeRpr::differential(&q_c, None, &p64, 1e-8).unwrap();
+        let d32 = ThreeRpr::differential(
+            &fk.q_c,
+            None,
+            &p32,
+            &DifferentialOptions {
+                singular_threshold: 1e-3,
+            },
+        )
+        .unwrap();
+        let d64 =
+            ThreeRpr::differential(&q_c, None, &p64, &DifferentialOptions::default()).unwrap();
         let diff = (d32.jacobian.cast::<f64>() - d64.jacobian).amax();
         assert!(diff < 1e-3 * d64.jacobian.amax(), "f32 J_c off by {diff}");
     }

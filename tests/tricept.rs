@@ -11,6 +11,7 @@ mod common;
 mod tricept;
 
 use common::{Rng, TestPose, log_map};
+use kinematics::DifferentialOptions;
 use kinematics::control::{ControlOptions, Damping, Reference};
 use kinematics::{
     Control, FkOptions, FkStatus, IkOptions, IkStatus, Kinematics, Mechanism, SpatialPose, Task,
@@ -93,7 +94,8 @@ fn jacobian_and_its_rate_against_finite_differences() {
         let q_a = random_struts(&mut rng, &home);
         let rates = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0));
         let at = fk(&q_a, &home);
-        let d = Tricept::differential(&at.q_c, Some(&rates), &p, 1e-8).unwrap();
+        let d = Tricept::differential(&at.q_c, Some(&rates), &p, &DifferentialOptions::default())
+            .unwrap();
         let mut fd = d.jacobian.map(|_| 0.0);
         for i in 0..3 {
             let e = Vector3::ith(i, h);
@@ -107,7 +109,7 @@ fn jacobian_and_its_rate_against_finite_differences() {
             d.jacobian
         );
         let j = |q: &Vector3<f64>| {
-            Tricept::differential(&fk(q, &home).q_c, None, &p, 1e-8)
+            Tricept::differential(&fk(q, &home).q_c, None, &p, &DifferentialOptions::default())
                 .unwrap()
                 .jacobian
         };

@@ -3,6 +3,7 @@
 
 use core::fmt::Debug;
 
+use kinematics::DifferentialOptions;
 use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Kinematics};
 use nalgebra::{SMatrix, SVector};
 
@@ -58,7 +59,7 @@ pub(crate) fn print_report<
         &fk.q_c,
         Some(q_a_dot),
         params,
-        FkOptions::<f64>::default().singular_threshold,
+        &DifferentialOptions::default(),
     ) {
         Ok(d) => d,
         Err(e) => return println!("  J_c: {e}"),

@@ -1,6 +1,7 @@
 // The numbers the `four_rrr` example prints, computed once, rendered as
 // text or JSON.
 
+use kinematics::DifferentialOptions;
 use kinematics::{FkOptions, IkOptions, Kinematics, PlanarPose};
 use nalgebra::{SMatrix, Vector3, Vector4};
 use serde_json::{Value, json};
@@ -55,11 +56,11 @@ pub(crate) fn json() -> Value {
             Ok(fk) => fk,
             Err(e) => return error(&e),
         };
-    let d = match FourRrr::differential(&fk.q_c, None, &params, 1e-8) {
+    let d = match FourRrr::differential(&fk.q_c, None, &params, &DifferentialOptions::default()) {
         Ok(d) => d,
         Err(e) => return error(&e),
     };
-    let inverse = match d.inverse_jacobian(1e-8) {
+    let inverse = match d.inverse_jacobian(&DifferentialOptions::default()) {
         Ok(i) => i,
         Err(e) => return error(&e),
     };
@@ -84,10 +85,11 @@ pub(crate) fn json() -> Value {
     let inconsistent =
         match FourRrr::forward_kinematics(&off, &FourRrr::passive(&fk.q_c), &params, &fk_options) {
             Ok(out) => {
-                let correction = FourRrr::differential(&out.q_c, None, &params, 1e-8)
-                    .ok()
-                    .and_then(|d| d.actuation)
-                    .map_or_else(Vector4::zeros, |a| a.position_correction);
+                let correction =
+                    FourRrr::differential(&out.q_c, None, &params, &DifferentialOptions::default())
+                        .ok()
+                        .and_then(|d| d.actuation)
+                        .map_or_else(Vector4::zeros, |a| a.position_correction);
                 json!({
                     "motors": vector(&off),
                     "status": format!("{:?}", out.status),

@@ -1,6 +1,7 @@
 // The numbers the `three_prs` example prints, computed once, rendered as
 // text or JSON.
 
+use kinematics::DifferentialOptions;
 use kinematics::{FkOptions, FkStatus, Kinematics};
 use nalgebra::Vector3;
 use serde_json::{Value, json};
@@ -43,7 +44,12 @@ pub(crate) fn json() -> Value {
             };
             let p = fk.pose.position;
             let w = kinematics::log_so3(fk.pose.rotation.matrix());
-            let jacobian = match ThreePrs::differential(&fk.q_c, None, &params, 1e-8) {
+            let jacobian = match ThreePrs::differential(
+                &fk.q_c,
+                None,
+                &params,
+                &DifferentialOptions::default(),
+            ) {
                 Ok(d) => Value::Array(
                     d.jacobian
                         .row_iter()

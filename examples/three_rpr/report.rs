@@ -3,6 +3,7 @@
 
 use core::f64::consts::{FRAC_PI_3, PI};
 
+use kinematics::DifferentialOptions;
 use kinematics::linalg::Svd;
 use kinematics::{FkOptions, FkStatus, IkOptions, Kinematics, PlanarPose};
 use nalgebra::{Matrix3, Vector3};
@@ -156,7 +157,7 @@ fn general() -> Value {
         &fk.q_c,
         Some(&q_a_dot),
         &params,
-        FkOptions::<f64>::default().singular_threshold,
+        &DifferentialOptions::default(),
     ) {
         Ok(d) => d,
         Err(e) => return json!({ "error": e.to_string() }),

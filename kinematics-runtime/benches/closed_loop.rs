@@ -8,6 +8,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use kinematics::DifferentialOptions;
 use kinematics_runtime::control::{ControlOptions, Damping, JointState, Reference};
 use kinematics_runtime::{
     Control, FkOptions, FkStatus, IkOptions, Kinematics, PlanarPose, SpatialPose,
@@ -86,7 +87,8 @@ fn three_rpr(c: &mut Criterion) {
     // One control cycle away: the platform moved 0.2 mm and 0.1 mrad.
     let next = ik(PlanarPose::new(1.5002, 1.2001, 0.3001));
     let far = ik(PlanarPose::new(1.7, 1.0, 0.45));
-    let d = ThreeRpr::differential(&q_c, None, &params, 1e-8).unwrap_or_else(|_| unreachable!());
+    let d = ThreeRpr::differential(&q_c, None, &params, &DifferentialOptions::default())
+        .unwrap_or_else(|_| unreachable!());
     let q_a_next = ThreeRpr::active(&next);
     let warm = ThreeRpr::forward_kinematics_warm(&q_a_next, &q_c, &d.dqp_dqa, &params, &opts);
     assert!(warm.is_ok_and(|fk| fk.status == FkStatus::Converged && fk.iterations <= 2));
@@ -140,10 +142,24 @@ fn three_rpr(c: &mut Criterion) {
         })
     });
     g.bench_function("J_c", |b| {
-        b.iter(|| ThreeRpr::differential(black_box(&q_c), None, &params, 1e-8))
+        b.iter(|| {
+            ThreeRpr::differential(
+                black_box(&q_c),
+                None,
+                &params,
+                &DifferentialOptions::default(),
+            )
+        })
     });
     g.bench_function("J_c + J̇_c", |b| {
-        b.iter(|| ThreeRpr::differential(black_box(&q_c), Some(&q_dot), &params, 1e-8))
+        b.iter(|| {
+            ThreeRpr::differential(
+                black_box(&q_c),
+                Some(&q_dot),
+                &params,
+                &DifferentialOptions::default(),
+            )
+        })
     });
     g.bench_function("FK warm + J_c + J̇_c", |b| {
         b.iter(|| {
@@ -154,7 +170,14 @@ fn three_rpr(c: &mut Criterion) {
                 &params,
                 &opts,
             );
-            fk.map(|fk| ThreeRpr::differential(&fk.q_c, Some(&q_dot), &params, 1e-8))
+            fk.map(|fk| {
+                ThreeRpr::differential(
+                    &fk.q_c,
+                    Some(&q_dot),
+                    &params,
+                    &DifferentialOptions::default(),
+                )
+            })
         })
     });
     n1_cycle::<ThreeRpr, _, _, _, _, _, _>(&mut g, &state, &q_c, &params, &opts);
@@ -186,7 +209,8 @@ fn stewart(c: &mut Criterion) {
         Vector3::new(0.08, 0.05, 1.05),
         Vector3::new(-0.1, 0.08, 0.1),
     ));
-    let d = Stewart::differential(&q_c, None, &params, 1e-8).unwrap_or_else(|_| unreachable!());
+    let d = Stewart::differential(&q_c, None, &params, &DifferentialOptions::default())
+        .unwrap_or_else(|_| unreachable!());
     let q_a_next = Stewart::active(&next);
     let warm = Stewart::forward_kinematics_warm(&q_a_next, &q_c, &d.dqp_dqa, &params, &opts);
     assert!(warm.is_ok_and(|fk| fk.status == FkStatus::Converged && fk.iterations <= 2));
@@ -234,10 +258,24 @@ fn stewart(c: &mut Criterion) {
         })
     });
     g.bench_function("J_c", |b| {
-        b.iter(|| Stewart::differential(black_box(&q_c), None, &params, 1e-8))
+        b.iter(|| {
+            Stewart::differential(
+                black_box(&q_c),
+                None,
+                &params,
+                &DifferentialOptions::default(),
+            )
+        })
     });
     g.bench_function("J_c + J̇_c", |b| {
-        b.iter(|| Stewart::differential(black_box(&q_c), Some(&q_dot), &params, 1e-8))
+        b.iter(|| {
+            Stewart::differential(
+                black_box(&q_c),
+                Some(&q_dot),
+                &params,
+                &DifferentialOptions::default(),
+            )
+        })
     });
     n1_cycle::<Stewart, _, _, _, _, _, _>(&mut g, &state, &q_c, &params, &opts);
     g.bench_function("control step (N1 + clamp + N2)", |b| {

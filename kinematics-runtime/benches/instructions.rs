@@ -10,6 +10,7 @@ mod mechanisms;
 use std::hint::black_box;
 
 use chains::{Rpr, Ups, Ur5, k_chain, k_eval};
+use kinematics::DifferentialOptions;
 use kinematics_runtime::Leg;
 use nalgebra::SVector;
 
@@ -173,7 +174,9 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             };
             let q_c = ik(PlanarPose::new(1.5, 1.2, 0.3));
             let q_a = ThreeRpr::active(&ik(PlanarPose::new(1.5002, 1.2001, 0.3001)));
-            let Ok(d) = ThreeRpr::differential(&q_c, None, &params, 1e-8) else {
+            let Ok(d) =
+                ThreeRpr::differential(&q_c, None, &params, &DifferentialOptions::default())
+            else {
                 return false;
             };
             let rates = Vector3::new(0.1, -0.2, 0.3);
@@ -260,7 +263,12 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                             &opts,
                         );
                         black_box(fk.map(|fk| {
-                            ThreeRpr::differential(&fk.q_c, Some(&rates), &params, 1e-8)
+                            ThreeRpr::differential(
+                                &fk.q_c,
+                                Some(&rates),
+                                &params,
+                                &DifferentialOptions::default(),
+                            )
                         }))
                         .ok();
                     }
@@ -286,7 +294,8 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                 Vector3::new(0.0202, -0.0101, 1.0001),
                 Vector3::new(0.0501, -0.0301, 0.0201),
             )));
-            let Ok(d) = Stewart::differential(&q_c, None, &params, 1e-8) else {
+            let Ok(d) = Stewart::differential(&q_c, None, &params, &DifferentialOptions::default())
+            else {
                 return false;
             };
             let legs = [params.0, params.1, params.2, params.3, params.4, params.5];
@@ -331,9 +340,14 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                         &params,
                         &opts,
                     );
-                    black_box(
-                        fk.map(|fk| Stewart::differential(&fk.q_c, Some(&rates), &params, 1e-8)),
-                    )
+                    black_box(fk.map(|fk| {
+                        Stewart::differential(
+                            &fk.q_c,
+                            Some(&rates),
+                            &params,
+                            &DifferentialOptions::default(),
+                        )
+                    }))
                     .ok();
                 } else {
                     black_box(Stewart::forward_kinematics_warm(

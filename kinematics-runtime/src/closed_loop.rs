@@ -6,7 +6,9 @@ use nalgebra::{RealField, SMatrix, SVector};
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::leg::{IkOptions, select};
 use crate::linalg::{BlockQr, conditioning};
-use crate::mechanism::{Closure, ClosureRates, Differential, Layout, SingularityReport};
+use crate::mechanism::{
+    Closure, ClosureRates, Differential, DifferentialOptions, Layout, SingularityReport,
+};
 use crate::solve::{FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics, Newton};
 
 /// The closed-loop kinematics of a [`Mechanism`](crate::Mechanism):
@@ -31,8 +33,8 @@ pub trait Kinematics<
         params: &Self::Params<T>,
         options: &FkOptions<T>,
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
-        check_finite(q_a.as_slice(), Input::JointValues)?;
-        check_finite(q_p.as_slice(), Input::JointValues)?;
+        check_finite(q_a.as_slice(), Input::ActiveJoints)?;
+        check_finite(q_p.as_slice(), Input::PassiveJoints)?;
         let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
         newton.start(Self::compose(q_a, q_p), params);
         newton.run(params, options)
@@ -82,17 +84,17 @@ pub trait Kinematics<
         q_c: &SVector<T, NC>,
         q_a_dot: Option<&SVector<T, NA>>,
         params: &Self::Params<T>,
-        singular_threshold: T,
+        options: &DifferentialOptions<T>,
     ) -> Result<Differential<T, K, NA, NP>, KinematicsError<T>> {
-        check_finite(q_c.as_slice(), Input::JointValues)?;
+        check_finite(q_c.as_slice(), Input::AllJoints)?;
         if let Some(v) = q_a_dot {
-            check_finite(v.as_slice(), Input::JointRates)?;
+            check_finite(v.as_slice(), Input::ActiveRates)?;
         }
         let trig = Self::trig_at(q_c, params);
         let mut c = Closure::zeroed(Self::Pose::<T>::default());
         Self::fill_closure(q_c, &trig, params, &mut c);
-        check_finite(c.b_a.as_slice(), Input::Parameters)?;
-        check_finite(c.b_p.as_slice(), Input::Parameters)?;
+        Self::check_kinematics(c.b_a.as_slice(), params)?;
+        Self::check_kinematics(c.b_p.as_slice(), params)?;
         let qr = BlockQr::<T, Self, K, R, NP>::new(&c.b_p);
         Self::differential_from(
             &c,
@@ -102,7 +104,7 @@ pub trait Kinematics<
             q_a_dot,
             None,
             params,
-            singular_threshold,
+            options.singular_threshold,
         )
     }
 
@@ -112,7 +114,7 @@ pub trait Kinematics<
         q_c: &SVector<T, NC>,
         i: usize,
         params: &Self::Params<T>,
-        singular_threshold: T,
+        options: &DifferentialOptions<T>,
     ) -> Result<SMatrix<T, K, NA>, KinematicsError<T>> {
         let mut e = SVector::<T, NA>::zeros();
         let Some(slot) = e.get_mut(i) else {
@@ -122,7 +124,7 @@ pub trait Kinematics<
             });
         };
         *slot = T::one();
-        Ok(Self::differential(q_c, Some(&e), params, singular_threshold)?.jacobian_dot)
+        Ok(Self::differential(q_c, Some(&e), params, options)?.jacobian_dot)
     }
 
     /// Position inverse kinematics (docs/math.md, "Inverse kinematics"):
@@ -133,11 +135,11 @@ pub trait Kinematics<
         params: &Self::Params<T>,
         options: &IkOptions<T>,
     ) -> Result<InverseKinematics<T, NC, NA>, KinematicsError<T>> {
-        Self::check_pose(target, Input::Target)?;
-        check_finite(seed.as_slice(), Input::JointValues)?;
+        Self::check_pose(target, Input::TargetPose)?;
+        check_finite(seed.as_slice(), Input::AllJoints)?;
         let mut q_c = *seed;
         let legs = Self::solve_each_leg(target, &mut q_c, params, options);
-        check_finite(q_c.as_slice(), Input::Parameters)?;
+        Self::check_kinematics(q_c.as_slice(), params)?;
         let status = match legs.failed {
             Some(leg) => IkStatus::DidNotConverge { leg },
             None if legs.worst.conditioning.sigma_min < options.singular_threshold => {

@@ -5,14 +5,59 @@ use core::fmt;
 /// Which input of a call was at fault.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Input {
-    /// Joint values (`q_a`, `q_p` or `q_c`).
-    JointValues,
-    /// Joint rates.
-    JointRates,
-    /// The target pose of an inverse kinematics call.
-    Target,
-    /// The mechanism's parameters (seen as non-finite kinematics).
-    Parameters,
+    /// `q_a`, the actuators' values (of a call, or of a joint state).
+    ActiveJoints,
+    /// `q_p`, the passive joints given as a guess (or predicted from the
+    /// previous cycle's).
+    PassiveJoints,
+    /// `q_c`, all joints (a configuration, or a seed).
+    AllJoints,
+    /// `q̇_a`, the actuators' rates.
+    ActiveRates,
+    /// `q̈_a`, the actuators' accelerations.
+    ActiveAccelerations,
+    /// The target pose of inverse kinematics, or a control reference's pose.
+    TargetPose,
+    /// An operational error given to N2 (in a control step: the reference's
+    /// velocity or acceleration).
+    OperationalError,
+    /// A secondary motion's `q̇_0` or `q̈_0`.
+    SecondaryMotion,
+    /// A Jacobian given to a control block.
+    Jacobian,
+    /// Parameter `name` of leg `leg`: `params.leg.name` (legs from 0, in
+    /// declaration order).
+    Parameter {
+        /// The leg.
+        leg: usize,
+        /// The parameter's name in the leg's declaration.
+        name: &'static str,
+    },
+    /// What the legs computed from finite inputs (the closure, a Jacobian):
+    /// the joints or parameters are too large for the scalar type.
+    Kinematics,
+}
+
+impl fmt::Display for Input {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Input::ActiveJoints => f.write_str("q_a (the active joints)"),
+            Input::PassiveJoints => f.write_str("q_p (the passive joints)"),
+            Input::AllJoints => f.write_str("q_c (all joints)"),
+            Input::ActiveRates => f.write_str("q̇_a (the active joints' rates)"),
+            Input::ActiveAccelerations => f.write_str("q̈_a (the active joints' accelerations)"),
+            Input::TargetPose => f.write_str("the target pose"),
+            Input::OperationalError => {
+                f.write_str("the operational error (the reference's velocity or acceleration)")
+            }
+            Input::SecondaryMotion => f.write_str("the secondary motion"),
+            Input::Jacobian => f.write_str("the Jacobian"),
+            Input::Parameter { leg, name } => write!(f, "parameter `params.{leg}.{name}`"),
+            Input::Kinematics => {
+                f.write_str("the legs' kinematics (finite inputs too large for the scalar type)")
+            }
+        }
+    }
 }
 
 /// Why a kinematics call returned no answer.
@@ -22,13 +67,24 @@ pub enum KinematicsError<T> {
     NonFinite {
         /// Which input.
         input: Input,
-        /// Index of the first non-finite entry.
+        /// Index of the first non-finite entry (of the vector or matrix,
+        /// column-major; `0` for a parameter or a pose).
         index: usize,
     },
     /// `σ_min(B_p)` is under the threshold: a Type II singularity, where
     /// `∂q_p/∂q_a` and `J_c` do not exist.
     Singular {
         /// The smallest singular value of `B_p`.
+        sigma_min: T,
+        /// The threshold it fell under.
+        threshold: T,
+    },
+    /// `σ_min(J_c N)` is under the threshold: a Type I singularity, where
+    /// some actuator motion leaves the platform still and the inverse
+    /// Jacobian does not exist.
+    ActuationSingular {
+        /// The smallest of the singular values of `J_c N` that must not
+        /// vanish.
         sigma_min: T,
         /// The threshold it fell under.
         threshold: T,
@@ -45,8 +101,12 @@ pub enum KinematicsError<T> {
 impl<T: fmt::Display> fmt::Display for KinematicsError<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            KinematicsError::NonFinite {
+                input: input @ (Input::Parameter { .. } | Input::TargetPose),
+                ..
+            } => write!(f, "{input} is not finite"),
             KinematicsError::NonFinite { input, index } => {
-                write!(f, "non-finite value in {input:?} at index {index}")
+                write!(f, "non-finite value in {input} at index {index}")
             }
             KinematicsError::Singular {
                 sigma_min,
@@ -55,6 +115,15 @@ impl<T: fmt::Display> fmt::Display for KinematicsError<T> {
                 write!(
                     f,
                     "Type II singularity: σ_min(B_p) = {sigma_min} < {threshold}"
+                )
+            }
+            KinematicsError::ActuationSingular {
+                sigma_min,
+                threshold,
+            } => {
+                write!(
+                    f,
+                    "Type I singularity: σ_min(J_c N) = {sigma_min} < {threshold}, so some actuator motion leaves the platform still"
                 )
             }
             KinematicsError::NoSuchJoint {

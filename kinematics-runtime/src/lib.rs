@@ -46,8 +46,8 @@ pub use leg::{
 };
 pub use linalg::SVD_MARGIN;
 pub use mechanism::{
-    Actuation, Closure, ClosureRates, Differential, InverseJacobian, Mechanism, SingularityReport,
-    Task,
+    Actuation, Closure, ClosureRates, Differential, DifferentialOptions, InverseJacobian,
+    Mechanism, SingularityReport, Task,
 };
 pub use pose::{PlanarPose, SpatialPose, TaskPose, log_so3, wrap_angle};
 pub use solve::{FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics};

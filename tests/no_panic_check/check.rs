@@ -3,6 +3,7 @@
 //! `#[no_panic]`: if any can panic, linking this binary fails and names it.
 
 use kinematics::__private::nalgebra::{SVector, Vector3, Vector4};
+use kinematics::DifferentialOptions;
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
 use kinematics::{Control, FkOptions, IkOptions, Kinematics, Leg, PlanarPose};
 use no_panic::no_panic;
@@ -34,7 +35,8 @@ fn forward(q_a: &Vector3<f64>, q_p: &SVector<f64, 6>, p: &ThreeRprParams<f64>) -
 
 #[no_panic]
 fn differential(q_c: &ThreeRprJoints<f64>, rates: &Vector3<f64>, p: &ThreeRprParams<f64>) -> f64 {
-    ThreeRpr::differential(q_c, Some(rates), p, 1e-8).map_or(f64::NAN, |d| d.jacobian_dot.sum())
+    ThreeRpr::differential(q_c, Some(rates), p, &DifferentialOptions::default())
+        .map_or(f64::NAN, |d| d.jacobian_dot.sum())
 }
 
 #[no_panic]
@@ -106,7 +108,9 @@ fn redundant_statics(
     rates: &Vector4<f64>,
     p: &FourRrrParams<f64>,
 ) -> f64 {
-    match FourRrr::differential(q_c, Some(rates), p, 1e-8).and_then(|d| d.inverse_jacobian(1e-8)) {
+    match FourRrr::differential(q_c, Some(rates), p, &DifferentialOptions::default())
+        .and_then(|d| d.inverse_jacobian(&DifferentialOptions::default()))
+    {
         Ok(inverse) => inverse.torques(&Vector3::repeat(1.0), rates).sum(),
         Err(_) => f64::NAN,
     }

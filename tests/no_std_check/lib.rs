@@ -5,6 +5,7 @@
 use core::panic::PanicInfo;
 
 use kinematics::__private::nalgebra::{Vector3, Vector6};
+use kinematics::DifferentialOptions;
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
 use kinematics::{Control, FkOptions, IkOptions, Kinematics, Leg, PlanarPose};
 
@@ -88,7 +89,14 @@ pub extern "C" fn three_rpr_check(x: f32, y: f32, phi: f32) -> f32 {
         return f32::NAN;
     };
     let rates = Vector3::new(0.1, 0.2, 0.3);
-    let Ok(d) = ThreeRpr::differential(&fk.q_c, Some(&rates), &params, 1e-3) else {
+    let Ok(d) = ThreeRpr::differential(
+        &fk.q_c,
+        Some(&rates),
+        &params,
+        &DifferentialOptions {
+            singular_threshold: 1e-3,
+        },
+    ) else {
         return f32::NAN;
     };
     let margins = ThreeRpr::singularities(&fk.q_c, &params);

@@ -50,7 +50,7 @@ pub fn damped_inverse<T: RealField + Copy, const K: usize, const NA: usize>(
     j: &SMatrix<T, K, NA>,
     damping: Damping<T>,
 ) -> Result<DampedInverse<T, K, NA>, KinematicsError<T>> {
-    check_finite(j.as_slice(), Input::JointValues)?;
+    check_finite(j.as_slice(), Input::Jacobian)?;
     damped_inverse_of(&Svd::new(*j), damping)
 }
 
@@ -97,7 +97,7 @@ pub(super) fn damped_inverse_of<T: RealField + Copy, const K: usize, const NA: u
             inverse += svd.v.column(i) * svd.u.column(i).transpose() * factor;
         }
     }
-    check_finite(inverse.as_slice(), Input::JointValues)?;
+    check_finite(inverse.as_slice(), Input::Jacobian)?;
     Ok(DampedInverse {
         inverse,
         lambda,

@@ -44,9 +44,9 @@ pub struct ForwardBlock<T, P, const K: usize, const NC: usize, const NA: usize, 
 pub(crate) fn check_state<T: RealField + Copy, const NA: usize>(
     state: &JointState<T, NA>,
 ) -> Result<(), KinematicsError<T>> {
-    check_finite(state.q.as_slice(), Input::JointValues)?;
-    check_finite(state.q_dot.as_slice(), Input::JointRates)?;
-    check_finite(state.q_ddot.as_slice(), Input::JointRates)
+    check_finite(state.q.as_slice(), Input::ActiveJoints)?;
+    check_finite(state.q_dot.as_slice(), Input::ActiveRates)?;
+    check_finite(state.q_ddot.as_slice(), Input::ActiveAccelerations)
 }
 
 impl<M, T, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
@@ -66,7 +66,7 @@ where
         options: &FkOptions<T>,
     ) -> Result<ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
         check_state(state)?;
-        check_finite(q_p_guess.as_slice(), Input::JointValues)?;
+        check_finite(q_p_guess.as_slice(), Input::PassiveJoints)?;
         self.start(M::compose_joints(&state.q, q_p_guess), params);
         let fk = self.run(params, options)?;
         let differential = self.differential(state, params, options)?;

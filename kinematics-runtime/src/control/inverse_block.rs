@@ -64,7 +64,7 @@ pub(super) fn inverse_block_svd<T: RealField + Copy, const K: usize, const NA: u
 > {
     check_inputs(error, jacobian_dot)?;
     let weighted = weights.rows(jacobian);
-    check_finite(weighted.as_slice(), Input::JointValues)?;
+    check_finite(weighted.as_slice(), Input::Jacobian)?;
     let svd = Svd::new(weighted);
     let j_star = damped_inverse_of(&svd, damping)?;
     Ok((correct(error, jacobian_dot, weights, &j_star), j_star, svd))
@@ -76,9 +76,9 @@ fn check_inputs<T: RealField + Copy, const K: usize, const NA: usize>(
     jacobian_dot: &SMatrix<T, K, NA>,
 ) -> Result<(), KinematicsError<T>> {
     for v in [&error.dx, &error.dx_dot, &error.dx_ddot] {
-        check_finite(v.as_slice(), Input::Target)?;
+        check_finite(v.as_slice(), Input::OperationalError)?;
     }
-    check_finite(jacobian_dot.as_slice(), Input::JointValues)
+    check_finite(jacobian_dot.as_slice(), Input::Jacobian)
 }
 
 /// The joint correction through `J*`.

@@ -73,7 +73,7 @@ pub trait Control<
         params: &Self::Params<T>,
         options: &FkOptions<T>,
     ) -> Result<ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
-        check_finite(state.q.as_slice(), Input::JointValues)?;
+        check_finite(state.q.as_slice(), Input::ActiveJoints)?;
         let guess =
             Self::predict_passive(&state.q, &previous.fk.q_c, &previous.differential.dqp_dqa);
         Newton::<Self, T, K, NC, NA, NP, R>::zeroed().forward_block(state, &guess, params, options)
@@ -103,7 +103,7 @@ pub trait Control<
         params: &Self::Params<T>,
         options: &ControlOptions<T, NT>,
     ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT>, KinematicsError<T>> {
-        Self::check_pose(&reference.pose, Input::Target)?;
+        Self::check_pose(&reference.pose, Input::TargetPose)?;
         let forward = Self::forward_block(state, q_c_guess, params, &options.fk)?;
         Self::control_step_after(reference, &forward, options)
     }
@@ -150,8 +150,8 @@ pub trait Control<
         options: &ControlOptions<T, NT>,
         secondary: &SecondaryMotion<T, NA>,
     ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT>, KinematicsError<T>> {
-        check_finite(secondary.q_dot.as_slice(), Input::JointRates)?;
-        check_finite(secondary.q_ddot.as_slice(), Input::JointRates)?;
+        check_finite(secondary.q_dot.as_slice(), Input::SecondaryMotion)?;
+        check_finite(secondary.q_ddot.as_slice(), Input::SecondaryMotion)?;
         check_state(state)?;
         // The null space of the task rows of J_c is that of the weighted ones,
         // whose SVD N2 has taken.
@@ -254,7 +254,7 @@ where
     M: Kinematics<K, NC, NA, NP, R> + Task<NT>,
     T: RealField + Copy,
 {
-    M::check_pose(&reference.pose, Input::Target)?;
+    M::check_pose(&reference.pose, Input::TargetPose)?;
     let task = &M::TASK;
     let dx = select(&M::pose_error(&reference.pose, &forward.state.pose), task);
     let unclamped_norm = options.weights.apply(&dx).norm();

@@ -65,7 +65,7 @@ where
         options: &FkOptions<T>,
     ) -> Result<Self, KinematicsError<T>> {
         check_state(state)?;
-        check_finite(q_c_guess.as_slice(), Input::JointValues)?;
+        check_finite(q_c_guess.as_slice(), Input::AllJoints)?;
         let mut newton = Newton::zeroed();
         let block =
             newton.forward_block(state, &select(q_c_guess, &M::PASSIVE), params, options)?;
@@ -92,7 +92,7 @@ where
             &self.block.fk.q_c,
             &self.block.differential.dqp_dqa,
         );
-        check_finite(q_p.as_slice(), Input::JointValues)?;
+        check_finite(q_p.as_slice(), Input::PassiveJoints)?;
         let guess = M::compose_joints(&state.q, &q_p);
         let fresh = self.moved >= Self::FRESH_EVERY;
         let moved = if fresh { 0 } else { self.moved };

@@ -197,6 +197,10 @@ pub trait Leg<const M: usize, const N: usize> {
         params: &Self::Params<T>,
     ) -> LegKinematics<T, PoseOf<Self, T, M, N>, M, N>;
 
+    /// The name of the first of `params` that is NaN or infinite, in
+    /// declaration order; `None` when all are finite.
+    fn non_finite_parameter<T: RealField + Copy>(params: &Self::Params<T>) -> Option<&'static str>;
+
     /// The joints that put the leg's end frame at `target` in closed form,
     /// when the generator recognised a chain it can invert (a U-P-S leg);
     /// `None` otherwise, or at a singular target. Inverse kinematics uses it

@@ -11,6 +11,26 @@ use nalgebra::{RealField, SMatrix, SVector};
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::linalg::Svd;
 
+/// Where the first-order kinematics stop: the singular-value threshold
+/// under which `B_p` ([`differential`](crate::Kinematics::differential), a
+/// Type II singularity) or `J_c N`
+/// ([`inverse_jacobian`](Differential::inverse_jacobian), a Type I one)
+/// counts as singular.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DifferentialOptions<T> {
+    /// Singular when the smallest singular value is under this.
+    pub singular_threshold: T,
+}
+
+impl<T: RealField + Copy> Default for DifferentialOptions<T> {
+    /// `√ε` of the scalar type: 1.5e-8 in `f64`, 3.5e-4 in `f32`.
+    fn default() -> Self {
+        DifferentialOptions {
+            singular_threshold: T::default_epsilon().sqrt(),
+        }
+    }
+}
+
 /// The first-order kinematics of the closed loop at one configuration.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Differential<T, const K: usize, const NA: usize, const NP: usize> {
@@ -118,14 +138,15 @@ impl<T: RealField + Copy, const K: usize, const NA: usize, const NP: usize>
         self.actuation.map_or(NA, |a| a.degrees_of_freedom)
     }
 
-    /// The inverse Jacobian, or `Singular` when `A = J_c N` has a singular
-    /// value, of the `min(K, degrees of freedom)` that must not vanish,
-    /// under `singular_threshold` (a Type I singularity).
+    /// The inverse Jacobian, or `ActuationSingular` when `A = J_c N` has a
+    /// singular value, of the `min(K, degrees of freedom)` that must not
+    /// vanish, under the options' threshold (a Type I singularity).
     pub fn inverse_jacobian(
         &self,
-        singular_threshold: T,
+        options: &DifferentialOptions<T>,
     ) -> Result<InverseJacobian<T, K, NA>, KinematicsError<T>> {
-        check_finite(self.jacobian.as_slice(), Input::JointValues)?;
+        let singular_threshold = options.singular_threshold;
+        check_finite(self.jacobian.as_slice(), Input::Kinematics)?;
         let a = match &self.actuation {
             Some(actuation) => {
                 self.jacobian * (SMatrix::<T, NA, NA>::identity() - actuation.forbidden)
@@ -139,7 +160,7 @@ impl<T: RealField + Copy, const K: usize, const NA: usize, const NP: usize>
             r => svd.singular_values[r - 1],
         };
         if sigma_min < singular_threshold {
-            return Err(KinematicsError::Singular {
+            return Err(KinematicsError::ActuationSingular {
                 sigma_min,
                 threshold: singular_threshold,
             });

@@ -7,7 +7,7 @@ use nalgebra::{RealField, SMatrix, SVector};
 
 use super::differential::admissible;
 use super::{Closure, ClosureRates, Differential, Mechanism};
-use crate::error::{Input, KinematicsError, check_finite};
+use crate::error::{Input, KinematicsError, all_finite};
 use crate::leg::{IkOptions, JointTrig, LegConditioning, LegsIk, select};
 use crate::linalg::{BlockColumns, BlockQr, Conditioning, gated_sigma_min};
 
@@ -68,6 +68,12 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
         params: &Self::Params<T>,
         options: &IkOptions<T>,
     ) -> LegsIk<T>;
+
+    /// The first parameter that is NaN or infinite: its leg (from 0) and
+    /// name.
+    fn non_finite_parameter<T: RealField + Copy>(
+        params: &Self::Params<T>,
+    ) -> Option<(usize, &'static str)>;
 
     /// The worst-conditioned leg Jacobian (on the closure rows) at `q_c`.
     fn worst_leg<T: RealField + Copy>(
@@ -135,6 +141,30 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
         dqp_dqa: &SMatrix<T, NP, NA>,
     ) -> SVector<T, NP> {
         select(previous_q_c, &Self::PASSIVE) + dqp_dqa * (q_a - select(previous_q_c, &Self::ACTIVE))
+    }
+
+    /// `Ok` when every value the legs computed, `values`, is finite; else
+    /// `Err(NonFinite)` naming the first parameter that is not finite, or
+    /// [`Input::Kinematics`] when they all are (finite inputs the scalar
+    /// type cannot hold the kinematics of).
+    #[inline]
+    fn check_kinematics<T: RealField + Copy>(
+        values: &[T],
+        params: &Self::Params<T>,
+    ) -> Result<(), KinematicsError<T>> {
+        if all_finite(values) {
+            return Ok(());
+        }
+        Err(match Self::non_finite_parameter(params) {
+            Some((leg, name)) => KinematicsError::NonFinite {
+                input: Input::Parameter { leg, name },
+                index: 0,
+            },
+            None => KinematicsError::NonFinite {
+                input: Input::Kinematics,
+                index: values.iter().position(|v| !v.is_finite()).unwrap_or(0),
+            },
+        })
     }
 
     /// `Err(NonFinite)` naming `input` when a pose has a non-finite
@@ -212,7 +242,7 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
                 q_a_ddot,
             ));
         }
-        check_finite(out.jacobian.as_slice(), Input::Parameters)?;
+        Self::check_kinematics(out.jacobian.as_slice(), params)?;
         Ok(out)
     }
 }

@@ -36,7 +36,7 @@ use core::fmt::Debug;
 use nalgebra::RealField;
 
 pub use closure::{Closure, ClosureRates};
-pub use differential::{Actuation, Differential, InverseJacobian};
+pub use differential::{Actuation, Differential, DifferentialOptions, InverseJacobian};
 pub use layout::{Layout, LegSlot, Message, concat_flags, indices, worst_of};
 pub use singularity::SingularityReport;
 

@@ -5,7 +5,7 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use crate::error::{Input, KinematicsError, all_finite, check_finite};
+use crate::error::{KinematicsError, all_finite};
 use crate::leg::JointTrig;
 use crate::linalg::{BlockQr, Qr, gated_sigma_min};
 use crate::mechanism::{Closure, Layout};
@@ -173,7 +173,7 @@ where
         let mut iterations = 0;
         let status = loop {
             let c = &self.closure;
-            check_finite(c.residual.as_slice(), Input::Parameters)?;
+            M::check_kinematics(c.residual.as_slice(), params)?;
             if c.residual.norm() <= options.tolerance {
                 break FkStatus::Converged;
             }
@@ -192,7 +192,7 @@ where
             if !all_finite(step.as_slice()) {
                 // Either B_p is not finite, or it is exactly singular and no
                 // Newton step exists.
-                check_finite(c.b_p.as_slice(), Input::Parameters)?;
+                M::check_kinematics(c.b_p.as_slice(), params)?;
                 break FkStatus::Singular;
             }
             // With more equations than unknowns, the step stops where the
@@ -213,7 +213,7 @@ where
         // Singular only if σ_min(B_p) < threshold; the QR diagonal bounds
         // σ_min from above, so the SVD is needed only when that bound is small.
         let c = &self.closure;
-        check_finite(c.b_p.as_slice(), Input::Parameters)?;
+        M::check_kinematics(c.b_p.as_slice(), params)?;
         let sigma_min = gated_sigma_min(
             self.qr.min_abs_diagonal(),
             &c.b_p,

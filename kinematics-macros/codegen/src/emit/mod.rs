@@ -144,6 +144,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             }
         }
     });
+    let non_finite = non_finite_parameter(&model.params, &na);
     // A closed-form inverse, for the chains that have one.
     let (closed_form, closed_form_fwd) = match closed_form::ups_inverse(model, &na) {
         Some(body) => (
@@ -204,6 +205,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             const JOINTS: [#krate::Joint; #n] = [#(#joint_consts),*];
             const N_ACTIVE: usize = Self::N_ACTIVE;
             #(#fwd)*
+            #non_finite
             #closed_form_fwd
         }
     }
@@ -229,6 +231,27 @@ fn matrix_value(body: &Body<'_>, entries: &[ExprId], rows: usize, na: &TokenStre
         quote!([#(#c),*])
     });
     quote!(#na::SMatrix::from_array_storage(#na::ArrayStorage([#(#cols),*])))
+}
+
+/// The leg's `non_finite_parameter`: each parameter tested in declaration
+/// order.
+pub(crate) fn non_finite_parameter(params: &[syn::Ident], na: &TokenStream) -> TokenStream {
+    let names = params.iter().map(|p| p.to_string());
+    let unused = params.is_empty().then(|| quote!(let _ = params;));
+    quote! {
+        #[inline]
+        fn non_finite_parameter<T: #na::RealField + Copy>(
+            params: &Self::Params<T>,
+        ) -> ::core::option::Option<&'static str> {
+            #unused
+            #(
+                if !params.#params.is_finite() {
+                    return ::core::option::Option::Some(#names);
+                }
+            )*
+            ::core::option::Option::None
+        }
+    }
 }
 
 fn params_struct(model: &Model) -> TokenStream {

@@ -67,6 +67,7 @@ pub(crate) fn stub(shape: &Shape) -> TokenStream {
         quote!(#krate::Joint { name: #joint, kind: #krate::JointKind::#kind, active: #active })
     });
     let name_str = name.to_string();
+    let non_finite = super::non_finite_parameter(params, &na);
     let fns = LegFn::IN_LEG_TRAIT.map(|f| {
         let (fname, args, ret, zero) = (f.ident(), sig.args(f), sig.returns(f), sig.zero(f));
         quote! {
@@ -100,6 +101,7 @@ pub(crate) fn stub(shape: &Shape) -> TokenStream {
             const JOINTS: [#krate::Joint; #n] = [#(#joint_consts),*];
             const N_ACTIVE: usize = #n_active;
             #(#fns)*
+            #non_finite
         }
     }
 }

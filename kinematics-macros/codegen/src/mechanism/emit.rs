@@ -192,6 +192,19 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
                 summary
             }
 
+            fn non_finite_parameter<T: #na::RealField + Copy>(
+                params: &#params<T>,
+            ) -> ::core::option::Option<(usize, &'static str)> {
+                #(
+                    if let ::core::option::Option::Some(name) =
+                        <#legs as #krate::Leg<#m, #leg_n>>::non_finite_parameter::<T>(&params.#idx)
+                    {
+                        return ::core::option::Option::Some((#idx, name));
+                    }
+                )*
+                ::core::option::Option::None
+            }
+
             fn worst_leg<T: #na::RealField + Copy>(
                 q_c: &#na::SVector<T, #nc>,
                 params: &#params<T>,
