@@ -1,6 +1,9 @@
 //! Poses returned by generated legs: planar `(x, y, φ)` and spatial `(p, R)`.
 
-use nalgebra::{Matrix3, RealField, Rotation3, Scalar, Vector3};
+use nalgebra::{
+    Isometry2, Isometry3, Matrix3, Matrix4, RealField, Rotation3, Scalar, Translation2,
+    Translation3, UnitComplex, UnitQuaternion, Vector3,
+};
 
 /// A pose in SE(2): position `(x, y)` and orientation `phi` (radians).
 ///
@@ -73,6 +76,68 @@ impl<T: RealField + Copy> Default for SpatialPose<T> {
     /// The base frame itself: zero position, identity rotation.
     fn default() -> Self {
         Self::new(Vector3::zeros(), Matrix3::identity())
+    }
+}
+
+impl<T: RealField + Copy> From<Isometry2<T>> for PlanarPose<T> {
+    /// The isometry's translation and angle (in `(−π, π]`).
+    fn from(iso: Isometry2<T>) -> Self {
+        Self::new(
+            iso.translation.vector.x,
+            iso.translation.vector.y,
+            iso.rotation.angle(),
+        )
+    }
+}
+
+impl<T: RealField + Copy> From<PlanarPose<T>> for Isometry2<T> {
+    fn from(pose: PlanarPose<T>) -> Self {
+        Isometry2::from_parts(
+            Translation2::new(pose.x, pose.y),
+            UnitComplex::new(pose.phi),
+        )
+    }
+}
+
+impl<T: RealField + Copy> SpatialPose<T> {
+    /// The pose of a position and a unit quaternion.
+    pub fn from_quaternion(position: Vector3<T>, rotation: &UnitQuaternion<T>) -> Self {
+        Self {
+            position,
+            rotation: rotation.to_rotation_matrix(),
+        }
+    }
+
+    /// The pose of a homogeneous transform `[R p; 0 1]` (its last row is
+    /// not read), as CAD exports and URDF tools write them.
+    pub fn from_homogeneous(m: &Matrix4<T>) -> Self {
+        Self::new(
+            m.fixed_view::<3, 1>(0, 3).into_owned(),
+            m.fixed_view::<3, 3>(0, 0).into_owned(),
+        )
+    }
+
+    /// The homogeneous transform `[R p; 0 1]`.
+    pub fn to_homogeneous(&self) -> Matrix4<T> {
+        let mut m = self.rotation.to_homogeneous();
+        m.fixed_view_mut::<3, 1>(0, 3).copy_from(&self.position);
+        m
+    }
+}
+
+impl<T: RealField + Copy> From<Isometry3<T>> for SpatialPose<T> {
+    fn from(iso: Isometry3<T>) -> Self {
+        Self::from_quaternion(iso.translation.vector, &iso.rotation)
+    }
+}
+
+impl<T: RealField + Copy> From<SpatialPose<T>> for Isometry3<T> {
+    /// The rotation re-orthonormalised into a unit quaternion.
+    fn from(pose: SpatialPose<T>) -> Self {
+        Isometry3::from_parts(
+            Translation3::from(pose.position),
+            UnitQuaternion::from_rotation_matrix(&pose.rotation),
+        )
     }
 }
 
@@ -178,5 +243,65 @@ pub fn log_so3<T: RealField + Copy>(m: &Matrix3<T>) -> Vector3<T> {
         v * (T::one() + theta * theta / nalgebra::convert::<f64, T>(6.0))
     } else {
         v * (theta / s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::TestRng;
+
+    #[test]
+    fn planar_poses_round_trip_through_isometries() {
+        let mut rng = TestRng::new(31);
+        for _ in 0..1000 {
+            let pose = PlanarPose::new(
+                rng.uniform(-5.0, 5.0),
+                rng.uniform(-5.0, 5.0),
+                rng.uniform(-3.1, 3.1),
+            );
+            let iso: Isometry2<f64> = pose.into();
+            let back = PlanarPose::from(iso);
+            assert!(
+                (back.to_vector() - pose.to_vector()).amax() < 1e-12,
+                "{back:?}"
+            );
+            // The isometry moves points as the pose does.
+            let local = nalgebra::Point2::new(0.3, -0.7);
+            let (s, c) = pose.phi.sin_cos();
+            let moved = iso * local;
+            assert!((moved.x - (pose.x + c * local.x - s * local.y)).abs() < 1e-12);
+            assert!((moved.y - (pose.y + s * local.x + c * local.y)).abs() < 1e-12);
+        }
+        // φ outside (−π, π] comes back wrapped.
+        let turned = PlanarPose::from(Isometry2::from(PlanarPose::new(0.0, 0.0, 7.0)));
+        assert!((turned.phi - wrap_angle(7.0_f64)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn spatial_poses_round_trip_through_isometries_quaternions_and_matrices() {
+        let mut rng = TestRng::new(32);
+        for _ in 0..1000 {
+            let axis = Vector3::new(
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+            );
+            let rotation = Rotation3::new(axis * 2.5);
+            let position = Vector3::new(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), 0.5);
+            let pose = SpatialPose::new(position, *rotation.matrix());
+            let iso: Isometry3<f64> = pose.into();
+            let back = SpatialPose::from(iso);
+            assert!((back.position - position).amax() < 1e-12);
+            assert!((back.rotation.matrix() - rotation.matrix()).amax() < 1e-12);
+            let q = UnitQuaternion::from_rotation_matrix(&rotation);
+            let from_q = SpatialPose::from_quaternion(position, &q);
+            assert!((from_q.rotation.matrix() - rotation.matrix()).amax() < 1e-12);
+            let m = pose.to_homogeneous();
+            assert!((m - iso.to_homogeneous()).amax() < 1e-12);
+            assert_eq!(m.row(3), nalgebra::RowVector4::new(0.0, 0.0, 0.0, 1.0));
+            let from_m = SpatialPose::from_homogeneous(&m);
+            assert_eq!(from_m, pose);
+        }
     }
 }
