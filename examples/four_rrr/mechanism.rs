@@ -22,7 +22,7 @@ kinematics::leg! {
         translate(bx, by);
         revolute shoulder about z, active;
         translate(0.6, 0.0);
-        revolute elbow about z;
+        revolute elbow about z, branch(positive);
         translate(0.6, 0.0);
         revolute wrist about z;
         translate(-px, -py);

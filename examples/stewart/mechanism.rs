@@ -12,7 +12,7 @@ kinematics::leg! {
         translate(bx, by, 0);
         revolute u1 about x;
         revolute u2 about y;
-        prismatic d along z, active;
+        prismatic d along z, active, branch(positive);
         revolute s1 about x;
         revolute s2 about y;
         revolute s3 about z;

@@ -10,7 +10,7 @@ kinematics::leg! {
         translate(bx, by);
         revolute theta about z;
         translate(x1, 0.0);
-        prismatic rho along x, active;
+        prismatic rho along x, active, branch(positive);
         translate(x2, 0.0);
         revolute psi about z;
         translate(x3, 0.0);
@@ -24,7 +24,7 @@ kinematics::leg! {
         param bx, by, px, py;
         translate(bx, by);
         revolute theta about z;
-        prismatic rho along x, active;
+        prismatic rho along x, active, branch(positive);
         revolute psi about z;
         translate(-px, -py);
     }

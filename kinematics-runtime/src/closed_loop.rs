@@ -4,7 +4,7 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::error::{Input, KinematicsError, check_finite};
-use crate::leg::{IkOptions, select};
+use crate::leg::{IkOptions, Joint, select};
 use crate::linalg::{BlockQr, conditioning};
 use crate::mechanism::{
     Closure, ClosureRates, Differential, DifferentialOptions, Layout, SingularityReport,
@@ -38,6 +38,38 @@ pub trait Kinematics<
         let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
         newton.start(Self::compose(q_a, q_p), params);
         newton.run(params, options)
+    }
+
+    /// Forward kinematics from a guess of the platform pose instead of the
+    /// passive joints: each leg's inverse kinematics at `pose_guess`, from
+    /// its actuators at `q_a` and its passive joints at zero, gives the
+    /// passive guess, from which [`forward_kinematics`](Kinematics::forward_kinematics)
+    /// solves the closure at `q_a`. A leg whose inverse kinematics does not
+    /// converge at the guess still gives the joints it ended on. A joint
+    /// with a declared working mode (`branch(…)`) starts well inside it
+    /// (`±π/2`, or `±1` for a prismatic joint), and the legs' inverse
+    /// kinematics keeps it there; a leg with two working modes and none
+    /// declared takes the one nearer its joints at zero.
+    fn forward_kinematics_from_pose<T: RealField + Copy>(
+        q_a: &SVector<T, NA>,
+        pose_guess: &Self::Pose<T>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
+        check_finite(q_a.as_slice(), Input::ActiveJoints)?;
+        Self::check_pose(pose_guess, Input::TargetPose)?;
+        let start = Self::PASSIVE.map(|i| match Self::JOINTS.get(i) {
+            Some(Joint {
+                branch: Some(branch),
+                kind,
+                ..
+            }) => branch.inside(*kind),
+            _ => T::zero(),
+        });
+        let mut q_c = Self::compose(q_a, &SVector::from(start));
+        Self::solve_each_leg(pose_guess, &mut q_c, params, &IkOptions::default());
+        Self::check_kinematics(q_c.as_slice(), params)?;
+        Self::forward_kinematics(q_a, &Self::passive(&q_c), params, options)
     }
 
     /// Forward kinematics warm-started from the previous cycle: the first
@@ -140,14 +172,22 @@ pub trait Kinematics<
         let mut q_c = *seed;
         let legs = Self::solve_each_leg(target, &mut q_c, params, options);
         Self::check_kinematics(q_c.as_slice(), params)?;
-        let status = match legs.failed {
-            Some(leg) => IkStatus::DidNotConverge { leg },
-            None if legs.worst.conditioning.sigma_min < options.singular_threshold => {
+        let status = match (legs.failed, legs.other_branch, legs.outside) {
+            (Some(leg), _, _) => IkStatus::DidNotConverge { leg },
+            (None, Some((leg, joint)), _) => IkStatus::OtherBranch {
+                leg,
+                joint,
+                name: Self::joint_name(joint),
+            },
+            (None, None, Some((leg, outside))) => IkStatus::OutOfLimits { leg, outside },
+            (None, None, None)
+                if legs.worst.conditioning.sigma_min < options.singular_threshold =>
+            {
                 IkStatus::Singular {
                     leg: legs.worst.leg,
                 }
             }
-            None => IkStatus::Converged,
+            (None, None, None) => IkStatus::Converged,
         };
         Ok(InverseKinematics {
             status,

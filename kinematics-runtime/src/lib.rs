@@ -41,8 +41,8 @@ pub use closed_loop::Kinematics;
 pub use control::{Control, Tracker};
 pub use error::{Input, KinematicsError};
 pub use leg::{
-    IkOptions, Joint, JointKind, JointTrig, Leg, LegConditioning, LegIk, LegKinematics, LegsIk,
-    Planar, PoseOf, SpaceKind, Spatial, TaskSpace,
+    Branch, IkOptions, Joint, JointKind, JointTrig, Leg, LegConditioning, LegIk, LegKinematics,
+    LegsIk, Limits, OutsideLimits, Planar, PoseOf, SpaceKind, Spatial, TaskSpace,
 };
 pub use linalg::SVD_MARGIN;
 pub use mechanism::{
@@ -63,6 +63,8 @@ pub mod prelude {
 pub mod __private {
     pub use crate::leg::{leg_ik, leg_jacobian_conditioning, put, slice, slice_trig};
     pub use crate::linalg::BlockColumns;
-    pub use crate::mechanism::{Layout, LegSlot, Message, concat_flags, indices, worst_of};
+    pub use crate::mechanism::{
+        Layout, LegSlot, Message, concat_flags, concat_joints, indices, worst_of,
+    };
     pub use nalgebra;
 }

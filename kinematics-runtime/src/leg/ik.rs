@@ -13,7 +13,9 @@ use crate::pose::{TaskPose, wrap_angle};
 /// How inverse kinematics iterates, leg by leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkOptions<T> {
-    /// Iterations per leg at most.
+    /// Iterations per leg at most, besides as many as the way to the target
+    /// takes in steps of `max_step` (`‖e‖ / max_step` at the start), so that
+    /// a far target that is reachable is reached.
     pub max_iterations: usize,
     /// Converged when `‖target ⊖ F_j(q_j)‖ ≤ tolerance` on the task rows.
     pub tolerance: T,
@@ -62,6 +64,26 @@ pub struct LegIk<T> {
     pub residual: T,
     /// Singular values of the leg Jacobian on the task rows at the end.
     pub conditioning: Conditioning<T>,
+    /// The first joint (its index in `q_c`) whose declared working mode
+    /// the answer is not in, after a second try from the mirrored joints.
+    pub other_branch: Option<usize>,
+    /// The first joint outside its declared travel.
+    pub outside: Option<OutsideLimits<T>>,
+}
+
+/// A joint outside its declared travel (`limits(lower, upper)` in `leg!`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OutsideLimits<T> {
+    /// Its index in `q_c`.
+    pub joint: usize,
+    /// Its name in the leg's declaration.
+    pub name: &'static str,
+    /// Its value (for a revolute joint, the turn of it nearest the travel).
+    pub value: T,
+    /// The travel's lower end.
+    pub lower: T,
+    /// The travel's upper end.
+    pub upper: T,
 }
 
 /// Every leg's inverse kinematics, summarised.
@@ -75,6 +97,11 @@ pub struct LegsIk<T> {
     pub residual: T,
     /// The worst-conditioned leg.
     pub worst: LegConditioning<T>,
+    /// The first leg not in its declared working mode, and the joint (in
+    /// `q_c`) that says so.
+    pub other_branch: Option<(usize, usize)>,
+    /// The first leg with a joint outside its travel, and that joint.
+    pub outside: Option<(usize, OutsideLimits<T>)>,
 }
 
 impl<T: RealField + Copy> LegsIk<T> {
@@ -92,6 +119,8 @@ impl<T: RealField + Copy> LegsIk<T> {
                     converged: true,
                 },
             },
+            other_branch: None,
+            outside: None,
         }
     }
 
@@ -99,6 +128,12 @@ impl<T: RealField + Copy> LegsIk<T> {
     pub fn add(&mut self, leg: usize, ik: &LegIk<T>) {
         if !ik.converged && self.failed.is_none() {
             self.failed = Some(leg);
+        }
+        if let (Some(joint), None) = (ik.other_branch, self.other_branch) {
+            self.other_branch = Some((leg, joint));
+        }
+        if let (Some(outside), None) = (ik.outside, self.outside) {
+            self.outside = Some((leg, outside));
         }
         self.iterations = self.iterations.max(ik.iterations);
         self.residual = self.residual.max(ik.residual);
@@ -135,13 +170,103 @@ where
     let start = slice::<T, N, NC>(q_c, offset);
     // A closed form, where the leg has one, replaces the seed (and is then
     // checked, and polished if need be, by the iteration).
-    let mut q = match L::closed_form_inverse(target, params) {
+    let first = match L::closed_form_inverse(target, params) {
         Some(q) if q.iter().all(|v| v.is_finite()) => q,
         _ => start,
     };
+    let mut answer = iterate::<L, T, M, N, K>(target, first, params, task, options);
+    // On the other side of a declared working mode: again from the joints
+    // that say so mirrored (an elbow's angle negated, which starts the
+    // iteration bent the declared way), then from those mirrored and the
+    // revolute joints before them half a turn round (a strut's base joint,
+    // which then points the strut the declared way).
+    let mut tries = 0;
+    while answer.converged && tries < 2 {
+        let Some(first_wrong) = other_branch::<L, T, M, N>(&answer.q) else {
+            break;
+        };
+        let mut restart = answer.q;
+        for (i, joint) in L::JOINTS.iter().enumerate() {
+            let Some(v) = restart.get_mut(i) else {
+                continue;
+            };
+            if joint.branch.is_some_and(|b| !b.holds(joint.kind, *v)) {
+                *v = -*v;
+            } else if tries == 1 && i < first_wrong && joint.kind == JointKind::Revolute {
+                *v += T::pi();
+            }
+        }
+        tries += 1;
+        let again = iterate::<L, T, M, N, K>(target, restart, params, task, options);
+        let iterations = answer.iterations + again.iterations;
+        if again.converged && other_branch::<L, T, M, N>(&again.q).is_none() {
+            answer = again;
+        }
+        answer.iterations = iterations;
+        if answer.converged && other_branch::<L, T, M, N>(&answer.q).is_none() {
+            break;
+        }
+    }
+    let mut q = answer.q;
+    // Revolute joints end within π of where they started, not wound up, or
+    // on the turn that is within their travel.
+    for (i, joint) in L::JOINTS.iter().enumerate() {
+        if joint.kind == JointKind::Revolute
+            && let (Some(v), Some(&s)) = (q.get_mut(i), start.get(i))
+        {
+            *v = s + wrap_angle(*v - s);
+            if let Some(limits) = joint.limits {
+                *v = within_turn(*v, limits);
+            }
+        }
+    }
+    for (i, &v) in q.iter().enumerate() {
+        if let Some(slot) = q_c.get_mut(offset + i) {
+            *slot = v;
+        }
+    }
+    LegIk {
+        converged: answer.converged,
+        iterations: answer.iterations,
+        residual: answer.residual,
+        conditioning: conditioning(&answer.jacobian),
+        other_branch: other_branch::<L, T, M, N>(&q).map(|i| offset + i),
+        outside: outside_limits::<L, T, M, N>(&q).map(|mut o| {
+            o.joint += offset;
+            o
+        }),
+    }
+}
+
+/// Where one run of the iteration ended.
+struct Iterated<T, const N: usize, const K: usize> {
+    q: SVector<T, N>,
+    converged: bool,
+    iterations: usize,
+    residual: T,
+    jacobian: SMatrix<T, K, N>,
+}
+
+/// Damped least squares from `q` on the task rows of leg `L`'s Jacobian,
+/// each step scaled so that no joint moves more than the bound.
+fn iterate<L, T, const M: usize, const N: usize, const K: usize>(
+    target: &PoseOf<L, T, M, N>,
+    mut q: SVector<T, N>,
+    params: &L::Params<T>,
+    task: &[usize; K],
+    options: &IkOptions<T>,
+) -> Iterated<T, N, K>
+where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+    PoseOf<L, T, M, N>: TaskPose<T, M>,
+{
     let mut iterations = 0;
+    // The bound on iterations, and as many more as the way to the target
+    // takes in steps of at most `max_step`: a far target is not cut short.
+    let mut budget = None;
     let lambda2 = options.damping * options.damping;
-    let (converged, residual, jac) = loop {
+    let (converged, residual, jacobian) = loop {
         let (pose, full) = L::pose_and_jacobian(&q, params);
         let e_full = target.error(&pose);
         let e = task_rows_vector(&e_full, task);
@@ -153,7 +278,11 @@ where
         if residual <= options.tolerance {
             break (true, residual, jac);
         }
-        if iterations >= options.max_iterations {
+        let bound = *budget.get_or_insert_with(|| {
+            let way = nalgebra::try_convert::<T, f64>(residual / options.max_step).unwrap_or(0.0);
+            options.max_iterations + way.clamp(0.0, 1e6) as usize
+        });
+        if iterations >= bound {
             break (false, residual, jac);
         }
         let jjt = jac * jac.transpose() + SMatrix::<T, K, K>::identity() * lambda2;
@@ -168,24 +297,70 @@ where
         q += step;
         iterations += 1;
     };
-    // Revolute joints end within π of where they started, not wound up.
-    for (i, joint) in L::JOINTS.iter().enumerate() {
-        if joint.kind == JointKind::Revolute
-            && let (Some(v), Some(&s)) = (q.get_mut(i), start.get(i))
-        {
-            *v = s + wrap_angle(*v - s);
-        }
-    }
-    for (i, &v) in q.iter().enumerate() {
-        if let Some(slot) = q_c.get_mut(offset + i) {
-            *slot = v;
-        }
-    }
-    LegIk {
+    Iterated {
+        q,
         converged,
         iterations,
         residual,
-        conditioning: conditioning(&jac),
+        jacobian,
+    }
+}
+
+/// The first joint of leg `L` at `q` not in its declared working mode.
+fn other_branch<L, T, const M: usize, const N: usize>(q: &SVector<T, N>) -> Option<usize>
+where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+{
+    L::JOINTS
+        .iter()
+        .zip(q.iter())
+        .position(|(joint, &v)| joint.branch.is_some_and(|b| !b.holds(joint.kind, v)))
+}
+
+/// The first joint of leg `L` at `q` outside its declared travel.
+fn outside_limits<L, T, const M: usize, const N: usize>(
+    q: &SVector<T, N>,
+) -> Option<OutsideLimits<T>>
+where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+{
+    L::JOINTS
+        .iter()
+        .zip(q.iter())
+        .enumerate()
+        .find_map(|(i, (joint, &value))| {
+            let limits = joint.limits?;
+            let (lower, upper) = (
+                nalgebra::convert::<f64, T>(limits.lower),
+                nalgebra::convert::<f64, T>(limits.upper),
+            );
+            (value < lower || value > upper).then_some(OutsideLimits {
+                joint: i,
+                name: joint.name,
+                value,
+                lower,
+                upper,
+            })
+        })
+}
+
+/// The turn `v + 2πk` of a revolute joint's value that is within
+/// `limits`, or, when none is, the one nearest them.
+fn within_turn<T: RealField + Copy>(v: T, limits: super::Limits) -> T {
+    let (lower, upper) = (
+        nalgebra::convert::<f64, T>(limits.lower),
+        nalgebra::convert::<f64, T>(limits.upper),
+    );
+    let middle = (lower + upper) * nalgebra::convert::<f64, T>(0.5);
+    let near = middle + wrap_angle(v - middle);
+    if near >= lower && near <= upper {
+        near
+    } else if v >= lower && v <= upper {
+        v
+    } else {
+        near
     }
 }
 

@@ -14,7 +14,9 @@ mod ik;
 mod select;
 mod trig;
 
-pub use ik::{IkOptions, LegConditioning, LegIk, LegsIk, leg_ik, leg_jacobian_conditioning};
+pub use ik::{
+    IkOptions, LegConditioning, LegIk, LegsIk, OutsideLimits, leg_ik, leg_jacobian_conditioning,
+};
 pub use select::{put, slice, slice_trig};
 pub(crate) use select::{select, task_rows};
 pub use trig::JointTrig;
@@ -65,7 +67,7 @@ pub enum JointKind {
 }
 
 /// What the runtime knows of one joint of a leg.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Joint {
     /// The joint's name in the leg declaration.
     pub name: &'static str,
@@ -73,6 +75,63 @@ pub struct Joint {
     pub kind: JointKind,
     /// Whether the joint is actuated.
     pub active: bool,
+    /// The working mode the joint keeps, when declared
+    /// (`branch(positive)`): inverse kinematics returns that branch or says
+    /// it could not.
+    pub branch: Option<Branch>,
+    /// The joint's travel, when declared (`limits(lower, upper)`).
+    pub limits: Option<Limits>,
+}
+
+/// A declared working mode: the sign that a revolute joint's sine, or a
+/// prismatic joint's value, keeps. An elbow bent one way has `sin` of its
+/// angle positive, bent the other way negative; a strut has a positive
+/// length.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Branch {
+    /// Positive.
+    Positive,
+    /// Negative.
+    Negative,
+}
+
+impl Branch {
+    /// Whether a joint of `kind` at `value` is on this branch. Zero, the
+    /// boundary between the two (a straight elbow, a strut of no length:
+    /// a Type I singularity), is on both.
+    pub fn holds<T: RealField + Copy>(self, kind: JointKind, value: T) -> bool {
+        let s = match kind {
+            JointKind::Revolute => value.sin(),
+            JointKind::Prismatic => value,
+        };
+        match self {
+            Branch::Positive => s >= T::zero(),
+            Branch::Negative => s <= T::zero(),
+        }
+    }
+
+    /// A value of a joint of `kind` well inside this branch: `±π/2` for a
+    /// revolute joint, `±1` for a prismatic one.
+    pub fn inside<T: RealField + Copy>(self, kind: JointKind) -> T {
+        let magnitude = match kind {
+            JointKind::Revolute => T::frac_pi_2(),
+            JointKind::Prismatic => T::one(),
+        };
+        match self {
+            Branch::Positive => magnitude,
+            Branch::Negative => -magnitude,
+        }
+    }
+}
+
+/// A joint's travel: radians for a revolute joint, lengths for a prismatic
+/// one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    /// The least value.
+    pub lower: f64,
+    /// The greatest value.
+    pub upper: f64,
 }
 
 /// Pose, Jacobian and Jacobian time derivative of a leg, computed together.

@@ -8,7 +8,7 @@ use nalgebra::{RealField, SMatrix, SVector};
 use super::differential::admissible;
 use super::{Closure, ClosureRates, Differential, Mechanism};
 use crate::error::{Input, KinematicsError, all_finite};
-use crate::leg::{IkOptions, JointTrig, LegConditioning, LegsIk, select};
+use crate::leg::{IkOptions, Joint, JointKind, JointTrig, LegConditioning, LegsIk, select};
 use crate::linalg::{BlockColumns, BlockQr, Conditioning, gated_sigma_min};
 
 /// The functions `mechanism!` writes for each mechanism: each evaluates
@@ -89,6 +89,12 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
         params: &Self::Params<T>,
     ) -> JointTrig<T, NC> {
         JointTrig::of(&Self::leg_angles(q_c, params), &Self::REVOLUTE)
+    }
+
+    /// The name of joint `i` of `q_c` in its leg's declaration (`""` past
+    /// the joints).
+    fn joint_name(i: usize) -> &'static str {
+        Self::JOINTS.get(i).map_or("", |j| j.name)
     }
 
     /// `q_c = S_aᵀ q_a + S_pᵀ q_p` (eq. 30).
@@ -273,6 +279,30 @@ impl LegSlot {
 /// Concatenates the joints' flags of each leg, in leg order.
 pub const fn concat_flags<const NC: usize>(legs: &[&[bool]]) -> [bool; NC] {
     let mut out = [false; NC];
+    let mut at = 0;
+    let mut l = 0;
+    while l < legs.len() {
+        let mut j = 0;
+        while j < legs[l].len() {
+            out[at] = legs[l][j];
+            at += 1;
+            j += 1;
+        }
+        l += 1;
+    }
+    out
+}
+
+/// Concatenates the joints of each leg, in leg order.
+pub const fn concat_joints<const NC: usize>(legs: &[&[Joint]]) -> [Joint; NC] {
+    const NONE: Joint = Joint {
+        name: "",
+        kind: JointKind::Revolute,
+        active: false,
+        branch: None,
+        limits: None,
+    };
+    let mut out = [NONE; NC];
     let mut at = 0;
     let mut l = 0;
     while l < legs.len() {

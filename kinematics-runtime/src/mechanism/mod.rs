@@ -37,10 +37,10 @@ use nalgebra::RealField;
 
 pub use closure::{Closure, ClosureRates};
 pub use differential::{Actuation, Differential, DifferentialOptions, InverseJacobian};
-pub use layout::{Layout, LegSlot, Message, concat_flags, indices, worst_of};
+pub use layout::{Layout, LegSlot, Message, concat_flags, concat_joints, indices, worst_of};
 pub use singularity::SingularityReport;
 
-use crate::leg::SpaceKind;
+use crate::leg::{Joint, SpaceKind};
 
 /// A parallel manipulator of `NC` joints (`NA` active, `NP` passive) whose
 /// legs meet on `K` rows of the platform pose, in `R` closure equations:
@@ -77,6 +77,9 @@ pub trait Mechanism<
     /// Which joints of `q_c` are revolute (those at which the legs take
     /// sines and cosines, [`JointTrig`](crate::JointTrig)).
     const REVOLUTE: [bool; NC];
+    /// Every joint of `q_c`, leg by leg: its name, kind, actuation, and its
+    /// working mode and travel where the leg declares them.
+    const JOINTS: [Joint; NC];
 }
 
 /// The task of a mechanism: the `NT` coordinates its controller commands,

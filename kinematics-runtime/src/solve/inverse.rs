@@ -4,11 +4,11 @@
 
 use nalgebra::SVector;
 
-use crate::leg::LegsIk;
+use crate::leg::{LegsIk, OutsideLimits};
 
 /// How an inverse kinematics solve ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum IkStatus {
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum IkStatus<T> {
     /// Every leg reached the target.
     Converged,
     /// Leg `leg` did not within the iteration bound (the target may be out
@@ -16,6 +16,25 @@ pub enum IkStatus {
     DidNotConverge {
         /// The first leg that did not converge.
         leg: usize,
+    },
+    /// Leg `leg` reached the target only in the other working mode than
+    /// its declaration's (`branch(…)` on joint `name`, index `joint` in
+    /// `q_c`), from its seed and from the mirrored joints.
+    OtherBranch {
+        /// The leg.
+        leg: usize,
+        /// The joint, by index in `q_c`.
+        joint: usize,
+        /// Its name in the leg's declaration.
+        name: &'static str,
+    },
+    /// Leg `leg` reached the target with a joint outside its declared
+    /// travel.
+    OutOfLimits {
+        /// The leg.
+        leg: usize,
+        /// The joint, its value and its travel.
+        outside: OutsideLimits<T>,
     },
     /// Every leg reached the target, but leg `leg`'s Jacobian is singular
     /// there (a Type I singularity).
@@ -29,7 +48,7 @@ pub enum IkStatus {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct InverseKinematics<T, const NC: usize, const NA: usize> {
     /// How the solve ended.
-    pub status: IkStatus,
+    pub status: IkStatus<T>,
     /// All joints, leg by leg.
     pub q_c: SVector<T, NC>,
     /// The actuator set points, `S_a q_c`.

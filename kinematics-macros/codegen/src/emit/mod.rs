@@ -22,7 +22,7 @@ use quote::quote;
 use crate::expr::print::Symbols;
 use crate::expr::{ExprId, Graph};
 use crate::kin::LegExprs;
-use crate::model::{JointKind, Model, Space};
+use crate::model::{Branch, JointKind, Model, Space};
 use body::{Body, params_type};
 use function::{Output, Signatures};
 
@@ -128,7 +128,25 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             JointKind::Prismatic => quote!(Prismatic),
         };
         let active = j.active;
-        quote!(#krate::Joint { name: #jname, kind: #krate::JointKind::#kind, active: #active })
+        let branch = match j.branch {
+            None => quote!(::core::option::Option::None),
+            Some(Branch::Positive) => quote!(::core::option::Option::Some(#krate::Branch::Positive)),
+            Some(Branch::Negative) => quote!(::core::option::Option::Some(#krate::Branch::Negative)),
+        };
+        let limits = match j.limits {
+            None => quote!(::core::option::Option::None),
+            Some((lower, upper)) => {
+                let (lower, upper) = (Literal::f64_unsuffixed(lower), Literal::f64_unsuffixed(upper));
+                quote!(::core::option::Option::Some(#krate::Limits { lower: #lower, upper: #upper }))
+            }
+        };
+        quote!(#krate::Joint {
+            name: #jname,
+            kind: #krate::JointKind::#kind,
+            active: #active,
+            branch: #branch,
+            limits: #limits,
+        })
     });
     let n_active = model.joints.iter().filter(|j| j.active).count();
     let active_flags = model.joints.iter().map(|j| j.active);
@@ -290,7 +308,20 @@ fn leg_summary(model: &Model, sym: &Symbols) -> Vec<String> {
     for (j, shown) in model.joints.iter().zip(&sym.joints) {
         let kind = j.kind.keyword();
         let act = if j.active { "active" } else { "passive" };
-        lines.push(format!("- `{}` ({shown}): {kind}, {act}", j.name));
+        let mut line = format!("- `{}` ({shown}): {kind}, {act}", j.name);
+        let of = match j.kind {
+            JointKind::Revolute => "its sine",
+            JointKind::Prismatic => "its value",
+        };
+        match j.branch {
+            Some(Branch::Positive) => line += &format!("; working mode: {of} positive"),
+            Some(Branch::Negative) => line += &format!("; working mode: {of} negative"),
+            None => {}
+        }
+        if let Some((lower, upper)) = j.limits {
+            line += &format!("; travel {lower} to {upper}");
+        }
+        lines.push(line);
     }
     lines
 }

@@ -64,7 +64,13 @@ pub(crate) fn stub(shape: &Shape) -> TokenStream {
             JointKind::Prismatic => quote!(Prismatic),
         };
         let joint = format!("q{i}");
-        quote!(#krate::Joint { name: #joint, kind: #krate::JointKind::#kind, active: #active })
+        quote!(#krate::Joint {
+            name: #joint,
+            kind: #krate::JointKind::#kind,
+            active: #active,
+            branch: ::core::option::Option::None,
+            limits: ::core::option::Option::None,
+        })
     });
     let name_str = name.to_string();
     let non_finite = super::non_finite_parameter(params, &na);

@@ -66,22 +66,40 @@ impl JointKind {
 }
 
 /// A joint's modifier after its axis, as written.
-pub(crate) enum Actuation {
+pub(crate) enum Modifier {
     /// `active`.
-    Active,
+    Active(Ident),
     /// `passive`.
-    Passive,
+    Passive(Ident),
+    /// `branch(positive)` or `branch(negative)`: the working mode.
+    Branch {
+        /// `branch`.
+        word: Ident,
+        /// The word in the parentheses.
+        sign: Option<Ident>,
+        /// The parentheses and what they hold.
+        tokens: TokenStream,
+    },
+    /// `limits(lower, upper)`: the joint's travel.
+    Limits {
+        /// `limits`.
+        word: Ident,
+        /// The bounds as written.
+        args: Vec<ConstExpr>,
+        /// The parentheses and what they hold.
+        tokens: TokenStream,
+    },
     /// Any other word, refused by the checker.
     Unknown(Ident),
 }
 
-impl Actuation {
-    /// The modifier `word` stands for.
+impl Modifier {
+    /// The modifier a bare `word` stands for.
     pub(crate) fn from_word(word: Ident) -> Self {
         match word.to_string().as_str() {
-            "active" => Actuation::Active,
-            "passive" => Actuation::Passive,
-            _ => Actuation::Unknown(word),
+            "active" => Modifier::Active(word),
+            "passive" => Modifier::Passive(word),
+            _ => Modifier::Unknown(word),
         }
     }
 }
@@ -118,14 +136,17 @@ pub(crate) struct JointDecl {
     pub(crate) kind: JointKind,
     pub(crate) name: Ident,
     pub(crate) axis: AxisSpec,
-    /// `active` or `passive`, when written.
-    pub(crate) actuation: Option<Actuation>,
+    /// The modifiers after the axis, in order: `active` or `passive`,
+    /// `branch(…)`, `limits(…)`.
+    pub(crate) modifiers: Vec<Modifier>,
 }
 
 impl JointDecl {
     /// Whether the joint is declared active (passive unless marked).
     pub(crate) fn active(&self) -> bool {
-        matches!(self.actuation, Some(Actuation::Active))
+        self.modifiers
+            .iter()
+            .any(|m| matches!(m, Modifier::Active(_)))
     }
 }
 

@@ -10,7 +10,7 @@ use syn::parse::{Parse, ParseStream, Parser};
 use syn::punctuated::Punctuated;
 use syn::{Attribute, Ident, Result, Token, Visibility, braced, parenthesized};
 
-use super::ast::{Actuation, AxisSpec, ConstExpr, JointDecl, JointKind, LegDecl, Space, Stmt};
+use super::ast::{AxisSpec, ConstExpr, JointDecl, JointKind, LegDecl, Modifier, Space, Stmt};
 
 impl Parse for LegDecl {
     fn parse(input: ParseStream) -> Result<Self> {
@@ -160,17 +160,49 @@ fn parse_joint(kind: JointKind, input: ParseStream) -> Result<JointDecl> {
         ));
     }
     let axis = parse_axis(input)?;
-    let actuation = if input.peek(Token![,]) {
+    let mut modifiers = Vec::new();
+    while input.peek(Token![,]) {
         input.parse::<Token![,]>()?;
-        Some(Actuation::from_word(input.parse::<Ident>()?))
-    } else {
-        None
-    };
+        modifiers.push(parse_modifier(input)?);
+    }
     Ok(JointDecl {
         kind,
         name,
         axis,
-        actuation,
+        modifiers,
+    })
+}
+
+/// One modifier after a joint's axis: a word, or a word and parentheses.
+fn parse_modifier(input: ParseStream) -> Result<Modifier> {
+    let word: Ident = input.parse()?;
+    if !input.peek(syn::token::Paren) {
+        return Ok(Modifier::from_word(word));
+    }
+    let content;
+    let parens = parenthesized!(content in input);
+    let inner: TokenStream = content.fork().parse()?;
+    let mut group = Group::new(Delimiter::Parenthesis, inner);
+    group.set_span(parens.span.join());
+    let tokens = group.into_token_stream();
+    Ok(match word.to_string().as_str() {
+        "branch" => {
+            let sign = content.parse::<Ident>().ok();
+            let _: TokenStream = content.parse()?;
+            Modifier::Branch { word, sign, tokens }
+        }
+        "limits" => {
+            let args = Punctuated::<ConstExpr, Token![,]>::parse_terminated(&content)?;
+            Modifier::Limits {
+                word,
+                args: args.into_iter().collect(),
+                tokens,
+            }
+        }
+        _ => {
+            let _: TokenStream = content.parse()?;
+            Modifier::Unknown(word)
+        }
     })
 }
 

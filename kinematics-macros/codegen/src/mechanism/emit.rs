@@ -122,6 +122,7 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
             const PASSIVE: [usize; #name::N_PASSIVE] = #pv::indices::<#nc, { #name::N_PASSIVE }>(&#name::ACTIVE_FLAGS, false);
             const CLOSURE: [usize; #name::CLOSURE_ROWS] = [#(#closure_rows),*];
             const REVOLUTE: [bool; #name::N_JOINTS] = #name::REVOLUTE_FLAGS;
+            const JOINTS: [#krate::Joint; #name::N_JOINTS] = #pv::concat_joints::<{ #name::N_JOINTS }>(&[#(&<#legs as #krate::Leg<#m, #leg_n>>::JOINTS),*]);
             const LEG_OFFSETS: &'static [usize] = &[#(#offsets),*];
         }
 

@@ -6,8 +6,8 @@ use quote::ToTokens;
 use syn::{Attribute, Ident, Path};
 
 use super::consts::lower;
-use super::{Axis, Const, Element, Errors, Joint, JointKind, MAX_JOINTS, Model, Space};
-use crate::lang::ast::{Actuation, AxisSpec, ConstExpr, ExprKind, JointDecl, LegDecl, Stmt};
+use super::{Axis, Branch, Const, Element, Errors, Joint, JointKind, MAX_JOINTS, Model, Space};
+use crate::lang::ast::{AxisSpec, ConstExpr, ExprKind, JointDecl, LegDecl, Modifier, Stmt};
 
 /// Checks a parsed declaration. All errors, syntax ones first, come back
 /// combined into one `syn::Error`.
@@ -253,18 +253,60 @@ fn joint(
         ok = false;
     }
     let kind = decl.kind;
-    let active = match &decl.actuation {
-        None | Some(Actuation::Passive) => false,
-        Some(Actuation::Active) => true,
-        Some(Actuation::Unknown(word)) => {
-            errors.at(
-                word,
-                format!("unknown joint modifier `{word}`: expected `active` or `passive`"),
-            );
-            ok = false;
-            false
-        }
-    };
+    let (mut active, mut branch, mut limits) = (None, None, None);
+    for modifier in &decl.modifiers {
+        ok &= match modifier {
+            Modifier::Active(word) | Modifier::Passive(word) => {
+                let is_active = matches!(modifier, Modifier::Active(_));
+                once(
+                    &mut active,
+                    word,
+                    is_active,
+                    "`active` or `passive`",
+                    errors,
+                )
+            }
+            Modifier::Branch { word, sign, tokens } => match sign.as_ref().map(|s| s.to_string()) {
+                Some(s) if s == "positive" || s == "negative" => {
+                    let b = if s == "positive" {
+                        Branch::Positive
+                    } else {
+                        Branch::Negative
+                    };
+                    once(&mut branch, word, b, "`branch(…)`", errors)
+                }
+                _ => {
+                    let what = match kind {
+                        JointKind::Revolute => "its sine",
+                        JointKind::Prismatic => "its value",
+                    };
+                    errors.at(
+                        tokens,
+                        format!(
+                            "expected `branch(positive)` or `branch(negative)`: the working mode in which {what} keeps that sign"
+                        ),
+                    );
+                    false
+                }
+            },
+            Modifier::Limits { word, args, tokens } => {
+                match joint_limits(args, params, tokens, kind, errors) {
+                    Some(l) => once(&mut limits, word, l, "`limits(…)`", errors),
+                    None => false,
+                }
+            }
+            Modifier::Unknown(word) => {
+                errors.at(
+                    word,
+                    format!(
+                        "unknown joint modifier `{word}`: expected `active`, `passive`, `branch(…)` or `limits(…)`"
+                    ),
+                );
+                false
+            }
+        };
+    }
+    let active = active.unwrap_or(false);
     let axis = resolve_axis(&decl.axis, space, kind == JointKind::Revolute, errors);
     match (ok, axis) {
         (true, Some(axis)) => Some((
@@ -272,11 +314,72 @@ fn joint(
                 name: name.clone(),
                 kind,
                 active,
+                branch,
+                limits,
             },
             axis,
         )),
         _ => None,
     }
+}
+
+/// Records `value` in `slot`, or an error at `word` when the joint already
+/// has one (`what` names the modifier). Whether it was recorded.
+fn once<V>(slot: &mut Option<V>, word: &Ident, value: V, what: &str, errors: &mut Errors) -> bool {
+    if slot.is_some() {
+        errors.at(
+            word,
+            format!("this joint already has {what}: one is enough"),
+        );
+        return false;
+    }
+    *slot = Some(value);
+    true
+}
+
+/// `limits(lower, upper)`: two numbers (radians for a revolute joint,
+/// lengths for a prismatic one), lower under upper.
+fn joint_limits(
+    args: &[ConstExpr],
+    params: &[Ident],
+    tokens: &proc_macro2::TokenStream,
+    kind: JointKind,
+    errors: &mut Errors,
+) -> Option<(f64, f64)> {
+    let unit = match kind {
+        JointKind::Revolute => "radians",
+        JointKind::Prismatic => "lengths",
+    };
+    let [low, high] = args else {
+        errors.at(
+            tokens,
+            format!(
+                "expected `limits(lower, upper)`, two numbers ({unit}); found {} value{}",
+                args.len(),
+                if args.len() == 1 { "" } else { "s" }
+            ),
+        );
+        return None;
+    };
+    let number = |e: &ConstExpr, errors: &mut Errors| {
+        let value = lower(e, params, errors)?.number();
+        if value.is_none() {
+            errors.at(
+                &e.tokens,
+                format!("a joint limit must be a number ({unit}), not a parameter"),
+            );
+        }
+        value
+    };
+    let (lo, hi) = (number(low, errors)?, number(high, errors)?);
+    if lo >= hi {
+        errors.at(
+            tokens,
+            format!("the lower limit {lo} is not under the upper limit {hi}"),
+        );
+        return None;
+    }
+    Some((lo, hi))
 }
 
 /// Turns an axis into a unit vector and checks it against the space: planar

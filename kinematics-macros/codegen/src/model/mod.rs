@@ -20,6 +20,18 @@ pub(crate) struct Joint {
     pub(crate) name: Ident,
     pub(crate) kind: JointKind,
     pub(crate) active: bool,
+    /// The working mode the joint keeps, when declared.
+    pub(crate) branch: Option<Branch>,
+    /// Its travel `(lower, upper)`, when declared.
+    pub(crate) limits: Option<(f64, f64)>,
+}
+
+/// A declared working mode: the joint's value (prismatic) or sine
+/// (revolute) keeps this sign.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Branch {
+    Positive,
+    Negative,
 }
 
 /// A unit axis, fixed at expansion.
