@@ -236,6 +236,29 @@ fn travel_is_checked_from_both_sides_with_the_numbers() {
         } => assert!(value < 0.5 && value > 0.0, "{value}"),
         other => panic!("{other:?}"),
     }
+    // Forward kinematics says when its answer is outside the travel: at
+    // those struts, the second one's is too long; at the first pose's, none.
+    let fk = TravelThreeRpr::forward_kinematics(
+        &far.q_a,
+        &TravelThreeRpr::passive(&far.q_c),
+        &params,
+        &FkOptions::default(),
+    )
+    .expect("finite");
+    assert_eq!(fk.status, FkStatus::Converged);
+    assert!(
+        matches!(fk.outside, Some(OutsideLimits { joint: 4, name: "rho", value, .. }) if value > 2.5),
+        "{:?}",
+        fk.outside
+    );
+    let fk = TravelThreeRpr::forward_kinematics(
+        &ik.q_a,
+        &TravelThreeRpr::passive(&ik.q_c),
+        &params,
+        &FkOptions::default(),
+    )
+    .expect("finite");
+    assert_eq!((fk.status, fk.outside), (FkStatus::Converged, None));
     // A revolute joint's turn is taken inside its travel: θ of leg 1 comes
     // back in (−1, 6), however many turns the seed had.
     let mut wound = seed;

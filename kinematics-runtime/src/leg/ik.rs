@@ -5,7 +5,7 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use super::select::{slice, task_rows, task_rows_vector};
-use super::{JointKind, Leg, PoseOf};
+use super::{Joint, JointKind, Leg, PoseOf};
 use crate::error::all_finite;
 use crate::linalg::{Conditioning, Qr, conditioning};
 use crate::pose::{TaskPose, wrap_angle};
@@ -231,7 +231,7 @@ where
         residual: answer.residual,
         conditioning: conditioning(&answer.jacobian),
         other_branch: other_branch::<L, T, M, N>(&q).map(|i| offset + i),
-        outside: outside_limits::<L, T, M, N>(&q).map(|mut o| {
+        outside: outside_limits(&L::JOINTS, q.as_slice()).map(|mut o| {
             o.joint += offset;
             o
         }),
@@ -318,20 +318,23 @@ where
         .position(|(joint, &v)| joint.branch.is_some_and(|b| !b.holds(joint.kind, v)))
 }
 
-/// The first joint of leg `L` at `q` outside its declared travel.
-fn outside_limits<L, T, const M: usize, const N: usize>(
-    q: &SVector<T, N>,
-) -> Option<OutsideLimits<T>>
-where
-    L: Leg<M, N>,
-    T: RealField + Copy,
-{
-    L::JOINTS
+/// The first of `joints` whose value in `q` is outside its declared
+/// travel (a revolute joint's on the turn nearest it), with its index in
+/// `q`.
+pub(crate) fn outside_limits<T: RealField + Copy>(
+    joints: &[Joint],
+    q: &[T],
+) -> Option<OutsideLimits<T>> {
+    joints
         .iter()
         .zip(q.iter())
         .enumerate()
         .find_map(|(i, (joint, &value))| {
             let limits = joint.limits?;
+            let value = match joint.kind {
+                JointKind::Revolute => within_turn(value, limits),
+                JointKind::Prismatic => value,
+            };
             let (lower, upper) = (
                 nalgebra::convert::<f64, T>(limits.lower),
                 nalgebra::convert::<f64, T>(limits.upper),

@@ -14,6 +14,7 @@ mod ik;
 mod select;
 mod trig;
 
+pub(crate) use ik::outside_limits;
 pub use ik::{
     IkOptions, LegConditioning, LegIk, LegsIk, OutsideLimits, leg_ik, leg_jacobian_conditioning,
 };

@@ -6,7 +6,7 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::error::{KinematicsError, all_finite};
-use crate::leg::JointTrig;
+use crate::leg::{JointTrig, OutsideLimits, outside_limits};
 use crate::linalg::{BlockQr, Qr, gated_sigma_min};
 use crate::mechanism::{Closure, Layout};
 
@@ -78,6 +78,10 @@ pub struct ForwardKinematics<T, P, const NC: usize> {
     /// `B_p` is exactly singular or not square). Assembly modes are separated
     /// by Type II singularities, where it changes sign.
     pub branch: i8,
+    /// The first joint of the answer outside its declared travel
+    /// (`limits(…)` in `leg!`), if any: the status says how the solve
+    /// ended, this whether the answer is one the robot can be at.
+    pub outside: Option<OutsideLimits<T>>,
     /// `σ_min(B_p)` at the answer, computed by SVD when the QR of `B_p`
     /// puts it near the threshold (its smallest `|R_kk|`, an upper bound on
     /// `σ_min`, under [`SVD_MARGIN`](crate::SVD_MARGIN) times the threshold). `None`: `B_p` is
@@ -224,6 +228,7 @@ where
             _ => status,
         };
         Ok(ForwardKinematics {
+            outside: outside_limits(&M::JOINTS, self.q_c.as_slice()),
             branch: self.qr.determinant_sign(),
             status,
             pose: c.pose,
