@@ -159,9 +159,21 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
         params: &Self::Params<T>,
     ) -> Result<(), KinematicsError<T>> {
         if all_finite(values) {
-            return Ok(());
+            Ok(())
+        } else {
+            Err(Self::non_finite_kinematics(values, params))
         }
-        Err(match Self::non_finite_parameter(params) {
+    }
+
+    /// The error of [`check_kinematics`](Layout::check_kinematics) when a
+    /// value is not finite. Out of line: the hot path only tests.
+    #[cold]
+    #[inline(never)]
+    fn non_finite_kinematics<T: RealField + Copy>(
+        values: &[T],
+        params: &Self::Params<T>,
+    ) -> KinematicsError<T> {
+        match Self::non_finite_parameter(params) {
             Some((leg, name)) => KinematicsError::NonFinite {
                 input: Input::Parameter { leg, name },
                 index: 0,
@@ -170,7 +182,7 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
                 input: Input::Kinematics,
                 index: values.iter().position(|v| !v.is_finite()).unwrap_or(0),
             },
-        })
+        }
     }
 
     /// `Err(NonFinite)` naming `input` when a pose has a non-finite
