@@ -245,11 +245,10 @@ fn travel_is_checked_from_both_sides_with_the_numbers() {
         &FkOptions::default(),
     )
     .expect("finite");
-    assert_eq!(fk.status, FkStatus::Converged);
+    assert_eq!(fk.status, FkStatus::OutsideLimits);
     assert!(
-        matches!(fk.outside, Some(OutsideLimits { joint: 4, name: "rho", value, .. }) if value > 2.5),
-        "{:?}",
-        fk.outside
+        matches!(TravelThreeRpr::outside_limits(&fk.q_c), Some(OutsideLimits { joint: 4, name: "rho", value, .. }) if value > 2.5),
+        "{fk:?}"
     );
     let fk = TravelThreeRpr::forward_kinematics(
         &ik.q_a,
@@ -258,7 +257,8 @@ fn travel_is_checked_from_both_sides_with_the_numbers() {
         &FkOptions::default(),
     )
     .expect("finite");
-    assert_eq!((fk.status, fk.outside), (FkStatus::Converged, None));
+    assert_eq!(fk.status, FkStatus::Converged);
+    assert_eq!(TravelThreeRpr::outside_limits(&fk.q_c), None);
     // A revolute joint's turn is taken inside its travel: θ of leg 1 comes
     // back in (−1, 6), however many turns the seed had.
     let mut wound = seed;

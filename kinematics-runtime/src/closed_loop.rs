@@ -4,7 +4,7 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::error::{Input, KinematicsError, check_finite};
-use crate::leg::{IkOptions, Joint, select};
+use crate::leg::{IkOptions, Joint, OutsideLimits, outside_limits, select};
 use crate::linalg::{BlockQr, conditioning};
 use crate::mechanism::{
     Closure, ClosureRates, Differential, DifferentialOptions, Layout, SingularityReport,
@@ -195,6 +195,13 @@ pub trait Kinematics<
             q_a: select(&q_c, &Self::ACTIVE),
             legs,
         })
+    }
+
+    /// The first joint of `q_c` outside its declared travel (`limits(…)` in
+    /// `leg!`; a revolute joint on the turn nearest it), with its value and
+    /// travel.
+    fn outside_limits<T: RealField + Copy>(q_c: &SVector<T, NC>) -> Option<OutsideLimits<T>> {
+        outside_limits(&Self::JOINTS, q_c.as_slice())
     }
 
     /// Distances to Type I and Type II singularities at `q_c`.

@@ -6,7 +6,7 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::error::{KinematicsError, all_finite};
-use crate::leg::{JointTrig, OutsideLimits, outside_limits};
+use crate::leg::{JointTrig, outside_limits};
 use crate::linalg::{BlockQr, Qr, gated_sigma_min};
 use crate::mechanism::{Closure, Layout};
 
@@ -51,6 +51,11 @@ pub enum FkStatus {
     /// the sign of `det B_p` flipped (only from
     /// [`Kinematics::forward_kinematics_tracking`](crate::Kinematics::forward_kinematics_tracking)).
     AssemblyModeChanged,
+    /// Converged, but a joint of the answer is outside its declared travel
+    /// (`limits(…)` in `leg!`): a configuration the robot cannot be at.
+    /// [`Kinematics::outside_limits`](crate::Kinematics::outside_limits)
+    /// names the joint, its value and travel.
+    OutsideLimits,
     /// The actuator values are inconsistent: with more actuators than
     /// degrees of freedom (closure equations outnumbering the passive
     /// joints), no passive joints close the loop at these `q_a` to the
@@ -78,10 +83,6 @@ pub struct ForwardKinematics<T, P, const NC: usize> {
     /// `B_p` is exactly singular or not square). Assembly modes are separated
     /// by Type II singularities, where it changes sign.
     pub branch: i8,
-    /// The first joint of the answer outside its declared travel
-    /// (`limits(…)` in `leg!`), if any: the status says how the solve
-    /// ended, this whether the answer is one the robot can be at.
-    pub outside: Option<OutsideLimits<T>>,
     /// `σ_min(B_p)` at the answer, computed by SVD when the QR of `B_p`
     /// puts it near the threshold (its smallest `|R_kk|`, an upper bound on
     /// `σ_min`, under [`SVD_MARGIN`](crate::SVD_MARGIN) times the threshold). `None`: `B_p` is
@@ -225,10 +226,14 @@ where
         );
         let status = match sigma_min {
             Some(sigma) if sigma < options.singular_threshold => FkStatus::Singular,
+            _ if status == FkStatus::Converged
+                && outside_limits(&M::JOINTS, self.q_c.as_slice()).is_some() =>
+            {
+                FkStatus::OutsideLimits
+            }
             _ => status,
         };
         Ok(ForwardKinematics {
-            outside: outside_limits(&M::JOINTS, self.q_c.as_slice()),
             branch: self.qr.determinant_sign(),
             status,
             pose: c.pose,
