@@ -5,6 +5,9 @@
 //! alone finds the declared assembly on 10,000 poses per mechanism.
 
 mod common;
+#[path = "../examples/five_bar/mechanism.rs"]
+#[allow(dead_code)]
+mod five_bar;
 #[path = "../examples/four_rrr/mechanism.rs"]
 #[allow(dead_code)]
 mod four_rrr;
@@ -136,6 +139,63 @@ fn both_elbows_of_a_3rrr_give_the_declared_one() {
                 assert!(ik.q_c[3 * j + 1].sin() > 0.0, "{x:?}: {}", ik.q_c);
             }
         }
+    }
+}
+
+#[test]
+fn a_five_bar_keeps_each_arm_in_the_mode_its_mechanism_declares() {
+    // One leg type, bent two ways: `legs: Arm(b: negative), Arm(b: positive)`.
+    assert_eq!(five_bar::FiveBar::JOINTS[1].branch, Some(Branch::Negative));
+    assert_eq!(five_bar::FiveBar::JOINTS[3].branch, Some(Branch::Positive));
+    assert_eq!(
+        <five_bar::Arm as kinematics::Leg<3, 2>>::JOINTS[1].branch,
+        None
+    );
+    let params = five_bar::params();
+    let mut rng = Rng::new(54);
+    for _ in 0..POSES {
+        let x = five_bar::pose([rng.uniform(0.0, 1.0), rng.uniform(0.0, 1.0)]);
+        // Seeded with both elbows in: the other working mode.
+        let mut inward = five_bar::seed();
+        inward[1] = -inward[1];
+        inward[3] = -inward[3];
+        for seed in [five_bar::seed(), inward] {
+            let ik =
+                five_bar::FiveBar::inverse_kinematics(&x, &seed, &params, &IkOptions::default())
+                    .expect("finite");
+            assert_eq!(ik.status, IkStatus::Converged, "{x:?}");
+            assert!(
+                ik.q_c[1].sin() < 0.0 && ik.q_c[3].sin() > 0.0,
+                "{x:?}: {}",
+                ik.q_c
+            );
+        }
+        // And forward kinematics from a guess 10% of the workspace away.
+        let q_a = five_bar::FiveBar::inverse_kinematics(
+            &x,
+            &five_bar::seed(),
+            &params,
+            &IkOptions::default(),
+        )
+        .expect("finite")
+        .q_a;
+        let guess = PlanarPose::new(
+            x.x + rng.uniform(-0.06, 0.06),
+            x.y + rng.uniform(-0.025, 0.025),
+            0.0,
+        );
+        let fk = five_bar::FiveBar::forward_kinematics_from_pose(
+            &q_a,
+            &guess,
+            &params,
+            &FkOptions::default(),
+        )
+        .expect("finite");
+        assert_eq!(fk.status, FkStatus::Converged, "{x:?}");
+        assert!(
+            five_bar::FiveBar::pose_error(&fk.pose, &x).amax() < 1e-9,
+            "{x:?}"
+        );
     }
 }
 

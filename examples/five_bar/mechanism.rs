@@ -16,9 +16,10 @@ kinematics::leg! {
 }
 
 kinematics::mechanism! {
-    /// Shoulders 0.5 apart, upper arms 0.4, forearms 0.6.
+    /// Shoulders 0.5 apart, upper arms 0.4, forearms 0.6; elbows out (the
+    /// left arm's elbow to the left, the right one's to the right).
     pub planar mechanism FiveBar {
-        legs: Arm, Arm;
+        legs: Arm(b: negative), Arm(b: positive);
         task: x, y;
     }
 }

@@ -64,7 +64,8 @@ pub mod __private {
     pub use crate::leg::{leg_ik, leg_jacobian_conditioning, put, slice, slice_trig};
     pub use crate::linalg::BlockColumns;
     pub use crate::mechanism::{
-        Layout, LegSlot, Message, concat_flags, concat_joints, indices, worst_of,
+        Layout, LegSlot, Message, concat_flags, concat_joints, has_joint, indices, with_branch,
+        worst_of,
     };
     pub use nalgebra;
 }

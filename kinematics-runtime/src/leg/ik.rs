@@ -158,6 +158,7 @@ pub fn leg_ik<L, T, const M: usize, const N: usize, const NC: usize, const K: us
     target: &PoseOf<L, T, M, N>,
     q_c: &mut SVector<T, NC>,
     offset: usize,
+    joints: &[Joint; NC],
     params: &L::Params<T>,
     task: &[usize; K],
     options: &IkOptions<T>,
@@ -168,6 +169,9 @@ where
     PoseOf<L, T, M, N>: TaskPose<T, M>,
 {
     let start = slice::<T, N, NC>(q_c, offset);
+    // The leg's joints as the mechanism has them: its declaration's, with
+    // the working modes the mechanism sets.
+    let leg: &[Joint] = joints.get(offset..).unwrap_or(&L::JOINTS);
     // A closed form, where the leg has one, replaces the seed (and is then
     // checked, and polished if need be, by the iteration).
     let first = match L::closed_form_inverse(target, params) {
@@ -182,11 +186,11 @@ where
     // which then points the strut the declared way).
     let mut tries = 0;
     while answer.converged && tries < 2 {
-        let Some(first_wrong) = other_branch::<L, T, M, N>(&answer.q) else {
+        let Some(first_wrong) = other_branch(leg, &answer.q) else {
             break;
         };
         let mut restart = answer.q;
-        for (i, joint) in L::JOINTS.iter().enumerate() {
+        for (i, joint) in leg.iter().take(N).enumerate() {
             let Some(v) = restart.get_mut(i) else {
                 continue;
             };
@@ -199,18 +203,18 @@ where
         tries += 1;
         let again = iterate::<L, T, M, N, K>(target, restart, params, task, options);
         let iterations = answer.iterations + again.iterations;
-        if again.converged && other_branch::<L, T, M, N>(&again.q).is_none() {
+        if again.converged && other_branch(leg, &again.q).is_none() {
             answer = again;
         }
         answer.iterations = iterations;
-        if answer.converged && other_branch::<L, T, M, N>(&answer.q).is_none() {
+        if answer.converged && other_branch(leg, &answer.q).is_none() {
             break;
         }
     }
     let mut q = answer.q;
     // Revolute joints end within π of where they started, not wound up, or
     // on the turn that is within their travel.
-    for (i, joint) in L::JOINTS.iter().enumerate() {
+    for (i, joint) in leg.iter().take(N).enumerate() {
         if joint.kind == JointKind::Revolute
             && let (Some(v), Some(&s)) = (q.get_mut(i), start.get(i))
         {
@@ -230,8 +234,8 @@ where
         iterations: answer.iterations,
         residual: answer.residual,
         conditioning: conditioning(&answer.jacobian),
-        other_branch: other_branch::<L, T, M, N>(&q).map(|i| offset + i),
-        outside: outside_limits(&L::JOINTS, q.as_slice()).map(|mut o| {
+        other_branch: other_branch(leg, &q).map(|i| offset + i),
+        outside: outside_limits(leg, q.as_slice()).map(|mut o| {
             o.joint += offset;
             o
         }),
@@ -306,13 +310,13 @@ where
     }
 }
 
-/// The first joint of leg `L` at `q` not in its declared working mode.
-fn other_branch<L, T, const M: usize, const N: usize>(q: &SVector<T, N>) -> Option<usize>
-where
-    L: Leg<M, N>,
-    T: RealField + Copy,
-{
-    L::JOINTS
+/// The first of a leg's `joints` whose value in `q` is not in its declared
+/// working mode.
+fn other_branch<T: RealField + Copy, const N: usize>(
+    joints: &[Joint],
+    q: &SVector<T, N>,
+) -> Option<usize> {
+    joints
         .iter()
         .zip(q.iter())
         .position(|(joint, &v)| joint.branch.is_some_and(|b| !b.holds(joint.kind, v)))

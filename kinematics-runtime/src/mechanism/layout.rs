@@ -8,7 +8,7 @@ use nalgebra::{RealField, SMatrix, SVector};
 use super::differential::admissible;
 use super::{Closure, ClosureRates, Differential, Mechanism};
 use crate::error::{Input, KinematicsError, all_finite};
-use crate::leg::{IkOptions, Joint, JointKind, JointTrig, LegConditioning, LegsIk, select};
+use crate::leg::{Branch, IkOptions, Joint, JointKind, JointTrig, LegConditioning, LegsIk, select};
 use crate::linalg::{BlockColumns, BlockQr, Conditioning, gated_sigma_min};
 
 /// The functions `mechanism!` writes for each mechanism: each evaluates
@@ -327,6 +327,54 @@ pub const fn concat_joints<const NC: usize>(legs: &[&[Joint]]) -> [Joint; NC] {
         l += 1;
     }
     out
+}
+
+/// `joints` with the working mode of the leg joint named `name` (of the
+/// leg whose joints are `leg`, from `offset` in `q_c`) set to `branch`;
+/// evaluated at compile time. A name the leg does not have changes nothing
+/// (and [`has_joint`] fails the declaration).
+pub const fn with_branch<const NC: usize>(
+    mut joints: [Joint; NC],
+    offset: usize,
+    leg: &[Joint],
+    name: &str,
+    branch: Branch,
+) -> [Joint; NC] {
+    let mut i = 0;
+    while i < leg.len() {
+        if same(leg[i].name.as_bytes(), name.as_bytes()) && offset + i < NC {
+            joints[offset + i].branch = Some(branch);
+        }
+        i += 1;
+    }
+    joints
+}
+
+/// Whether one of `leg`'s joints is named `name`, at compile time.
+pub const fn has_joint(leg: &[Joint], name: &str) -> bool {
+    let mut i = 0;
+    while i < leg.len() {
+        if same(leg[i].name.as_bytes(), name.as_bytes()) {
+            return true;
+        }
+        i += 1;
+    }
+    false
+}
+
+/// Whether two byte strings are equal, at compile time.
+const fn same(a: &[u8], b: &[u8]) -> bool {
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
 }
 
 /// The indices where `flags` equals `want`; evaluated at compile time,

@@ -37,7 +37,10 @@ use nalgebra::RealField;
 
 pub use closure::{Closure, ClosureRates};
 pub use differential::{Actuation, Differential, DifferentialOptions, InverseJacobian};
-pub use layout::{Layout, LegSlot, Message, concat_flags, concat_joints, indices, worst_of};
+pub use layout::{
+    Layout, LegSlot, Message, concat_flags, concat_joints, has_joint, indices, with_branch,
+    worst_of,
+};
 pub use singularity::SingularityReport;
 
 use crate::leg::{Joint, SpaceKind};

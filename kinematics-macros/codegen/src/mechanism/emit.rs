@@ -49,6 +49,32 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
         .collect();
     let idx: Vec<Index> = (0..legs.len()).map(Index::from).collect();
     let leg_n: Vec<TokenStream> = legs.iter().map(|l| quote!({ #l::N_JOINTS })).collect();
+    // Working modes set in the declaration, leg by leg, over the legs' own.
+    let (mut mode_overrides, mut mode_checks) = (Vec::new(), Vec::new());
+    for (j, modes) in decl.modes.iter().enumerate() {
+        let (leg, offset, n) = (&legs[j], &offsets[j], &leg_n[j]);
+        let leg_name = quote!(#leg).to_string().replace(' ', "");
+        for (joint, sign) in modes {
+            let branch = if sign == "negative" {
+                quote!(#krate::Branch::Negative)
+            } else {
+                quote!(#krate::Branch::Positive)
+            };
+            let joint_name = joint.to_string();
+            let missing = format!(
+                "{name}: leg {} (`{leg_name}`) has no joint `{joint_name}`",
+                j + 1
+            );
+            mode_overrides.push(quote! {
+                joints = #pv::with_branch(joints, #offset, &<#leg as #krate::Leg<#m, #n>>::JOINTS, #joint_name, #branch);
+            });
+            mode_checks.push(quote_spanned! {joint.span()=>
+                const _: () = if !#pv::has_joint(&<#leg as #krate::Leg<#m, #n>>::JOINTS, #joint_name) {
+                    ::core::panic!("{}", #missing)
+                };
+            });
+        }
+    }
     let na_ = quote!({ #name::N_ACTIVE });
     let np_ = quote!({ #name::N_PASSIVE });
     let (first, rest) = (&legs[0], &legs[1..]);
@@ -122,9 +148,16 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
             const PASSIVE: [usize; #name::N_PASSIVE] = #pv::indices::<#nc, { #name::N_PASSIVE }>(&#name::ACTIVE_FLAGS, false);
             const CLOSURE: [usize; #name::CLOSURE_ROWS] = [#(#closure_rows),*];
             const REVOLUTE: [bool; #name::N_JOINTS] = #name::REVOLUTE_FLAGS;
-            const JOINTS: [#krate::Joint; #name::N_JOINTS] = #pv::concat_joints::<{ #name::N_JOINTS }>(&[#(&<#legs as #krate::Leg<#m, #leg_n>>::JOINTS),*]);
+            const JOINTS: [#krate::Joint; #name::N_JOINTS] = {
+                #[allow(unused_mut)]
+                let mut joints = #pv::concat_joints::<{ #name::N_JOINTS }>(&[#(&<#legs as #krate::Leg<#m, #leg_n>>::JOINTS),*]);
+                #(#mode_overrides)*
+                joints
+            };
             const LEG_OFFSETS: &'static [usize] = &[#(#offsets),*];
         }
+
+        #(#mode_checks)*
 
         impl #krate::Task<{ #name::TASK_ROWS }> for #name {
             const TASK: [usize; #name::TASK_ROWS] = [#(#task_rows),*];
@@ -189,7 +222,8 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
             ) -> #krate::LegsIk<T> {
                 let task = <Self as #krate::Mechanism<#sizes>>::CLOSURE;
                 let mut summary = #krate::LegsIk::new();
-                #(summary.add(#idx, &#pv::leg_ik::<#legs, T, #m, #leg_n, #nc, #kk>(target, q_c, #offsets, &params.#idx, &task, options));)*
+                let joints = &<Self as #krate::Mechanism<#sizes>>::JOINTS;
+                #(summary.add(#idx, &#pv::leg_ik::<#legs, T, #m, #leg_n, #nc, #kk>(target, q_c, #offsets, joints, &params.#idx, &task, options));)*
                 summary
             }
 

@@ -13,6 +13,9 @@ pub(crate) struct MechanismDecl {
     /// The `legs` keyword, where leg-level compile-time checks point.
     pub(crate) legs_kw: Ident,
     pub(crate) legs: Vec<Path>,
+    /// Each leg's working modes set here, `Arm(elbow: negative)`: the joint
+    /// and the sign, for legs of one type bent different ways.
+    pub(crate) modes: Vec<Vec<(Ident, Ident)>>,
     /// `closure: …;`, when written: its keyword and the rows the legs meet
     /// on (else they meet on the task rows).
     pub(crate) closure: Option<(Ident, Vec<Ident>)>,
@@ -81,8 +84,24 @@ impl Parse for MechanismDecl {
         let legs_kw = expect_word(&content, "legs", "expected `legs: LegA, LegB, …;`")?;
         content.parse::<Token![:]>()?;
         let mut legs = Vec::new();
+        let mut modes = Vec::new();
         while !content.peek(Token![;]) {
             legs.push(content.parse::<Path>()?);
+            let mut leg_modes = Vec::new();
+            if content.peek(syn::token::Paren) {
+                let inner;
+                syn::parenthesized!(inner in content);
+                while !inner.is_empty() {
+                    let joint: Ident = inner.parse()?;
+                    inner.parse::<Token![:]>()?;
+                    let sign: Ident = inner.parse()?;
+                    leg_modes.push((joint, sign));
+                    if !inner.is_empty() {
+                        inner.parse::<Token![,]>()?;
+                    }
+                }
+            }
+            modes.push(leg_modes);
             if !content.peek(Token![;]) {
                 content.parse::<Token![,]>()?;
             }
@@ -115,6 +134,7 @@ impl Parse for MechanismDecl {
             name,
             legs_kw,
             legs,
+            modes,
             closure,
             task_kw,
             task,
@@ -135,6 +155,16 @@ pub(crate) struct Rows {
 /// Resolves and checks the closure and task rows.
 pub(crate) fn check(decl: &MechanismDecl) -> Result<Rows> {
     let mut errors = Errors::default();
+    for (joint, sign) in decl.modes.iter().flatten() {
+        if sign != "positive" && sign != "negative" {
+            errors.at(
+                sign,
+                format!(
+                    "expected `{joint}: positive` or `{joint}: negative`: the working mode in which the joint's sine (or value, if prismatic) keeps that sign"
+                ),
+            );
+        }
+    }
     if decl.legs.len() < 2 {
         errors.at(&decl.name, "a parallel mechanism needs at least two legs");
     }
