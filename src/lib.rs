@@ -199,7 +199,7 @@
 //!
 //! kinematics::mechanism! {
 //!     planar mechanism FiveBar {
-//!         legs: Arm, Arm;
+//!         legs: Arm(b: negative), Arm(b: positive); // elbows out
 //!         task: x, y;
 //!     }
 //! }
@@ -207,9 +207,10 @@
 //! # fn main() -> Result<(), kinematics::KinematicsError<f64>> {
 //! let params = FiveBarParams(ArmParams { shoulder: -0.5 }, ArmParams { shoulder: 0.5 });
 //! let target = PlanarPose::new(0.0f64, 1.5, 0.0);
-//! let seed = nalgebra::Vector4::new(1.5, -1.0, 1.6, 1.0);
-//! let ik = FiveBar::inverse_kinematics(&target, &seed, &params, &IkOptions::default())?;
-//! let fk = FiveBar::forward_kinematics(&ik.q_a, &FiveBar::passive(&ik.q_c), &params, &FkOptions::default())?;
+//! let ik = FiveBar::inverse_kinematics(&target, &nalgebra::Vector4::zeros(), &params, &IkOptions::default())?;
+//! // The shoulders' angles, and roughly where the platform is:
+//! let guess = PlanarPose::new(0.1, 1.4, 0.0);
+//! let fk = FiveBar::forward_kinematics_from_pose(&ik.q_a, &guess, &params, &FkOptions::default())?;
 //! assert_eq!(fk.status, FkStatus::Converged);
 //! assert!((fk.pose.y - 1.5).abs() < 1e-10);
 //! let d = FiveBar::differential(&fk.q_c, None, &params, &DifferentialOptions::default())?;

@@ -109,9 +109,11 @@ pub trait Kinematics<
     }
 
     /// `∂q_p/∂q_a`, `J_c` and, given `q̇_a`, `J̇_c` (docs/math.md, "`J_c`"
-    /// and "`J̇_c`"), at a closed configuration `q_c`. One QR factorisation
-    /// of `B_p` serves both. Fails when `σ_min(B_p) < singular_threshold`:
-    /// there `J_c` does not exist.
+    /// and "`J̇_c`"; what they are derivatives of:
+    /// [conventions](crate::conventions#jacobians-and-their-derivatives)), at
+    /// a closed configuration `q_c`. One QR factorisation of `B_p` serves
+    /// both. Fails when `σ_min(B_p)` is under the options' threshold: there
+    /// `J_c` does not exist.
     fn differential<T: RealField + Copy>(
         q_c: &SVector<T, NC>,
         q_a_dot: Option<&SVector<T, NA>>,
@@ -216,8 +218,8 @@ pub trait Kinematics<
         }
     }
 
-    /// `target ⊖ actual` on the closure rows (planar: the angle wrapped;
-    /// spatial: the rotation as a rotation vector in the base frame).
+    /// `target ⊖ actual` on the closure rows
+    /// ([conventions](crate::conventions#differences-of-poses)).
     fn pose_error<T: RealField + Copy>(
         target: &Self::Pose<T>,
         actual: &Self::Pose<T>,

@@ -10,6 +10,9 @@
 //! failure a typed outcome. The math, with the paper's equation numbers and
 //! its corrections, is `docs/math.md` in the repository.
 //!
+//! The frames, units, row orders and derivatives every function follows
+//! are on one page: [`conventions`].
+//!
 //! The modules, each depending only on those above it in this list:
 //!
 //! | module | what |
@@ -30,6 +33,7 @@
 
 mod closed_loop;
 pub mod control;
+pub mod conventions;
 mod error;
 mod leg;
 pub mod linalg;

@@ -5,7 +5,8 @@ use nalgebra::{
     Translation3, UnitComplex, UnitQuaternion, Vector3,
 };
 
-/// A pose in SE(2): position `(x, y)` and orientation `phi` (radians).
+/// A pose in SE(2): position `(x, y)` and orientation `phi` (radians);
+/// frames, rows and units: [conventions](crate::conventions#poses-and-their-rows).
 ///
 /// `phi` is the sum of the joint and constant angles along the leg, not wrapped:
 /// it is the exact value whose derivative the leg Jacobian's third row gives.
@@ -37,7 +38,8 @@ impl<T: RealField + Copy> PlanarPose<T> {
     }
 }
 
-/// A pose in SE(3): position `p` and orientation `R`, both in the base frame.
+/// A pose in SE(3): position `p` and orientation `R`, both in the base frame
+/// ([conventions](crate::conventions#poses-and-their-rows)).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SpatialPose<T: Scalar> {
     /// Position of the leg's end frame in the base frame.
@@ -141,7 +143,8 @@ impl<T: RealField + Copy> From<SpatialPose<T>> for Isometry3<T> {
     }
 }
 
-/// A pose whose difference closes a loop: `self ⊖ other` as `M` task rows.
+/// A pose whose difference closes a loop: `self ⊖ other` as `M` task rows
+/// ([conventions](crate::conventions#differences-of-poses)).
 pub trait TaskPose<T: RealField + Copy, const M: usize>: Copy {
     /// Planar `(Δx, Δy, wrap(Δφ))`; spatial `(Δp, vee(log(R_self R_otherᵀ)))`,
     /// the rotation error in the base frame.

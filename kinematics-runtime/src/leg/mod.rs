@@ -179,8 +179,8 @@ pub trait Leg<const M: usize, const N: usize> {
         params: &Self::Params<T>,
     ) -> PoseOf<Self, T, M, N>;
 
-    /// The Jacobian `J_j(q)`: planar `∂(x, y, φ)/∂q`; spatial `∂p/∂q` over
-    /// the world-frame angular velocity columns.
+    /// The Jacobian `J_j(q)`: planar `∂(x, y, φ)/∂q`; spatial `(ṗ; ω)` per
+    /// joint rate ([conventions](crate::conventions#jacobians-and-their-derivatives)).
     fn jacobian<T: RealField + Copy>(
         q: &SVector<T, N>,
         params: &Self::Params<T>,

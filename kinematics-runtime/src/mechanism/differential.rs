@@ -31,7 +31,9 @@ impl<T: RealField + Copy> Default for DifferentialOptions<T> {
     }
 }
 
-/// The first-order kinematics of the closed loop at one configuration.
+/// The first-order kinematics of the closed loop at one configuration (what
+/// each matrix is a derivative of:
+/// [conventions](crate::conventions#jacobians-and-their-derivatives)).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Differential<T, const K: usize, const NA: usize, const NP: usize> {
     /// `∂q_p/∂q_a = −B_p⁺ B_a` (`−B_p⁻¹ B_a` unless the actuators are

@@ -68,7 +68,8 @@ pub trait Mechanism<
     const SPACE: SpaceKind;
     /// Number of legs.
     const N_LEGS: usize;
-    /// Index in `q_c` of each active joint, in `q_a` order (the map `S_a`).
+    /// Index in `q_c` of each active joint, in `q_a` order (the map `S_a`;
+    /// [conventions](crate::conventions#joints-in-order)).
     const ACTIVE: [usize; NA];
     /// Index in `q_c` of each passive joint, in `q_p` order (the map `S_p`).
     const PASSIVE: [usize; NP];
