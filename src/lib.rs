@@ -18,9 +18,10 @@
 //! pub planar leg Name {          // `planar` (SE(2)) or `spatial` (SE(3)); any visibility
 //!     param a, b;                // run-time geometry: fields of the `NameParams<T>` struct
 //!     revolute q1 about z;       // a joint: name, axis; passive unless marked `active`
-//!     prismatic d along x, active;
+//!     prismatic d along x, active, branch(positive), limits(0.5, 2.5);
 //!     translate(a, 0.5 * b);     // constant translation: 2 components planar, 3 spatial
 //!     rotate(z, pi / 2);         // constant rotation about an axis by an angle
+//!     frame(xyz = (0.1, 0, a), rpy = (0, pi / 2, 0)); // a rigid transform, as URDF writes it
 //! }
 //! ```
 //!
@@ -33,6 +34,20 @@
 //!   parentheses, and `sin`, `cos`, `tan`, `sqrt` of numbers (`sin` and
 //!   `cos` also of parameters). Numbers take no type suffix: the scalar type
 //!   is the caller's.
+//! - **Joint modifiers**, after the axis: `active` (else passive);
+//!   `branch(positive)` or `branch(negative)`, the leg's working mode (the
+//!   sign the joint's value, or a revolute joint's sine, keeps: which way an
+//!   elbow bends, a strut's positive length), which inverse kinematics
+//!   keeps to or reports; `limits(lower, upper)`, the joint's travel in
+//!   numbers (radians or lengths), which both inverse and forward
+//!   kinematics report. `mechanism!` can set a mode per leg, for one leg
+//!   type bent two ways: `legs: Arm(b: negative), Arm(b: positive);`.
+//! - **Frames**: `frame(xyz = (x, y, z), rpy = (roll, pitch, yaw))` is the
+//!   translation then the rotation `R_z(yaw) R_y(pitch) R_x(roll)` (roll,
+//!   pitch and yaw about the fixed axes, as URDF writes an origin);
+//!   `quat = (w, x, y, z)`, numbers, instead of `rpy`. Literal angles fold
+//!   at expansion: a constant frame costs no trigonometry at run time. A
+//!   planar leg's frame lies in the plane and turns about `z`.
 //! - **Names** of joints and parameters are distinct; the generated code
 //!   reserves `q`, `q_dot`, `params`, `zero`, `one`, `pi`, `T`, `t0…`,
 //!   `k0…`, and names starting `sin_`, `cos_` or `_`, or ending `_dot`.

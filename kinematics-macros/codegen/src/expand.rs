@@ -42,7 +42,7 @@ fn shape(decl: &LegDecl) -> emit::Shape {
                 }
             }
             Stmt::Joint(j) => joints.push((j.kind, j.active())),
-            Stmt::Translate { .. } | Stmt::Rotate { .. } => {}
+            Stmt::Translate { .. } | Stmt::Rotate { .. } | Stmt::Frame { .. } => {}
         }
     }
     emit::Shape {

@@ -129,6 +129,22 @@ pub(crate) enum Stmt {
     },
     /// `rotate(x, pi / 2);`
     Rotate { axis: AxisSpec, angle: ConstExpr },
+    /// `frame(xyz = (a, b, c), rpy = (r, p, y));` or `quat = (w, x, y, z)`:
+    /// a rigid transform as URDF writes an origin, translation then
+    /// rotation.
+    Frame {
+        keyword: Ident,
+        /// Each `name = (…)` part: its name, values and tokens.
+        parts: Vec<FramePart>,
+    },
+}
+
+/// One `name = (…)` part of a `frame(…)` statement.
+pub(crate) struct FramePart {
+    pub(crate) name: Ident,
+    pub(crate) values: Vec<ConstExpr>,
+    /// The parentheses and what they hold.
+    pub(crate) tokens: TokenStream,
 }
 
 /// A joint statement.

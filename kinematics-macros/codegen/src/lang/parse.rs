@@ -10,7 +10,9 @@ use syn::parse::{Parse, ParseStream, Parser};
 use syn::punctuated::Punctuated;
 use syn::{Attribute, Ident, Result, Token, Visibility, braced, parenthesized};
 
-use super::ast::{AxisSpec, ConstExpr, JointDecl, JointKind, LegDecl, Modifier, Space, Stmt};
+use super::ast::{
+    AxisSpec, ConstExpr, FramePart, JointDecl, JointKind, LegDecl, Modifier, Space, Stmt,
+};
 
 impl Parse for LegDecl {
     fn parse(input: ParseStream) -> Result<Self> {
@@ -118,11 +120,38 @@ impl Stmt {
                 }
                 Stmt::Rotate { axis, angle }
             }
+            "frame" => {
+                let content;
+                parenthesized!(content in input);
+                let mut parts = Vec::new();
+                while !content.is_empty() {
+                    let name: Ident = content.parse()?;
+                    content.parse::<Token![=]>()?;
+                    let inner;
+                    let parens = parenthesized!(inner in content);
+                    let tokens_inner: TokenStream = inner.fork().parse()?;
+                    let mut group = Group::new(Delimiter::Parenthesis, tokens_inner);
+                    group.set_span(parens.span.join());
+                    let values = Punctuated::<ConstExpr, Token![,]>::parse_terminated(&inner)?;
+                    parts.push(FramePart {
+                        name,
+                        values: values.into_iter().collect(),
+                        tokens: group.into_token_stream(),
+                    });
+                    if !content.is_empty() {
+                        content.parse::<Token![,]>()?;
+                    }
+                }
+                Stmt::Frame {
+                    keyword: keyword.clone(),
+                    parts,
+                }
+            }
             other => {
                 return Err(syn::Error::new_spanned(
                     &keyword,
                     format!(
-                        "unknown statement `{other}`: expected `param`, `revolute`, `prismatic`, `translate` or `rotate`"
+                        "unknown statement `{other}`: expected `param`, `revolute`, `prismatic`, `translate`, `rotate` or `frame`"
                     ),
                 ));
             }

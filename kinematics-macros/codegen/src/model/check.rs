@@ -7,7 +7,9 @@ use syn::{Attribute, Ident, Path};
 
 use super::consts::lower;
 use super::{Axis, Branch, Const, Element, Errors, Joint, JointKind, MAX_JOINTS, Model, Space};
-use crate::lang::ast::{AxisSpec, ConstExpr, ExprKind, JointDecl, LegDecl, Modifier, Stmt};
+use crate::lang::ast::{
+    AxisSpec, ConstExpr, ExprKind, FramePart, JointDecl, LegDecl, Modifier, Stmt,
+};
 
 /// Checks a parsed declaration. All errors, syntax ones first, come back
 /// combined into one `syn::Error`.
@@ -78,6 +80,9 @@ pub(crate) fn check(decl: LegDecl) -> syn::Result<Model> {
                     chain.push(Element::Rotate { axis, angle });
                 }
             }
+            Stmt::Frame { keyword, parts } => {
+                frame(keyword, parts, space, &params, &mut chain, &mut errors);
+            }
         }
     }
 
@@ -139,6 +144,7 @@ fn params_named(stmts: &[Stmt], params: &[Ident]) -> Vec<bool> {
             Stmt::Translate { args, .. } => args.iter().collect(),
             Stmt::Rotate { axis, angle, .. } => axis_exprs(axis).chain([angle]).collect(),
             Stmt::Joint(j) => axis_exprs(&j.axis).collect(),
+            Stmt::Frame { parts, .. } => parts.iter().flat_map(|p| p.values.iter()).collect(),
             Stmt::Param(_) => Vec::new(),
         };
         for e in exprs {
@@ -320,6 +326,143 @@ fn joint(
             axis,
         )),
         _ => None,
+    }
+}
+
+/// `frame(xyz = (…), rpy = (…))` or `frame(xyz = (…), quat = (w, x, y, z))`:
+/// the translation, then the rotation, as URDF writes an origin. `rpy`
+/// turns about the fixed base axes, roll about x, pitch about y, yaw about
+/// z, so `R = R_z(yaw) R_y(pitch) R_x(roll)`: in the chain, about z, then
+/// y, then x. A quaternion must be numbers; it becomes one rotation about
+/// its axis. A planar leg's frame turns about z only.
+fn frame(
+    keyword: &Ident,
+    parts: &[FramePart],
+    space: Space,
+    params: &[Ident],
+    chain: &mut Vec<Element>,
+    errors: &mut Errors,
+) {
+    let find = |name: &str| parts.iter().find(|p| p.name == name);
+    for p in parts {
+        let name = p.name.to_string();
+        if !matches!(name.as_str(), "xyz" | "rpy" | "quat") {
+            errors.at(
+                &p.name,
+                format!("unknown frame part `{name}`: expected `xyz = (x, y, z)`, `rpy = (roll, pitch, yaw)` or `quat = (w, x, y, z)`"),
+            );
+            return;
+        }
+        let want = if name == "quat" { 4 } else { 3 };
+        if p.values.len() != want {
+            errors.at(
+                &p.tokens,
+                format!("`{name}` takes {want} values; found {}", p.values.len()),
+            );
+            return;
+        }
+        if parts.iter().filter(|q| q.name == p.name).count() > 1 {
+            errors.at(&p.name, format!("`{name}` is given twice in this frame"));
+            return;
+        }
+    }
+    if let (Some(_), Some(q)) = (find("rpy"), find("quat")) {
+        errors.at(
+            &q.name,
+            "a frame's rotation is `rpy = (…)` or `quat = (…)`, not both",
+        );
+        return;
+    }
+    if parts.is_empty() {
+        errors.at(
+            keyword,
+            "an empty frame: expected `frame(xyz = (x, y, z), rpy = (roll, pitch, yaw))`",
+        );
+        return;
+    }
+    let is_zero = |c: &Const| c.number() == Some(0.0);
+    if let Some(xyz) = find("xyz") {
+        let lowered: Vec<Option<Const>> = xyz
+            .values
+            .iter()
+            .map(|v| lower(v, params, errors))
+            .collect();
+        if let [Some(x), Some(y), Some(z)] = lowered.as_slice() {
+            if space == Space::Planar && !is_zero(z) {
+                errors.at(
+                    &xyz.values[2].tokens,
+                    "a planar leg's frame lies in the plane: its z must be 0",
+                );
+                return;
+            }
+            chain.push(Element::Translate([x.clone(), y.clone(), z.clone()]));
+        }
+    }
+    if let Some(rpy) = find("rpy") {
+        let lowered: Vec<Option<Const>> = rpy
+            .values
+            .iter()
+            .map(|v| lower(v, params, errors))
+            .collect();
+        let [Some(roll), Some(pitch), Some(yaw)] = lowered.as_slice() else {
+            return;
+        };
+        if space == Space::Planar {
+            for (c, e) in [(roll, &rpy.values[0]), (pitch, &rpy.values[1])] {
+                if !is_zero(c) {
+                    errors.at(
+                        &e.tokens,
+                        "a planar leg's frame turns about z only: its roll and pitch must be 0",
+                    );
+                    return;
+                }
+            }
+        }
+        for (axis, angle) in [
+            ([0.0, 0.0, 1.0], yaw),
+            ([0.0, 1.0, 0.0], pitch),
+            ([1.0, 0.0, 0.0], roll),
+        ] {
+            if !is_zero(angle) {
+                chain.push(Element::Rotate {
+                    axis,
+                    angle: angle.clone(),
+                });
+            }
+        }
+    }
+    if let Some(quat) = find("quat") {
+        let mut q = [0.0; 4];
+        for (slot, v) in q.iter_mut().zip(&quat.values) {
+            match lower(v, &[], &mut Errors::default()).and_then(|c| c.number()) {
+                Some(n) => *slot = n,
+                None => {
+                    errors.at(&v.tokens, "a quaternion's components must be numbers");
+                    return;
+                }
+            }
+        }
+        let norm = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if norm == 0.0 || !norm.is_finite() {
+            errors.at(&quat.tokens, "a quaternion of zero length is no rotation");
+            return;
+        }
+        let [w, x, y, z] = q.map(|v| v / norm);
+        let s = (x * x + y * y + z * z).sqrt();
+        if s > 0.0 {
+            let axis = [x / s, y / s, z / s];
+            if space == Space::Planar && (axis[0] != 0.0 || axis[1] != 0.0) {
+                errors.at(
+                    &quat.tokens,
+                    "a planar leg's frame turns about z only: the quaternion's x and y must be 0",
+                );
+                return;
+            }
+            chain.push(Element::Rotate {
+                axis,
+                angle: Const::Number(2.0 * s.atan2(w)),
+            });
+        }
     }
 }
 

@@ -74,6 +74,24 @@ fn one_sin_cos_per_joint_angle() {
 }
 
 #[test]
+fn a_literal_frame_costs_no_trigonometry_at_run_time() {
+    // The frame's rotations fold into numbers at expansion: the pose takes
+    // one `sin_cos`, the crank's, and no other sine or cosine.
+    let leg: proc_macro2::TokenStream = quote::quote! {
+        spatial leg Motor {
+            frame(xyz = (0.1, -0.2, 0.3), rpy = (0.4, -0.5, 0.6));
+            revolute crank about z, active;
+            translate(0.25, 0.0, 0.0);
+        }
+    };
+    let code = expand(leg);
+    let pose = code.split("pub fn ").nth(1).unwrap_or_default();
+    assert!(pose.starts_with("pose"), "{}", &pose[..20]);
+    assert_eq!(pose.matches("sin_cos()").count(), 1);
+    assert!(!pose.contains(".sin()") && !pose.contains(".cos()"));
+}
+
+#[test]
 fn semantic_errors_are_reported_together() {
     let err = source(quote! {
         planar leg Bad {
