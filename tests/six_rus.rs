@@ -1,0 +1,136 @@
+//! The 6-RUS hexapod of the `six_rus` example: motor frames from CAD
+//! transforms, the declared working mode kept, inverse kinematics back
+//! through forward kinematics, `J_c` against finite differences, and the
+//! example's run.
+
+mod common;
+#[path = "../examples/six_rus/mechanism.rs"]
+#[allow(dead_code)]
+mod mechanism;
+#[path = "../examples/six_rus/run.rs"]
+#[allow(dead_code)]
+mod run;
+
+use common::Rng;
+use kinematics::prelude::*;
+use kinematics::{DifferentialOptions, FkOptions, FkStatus, IkOptions, IkStatus, SpatialPose};
+use mechanism::*;
+use nalgebra::{Rotation3, Vector3, Vector6};
+
+const POSES: usize = 10_000;
+
+fn random_pose(rng: &mut Rng) -> SpatialPose<f64> {
+    pose([(); 6].map(|_| rng.uniform(0.0, 1.0)))
+}
+
+#[test]
+fn each_crank_turns_about_its_cad_motor_axis() {
+    // Column 0 of a leg's Jacobian is the crank's twist: its axis, the CAD
+    // frame's x, and that axis crossed with the way to the platform.
+    let params = params();
+    let frames = motor_frames();
+    let q_c =
+        SixRus::inverse_kinematics(&level(HOME_HEIGHT), &seed(), &params, &IkOptions::default())
+            .expect("finite")
+            .q_c;
+    let legs = [params.0, params.1, params.2, params.3, params.4, params.5];
+    for (j, leg) in legs.iter().enumerate() {
+        let q = q_c.fixed_rows::<6>(6 * j).into_owned();
+        let jac = Rus::jacobian(&q, leg);
+        let axis = frames[j].fixed_view::<3, 1>(0, 0).into_owned();
+        let origin = frames[j].fixed_view::<3, 1>(0, 3).into_owned();
+        let end = Rus::pose(&q, leg).position;
+        let lever = axis.cross(&(end - origin));
+        let twist = Vector6::new(lever.x, lever.y, lever.z, axis.x, axis.y, axis.z);
+        assert!((jac.column(0) - twist).amax() < 1e-14, "leg {j}");
+    }
+}
+
+#[test]
+fn inverse_kinematics_keeps_the_declared_mode_and_forward_kinematics_returns() {
+    // Inverse kinematics by damped least squares from the home seed: every
+    // answer in the declared mode; the few legs it does not bring to the
+    // target say so (measured: 3 of 1,000 poses; a closed-form R-U-S
+    // inverse is the cure). Forward kinematics from the joints of a pose
+    // 1 mm and 0.01 rad away, as a tracking loop has them, returns the pose.
+    let params = params();
+    let mut rng = Rng::new(61);
+    let mut failed = 0;
+    for _ in 0..POSES / 10 {
+        let x = random_pose(&mut rng);
+        let ik = SixRus::inverse_kinematics(&x, &seed(), &params, &IkOptions::default())
+            .expect("finite");
+        match ik.status {
+            IkStatus::Converged => {}
+            IkStatus::DidNotConverge { .. } => {
+                failed += 1;
+                continue;
+            }
+            other => panic!("{x:?}: {other:?}"),
+        }
+        for j in 0..6 {
+            assert!(ik.q_c[6 * j + 1].sin() > 0.0, "leg {j}: {}", ik.q_c);
+        }
+        let near = SpatialPose::new(
+            x.position + Vector3::new(0.001, -0.001, 0.001),
+            *(Rotation3::new(Vector3::new(0.01, 0.0, -0.01)) * x.rotation).matrix(),
+        );
+        let start = SixRus::inverse_kinematics(&near, &ik.q_c, &params, &IkOptions::default())
+            .expect("finite");
+        let fk = SixRus::forward_kinematics(
+            &ik.q_a,
+            &SixRus::passive(&start.q_c),
+            &params,
+            &FkOptions::default(),
+        )
+        .expect("finite");
+        assert_eq!(fk.status, FkStatus::Converged, "{x:?}");
+        assert!(SixRus::pose_error(&fk.pose, &x).amax() < 1e-10, "{x:?}");
+    }
+    assert!(failed <= POSES / 100, "{failed} of {}", POSES / 10);
+}
+
+#[test]
+fn the_jacobian_is_that_of_forward_kinematics() {
+    let params = params();
+    let mut rng = Rng::new(63);
+    let h = 1e-6;
+    let d = DifferentialOptions::default();
+    for _ in 0..POSES / 10 {
+        let x = random_pose(&mut rng);
+        let ik = SixRus::inverse_kinematics(&x, &seed(), &params, &IkOptions::default())
+            .expect("finite");
+        if ik.status != IkStatus::Converged {
+            continue;
+        }
+        let q_c = ik.q_c;
+        let diff = SixRus::differential(&q_c, None, &params, &d).expect("regular");
+        let dir = Vector6::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        let at = |s: f64| {
+            SixRus::forward_kinematics(
+                &(SixRus::active(&q_c) + dir * s),
+                &SixRus::passive(&q_c),
+                &params,
+                &FkOptions::default(),
+            )
+            .expect("finite")
+            .pose
+        };
+        let fd = SixRus::pose_error(&at(h), &at(-h)) / (2.0 * h);
+        assert!((fd - diff.jacobian * dir).amax() < 1e-6, "{x:?}");
+    }
+}
+
+#[test]
+fn the_example_run_reaches_every_reference() {
+    // 800 cycles driven from poses: inverse kinematics converged in the
+    // declared mode each cycle, and forward kinematics of its motors (from
+    // the previous cycle's joints) at the reference.
+    let samples = run::run().expect("every cycle converges");
+    assert_eq!(samples.len(), 800);
+    let worst = samples.iter().map(|s| s.error).fold(0.0, f64::max);
+    assert!(worst < 1e-10, "{worst}");
+    // The motors swing by about half a radian either way.
+    let swing = samples.iter().map(|s| s.motors.amax()).fold(0.0, f64::max);
+    assert!((0.3..0.8).contains(&swing), "{swing}");
+}
