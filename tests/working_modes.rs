@@ -5,6 +5,9 @@
 //! alone finds the declared assembly on 10,000 poses per mechanism.
 
 mod common;
+#[path = "../examples/delta/mechanism.rs"]
+#[allow(dead_code)]
+mod delta;
 #[path = "../examples/five_bar/mechanism.rs"]
 #[allow(dead_code)]
 mod five_bar;
@@ -197,6 +200,48 @@ fn a_five_bar_keeps_each_arm_in_the_mode_its_mechanism_declares() {
             "{x:?}"
         );
     }
+}
+
+#[test]
+fn a_delta_keeps_its_elbows_out_and_is_found_from_a_position_guess() {
+    let params = delta::params();
+    let mut rng = Rng::new(55);
+    let mut missed = 0;
+    for _ in 0..POSES {
+        let x = delta::pose([
+            rng.uniform(0.0, 1.0),
+            rng.uniform(0.0, 1.0),
+            rng.uniform(0.0, 1.0),
+        ]);
+        // Seeded with the forearms bent the other way: the declared mode
+        // comes back every time.
+        let mut inward = delta::seed();
+        for j in 0..3 {
+            inward[3 * j + 2] = -inward[3 * j + 2];
+        }
+        let ik = delta::Delta::inverse_kinematics(&x, &inward, &params, &IkOptions::default())
+            .expect("finite");
+        assert_eq!(ik.status, IkStatus::Converged, "{x:?}");
+        for j in 0..3 {
+            assert!(ik.q_c[3 * j + 2].sin() > 0.0, "{x:?}: {}", ik.q_c);
+        }
+        // 10% of the working cylinder's 0.4 m away.
+        let shift = Vector3::from_fn(|_, _| rng.uniform(-0.04, 0.04));
+        let guess = SpatialPose::new(x.position + shift, nalgebra::Matrix3::identity());
+        let fk = delta::Delta::forward_kinematics_from_pose(
+            &ik.q_a,
+            &guess,
+            &params,
+            &FkOptions::default(),
+        )
+        .expect("finite");
+        if fk.status != FkStatus::Converged || (fk.pose.position - x.position).amax() > 1e-9 {
+            missed += 1;
+        }
+    }
+    // Measured: 54 of the 10,000 (the same at 1, 2 and 4 cm), where Newton
+    // on the closure stalls; the wider basin is the next step.
+    assert!(missed <= POSES / 100, "{missed} of {POSES}");
 }
 
 #[test]
@@ -454,7 +499,7 @@ fn forward_kinematics_from_a_pose_guess_on_the_stewart_platform() {
         // 10% of the ±0.1 m box and up to 15° about a random axis.
         let axis = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0)).normalize();
         let turn = Rotation3::new(axis * rng.uniform(0.0, 15.0f64.to_radians()));
-        let shift = Vector3::from_fn(|_, _| rng.uniform(-0.02, 0.02));
+        let shift = Vector3::from_fn(|_, _| rng.uniform(-0.04, 0.04));
         let guess = SpatialPose::new(x.position + shift, *(turn * x.rotation).matrix());
         let fk = stewart::Stewart::forward_kinematics_from_pose(
             &q_a,

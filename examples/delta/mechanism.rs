@@ -18,7 +18,7 @@ kinematics::leg! {
         revolute shoulder about y, active;
         translate(0.35, 0, 0);
         revolute swing about z;
-        revolute lift about y;
+        revolute lift about y, branch(positive);
         translate(0.8, 0, 0);
     }
 }

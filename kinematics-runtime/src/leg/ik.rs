@@ -184,12 +184,15 @@ where
     // iteration bent the declared way), then from those mirrored and the
     // revolute joints before them half a turn round (a strut's base joint,
     // which then points the strut the declared way).
+    // A start on the wrong side may also not converge at all: then the same
+    // from the start.
     let mut tries = 0;
-    while answer.converged && tries < 2 {
-        let Some(first_wrong) = other_branch(leg, &answer.q) else {
+    while tries < 2 && (!answer.converged || other_branch(leg, &answer.q).is_some()) {
+        let base = if answer.converged { answer.q } else { first };
+        let Some(first_wrong) = other_branch(leg, &base) else {
             break;
         };
-        let mut restart = answer.q;
+        let mut restart = base;
         for (i, joint) in leg.iter().take(N).enumerate() {
             let Some(v) = restart.get_mut(i) else {
                 continue;
@@ -207,9 +210,6 @@ where
             answer = again;
         }
         answer.iterations = iterations;
-        if answer.converged && other_branch(leg, &answer.q).is_none() {
-            break;
-        }
     }
     let mut q = answer.q;
     // Revolute joints end within π of where they started, not wound up, or
