@@ -48,11 +48,12 @@ fn each_crank_turns_about_its_cad_motor_axis() {
 
 #[test]
 fn inverse_kinematics_keeps_the_declared_mode_and_forward_kinematics_returns() {
-    // Inverse kinematics by damped least squares from the home seed: every
-    // answer in the declared mode; the few legs it does not bring to the
-    // target say so (measured: 3 of 1,000 poses; a closed-form R-U-S
-    // inverse is the cure). Forward kinematics from the joints of a pose
-    // 1 mm and 0.01 rad away, as a tracking loop has them, returns the pose.
+    // Inverse kinematics from the home seed: every answer in the declared
+    // mode, and every leg it does not bring to the target out of reach
+    // (checked here independently: the rod is shorter than the least
+    // distance from its crank's circle to its platform joint; 3 of these
+    // 1,000 poses). Forward kinematics from the joints of a pose 1 mm and
+    // 0.01 rad away, as a tracking loop has them, returns the pose.
     let params = params();
     let mut rng = Rng::new(61);
     let mut failed = 0;
@@ -62,7 +63,9 @@ fn inverse_kinematics_keeps_the_declared_mode_and_forward_kinematics_returns() {
             .expect("finite");
         match ik.status {
             IkStatus::Converged => {}
-            IkStatus::DidNotConverge { .. } => {
+            IkStatus::DidNotConverge { leg } => {
+                let (lo, hi) = rod_reach(&x, leg);
+                assert!(!(lo..=hi).contains(&ROD), "leg {leg} at {x:?}: {lo}..{hi}");
                 failed += 1;
                 continue;
             }
@@ -88,6 +91,22 @@ fn inverse_kinematics_keeps_the_declared_mode_and_forward_kinematics_returns() {
         assert!(SixRus::pose_error(&fk.pose, &x).amax() < 1e-10, "{x:?}");
     }
     assert!(failed <= POSES / 100, "{failed} of {}", POSES / 10);
+}
+
+/// The least and greatest distance from leg `leg`'s crank circle (its CAD
+/// motor frame, the crank in the frame's y-z plane) to its platform joint
+/// at `x`: the rod reaches only if its length is between.
+fn rod_reach(x: &SpatialPose<f64>, leg: usize) -> (f64, f64) {
+    let motor = SpatialPose::from_homogeneous(&motor_frames()[leg]);
+    let (_, a) = azimuths(leg);
+    let joint = x.position + x.rotation * Vector3::new(0.15 * a.cos(), 0.15 * a.sin(), 0.0);
+    (0..3600).fold((f64::INFINITY, 0.0f64), |(lo, hi), k| {
+        let t = k as f64 * core::f64::consts::TAU / 3600.0;
+        let tip =
+            motor.position + motor.rotation * Vector3::new(0.0, CRANK * t.cos(), CRANK * t.sin());
+        let d = (joint - tip).norm();
+        (lo.min(d), hi.max(d))
+    })
 }
 
 #[test]
