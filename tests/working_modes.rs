@@ -239,8 +239,9 @@ fn a_delta_keeps_its_elbows_out_and_is_found_from_a_position_guess() {
             missed += 1;
         }
     }
-    // Measured: 54 of the 10,000 (the same at 1, 2 and 4 cm), where Newton
-    // on the closure stalls; the wider basin is the next step.
+    // Measured: 9 of the 10,000, where Newton on the closure stalls (54
+    // before its steps were bounded and backtracked); a wider basin is the
+    // next step.
     assert!(missed <= POSES / 100, "{missed} of {POSES}");
 }
 

@@ -22,10 +22,16 @@ pub struct FkOptions<T> {
     pub damping: T,
     /// Singular when `σ_min(B_p)` is under this.
     pub singular_threshold: T,
+    /// The largest change of any passive joint in one step (radians or
+    /// lengths): a longer step is shortened to this, and a step that makes
+    /// the residual larger is halved, up to four times. Far guesses then
+    /// walk to the solution instead of jumping past it.
+    pub max_step: T,
 }
 
 impl<T: RealField + Copy> Default for FkOptions<T> {
-    /// 50 iterations, `‖r‖ ≤ 100 ε`, no damping, `σ_min < √ε` singular.
+    /// 50 iterations, `‖r‖ ≤ 100 ε`, no damping, `σ_min < √ε` singular,
+    /// steps of at most 0.5.
     fn default() -> Self {
         let eps = T::default_epsilon();
         FkOptions {
@@ -33,6 +39,7 @@ impl<T: RealField + Copy> Default for FkOptions<T> {
             tolerance: eps * nalgebra::convert::<f64, T>(100.0),
             damping: T::zero(),
             singular_threshold: eps.sqrt(),
+            max_step: nalgebra::convert::<f64, T>(0.5),
         }
     }
 }
@@ -169,6 +176,18 @@ where
         self.qr.refactor(&self.closure.b_p);
     }
 
+    /// The passive joints moved by `sign · step`, and the closure there.
+    #[inline(always)]
+    fn move_passive(&mut self, step: &SVector<T, NP>, sign: T, params: &M::Params<T>) {
+        for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
+            if let Some(slot) = self.q_c.get_mut(at) {
+                *slot += sign * d;
+            }
+        }
+        self.follow(params);
+        self.evaluate(params);
+    }
+
     /// Iterates to the answer.
     pub(crate) fn run(
         &mut self,
@@ -176,16 +195,17 @@ where
         options: &FkOptions<T>,
     ) -> Result<ForwardKinematics<T, M::Pose<T>, NC>, KinematicsError<T>> {
         let mut iterations = 0;
+        let mut norm = self.closure.residual.norm();
         let status = loop {
             let c = &self.closure;
             M::check_kinematics(c.residual.as_slice(), params)?;
-            if c.residual.norm() <= options.tolerance {
+            if norm <= options.tolerance {
                 break FkStatus::Converged;
             }
             if iterations >= options.max_iterations {
                 break FkStatus::DidNotConverge;
             }
-            let step = if options.damping == T::zero() {
+            let mut step = if options.damping == T::zero() {
                 // The Newton step (Gauss-Newton when R > NP).
                 self.qr.solve(&c.residual)
             } else {
@@ -206,14 +226,22 @@ where
             if R > NP && (c.b_p * step).norm() <= options.tolerance {
                 break FkStatus::Inconsistent;
             }
-            for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
-                if let Some(slot) = self.q_c.get_mut(at) {
-                    *slot -= d;
-                }
+            let largest = step.amax();
+            if largest > options.max_step {
+                step *= options.max_step / largest;
             }
+            self.move_passive(&step, -T::one(), params);
             iterations += 1;
-            self.follow(params);
-            self.evaluate(params);
+            // A step that made the residual larger goes half as far.
+            let mut halvings = 0;
+            let mut moved = self.closure.residual.norm();
+            while moved > norm && halvings < 4 {
+                step *= nalgebra::convert::<f64, T>(0.5);
+                self.move_passive(&step, T::one(), params);
+                moved = self.closure.residual.norm();
+                halvings += 1;
+            }
+            norm = moved;
         };
         // Singular only if σ_min(B_p) < threshold; the QR diagonal bounds
         // σ_min from above, so the SVD is needed only when that bound is small.
