@@ -461,8 +461,8 @@ fn forward_kinematics_from_a_pose_guess_on_planar_mechanisms() {
         // The general 3-RPR about (1.5, 1.2, 0.3): ±0.3 m, ±0.3 rad, where
         // it is well away from its Type II singularities (σ_min(B_p) ≥
         // 0.05), and guesses 5° away. (Its assembly modes are close there:
-        // from guesses 10° and 15° away Newton lands on another in 1.1% and
-        // 3.6% of these poses; a wider basin is the next step.)
+        // from guesses 10° and 15° away Newton lands on another in 1.4% and
+        // 4.5% of these poses; a wider basin is the next step.)
         let x = PlanarPose::new(1.2 + 0.6 * u[0], 0.9 + 0.6 * u[1], 0.6 * u[2]);
         let ik =
             ThreeRpr::inverse_kinematics(&x, &legs::general_seed(), &rpr, &IkOptions::default())
