@@ -20,11 +20,9 @@ mod legs;
 #[path = "../examples/stewart/mechanism.rs"]
 #[allow(dead_code)]
 mod stewart;
-#[path = "../examples/three_rrr/mechanism.rs"]
-#[allow(dead_code)]
-mod three_rrr;
 
 use common::Rng;
+use four_rrr::three_rrr;
 use kinematics::prelude::*;
 use kinematics::{
     Branch, FkOptions, FkStatus, IkOptions, IkStatus, JointKind, Limits, OutsideLimits, PlanarPose,

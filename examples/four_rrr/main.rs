@@ -7,17 +7,11 @@
 //! `cargo run --example four_rrr` prints the numbers for a person;
 //! `cargo run --example four_rrr -- --json` prints the same as JSON.
 
+#[path = "../common/cli.rs"]
+mod cli;
 mod mechanism;
 mod report;
 
 fn main() {
-    let json = report::json();
-    if std::env::args().any(|a| a == "--json") {
-        match serde_json::to_string_pretty(&json) {
-            Ok(s) => println!("{s}"),
-            Err(e) => eprintln!("could not format the report: {e}"),
-        }
-    } else {
-        print!("{}", report::text(&json));
-    }
+    cli::print(&report::json(), report::text);
 }

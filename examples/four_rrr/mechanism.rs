@@ -12,22 +12,12 @@
 use kinematics::PlanarPose;
 use nalgebra::{Vector2, Vector4};
 
-kinematics::leg! {
-    /// An R-R-R leg: the actuated base joint at `(bx, by)`, a proximal link
-    /// of 0.6 m, the elbow, a distal link of 0.6 m, the platform joint,
-    /// then from the platform attachment point `(px, py)` (platform frame)
-    /// to the platform origin.
-    pub planar leg Rrr {
-        param bx, by, px, py;
-        translate(bx, by);
-        revolute shoulder about z, active;
-        translate(0.6, 0.0);
-        revolute elbow about z, branch(positive);
-        translate(0.6, 0.0);
-        revolute wrist about z;
-        translate(-px, -py);
-    }
-}
+// The 3-RRR's leg: the actuated base joint at `(bx, by)`, links of 0.6 m,
+// the elbow (its working mode declared), the platform joint.
+#[path = "../three_rrr/mechanism.rs"]
+#[allow(dead_code)]
+pub(crate) mod three_rrr;
+pub(crate) use three_rrr::{Rrr, RrrParams};
 
 kinematics::mechanism! {
     /// Base joints at the corners of a square (on a circle of radius

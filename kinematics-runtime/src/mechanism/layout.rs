@@ -340,26 +340,29 @@ pub const fn with_branch<const NC: usize>(
     name: &str,
     branch: Branch,
 ) -> [Joint; NC] {
-    let mut i = 0;
-    while i < leg.len() {
-        if same(leg[i].name.as_bytes(), name.as_bytes()) && offset + i < NC {
-            joints[offset + i].branch = Some(branch);
-        }
-        i += 1;
+    if let Some(i) = joint_index(leg, name)
+        && offset + i < NC
+    {
+        joints[offset + i].branch = Some(branch);
     }
     joints
 }
 
 /// Whether one of `leg`'s joints is named `name`, at compile time.
 pub const fn has_joint(leg: &[Joint], name: &str) -> bool {
+    joint_index(leg, name).is_some()
+}
+
+/// The index among `leg`'s joints of the one named `name`.
+const fn joint_index(leg: &[Joint], name: &str) -> Option<usize> {
     let mut i = 0;
     while i < leg.len() {
         if same(leg[i].name.as_bytes(), name.as_bytes()) {
-            return true;
+            return Some(i);
         }
         i += 1;
     }
-    false
+    None
 }
 
 /// Whether two byte strings are equal, at compile time.
