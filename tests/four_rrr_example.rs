@@ -1,6 +1,8 @@
 //! The `four_rrr` example's numbers: asserted where the mechanism fixes
 //! them, and snapshot as the JSON the example prints with `--json`.
 
+#[path = "../examples/common/json.rs"]
+mod json;
 #[path = "../examples/four_rrr/mechanism.rs"]
 #[allow(dead_code)]
 mod mechanism;

@@ -3,29 +3,11 @@
 
 use kinematics::DifferentialOptions;
 use kinematics::{FkOptions, IkOptions, Kinematics, PlanarPose};
-use nalgebra::{SMatrix, Vector3, Vector4};
+use nalgebra::{Vector3, Vector4};
 use serde_json::{Value, json};
 
+use super::json::{matrix, r};
 use super::mechanism::*;
-
-/// Rounded to 10 decimals, so that the output does not depend on the last
-/// bits of `sin`.
-fn r(v: f64) -> f64 {
-    let x = (v * 1e10).round() / 1e10;
-    if x == 0.0 { 0.0 } else { x }
-}
-
-fn vector<const N: usize>(v: &SMatrix<f64, N, 1>) -> Value {
-    Value::Array(v.iter().map(|x| json!(r(*x))).collect())
-}
-
-fn matrix<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> Value {
-    Value::Array(
-        m.row_iter()
-            .map(|row| Value::Array(row.iter().map(|x| json!(r(*x))).collect()))
-            .collect(),
-    )
-}
 
 fn planar(p: &PlanarPose<f64>) -> Value {
     json!({ "x": r(p.x), "y": r(p.y), "phi": r(p.phi) })
@@ -91,11 +73,11 @@ pub(crate) fn json() -> Value {
                         .and_then(|d| d.actuation)
                         .map_or_else(Vector4::zeros, |a| a.position_correction);
                 json!({
-                    "motors": vector(&off),
+                    "motors": matrix(&off),
                     "status": format!("{:?}", out.status),
                     "residual": r(out.residual),
                     "pose": planar(&out.pose),
-                    "position_correction": vector(&correction),
+                    "position_correction": matrix(&correction),
                 })
             }
             Err(e) => error(&e),
@@ -108,7 +90,7 @@ pub(crate) fn json() -> Value {
     json!({
         "geometry": { "base_radius": BASE_RADIUS, "platform_radius": PLATFORM_RADIUS, "link": LINK },
         "pose": planar(&x),
-        "motors": vector(&q_a),
+        "motors": matrix(&q_a),
         "forward_kinematics": {
             "status": format!("{:?}", fk.status),
             "iterations": fk.iterations,
@@ -116,14 +98,14 @@ pub(crate) fn json() -> Value {
         },
         "degrees_of_freedom": d.degrees_of_freedom(),
         "jacobian_rows_x_y_phi": matrix(&d.jacobian),
-        "internal_direction": vector(&internal),
+        "internal_direction": matrix(&internal),
         "inverse_jacobian": matrix(&inverse.matrix),
         "inconsistent": inconsistent,
         "statics": {
             "wrench": WRENCH,
-            "torques": vector(&torques),
+            "torques": matrix(&torques),
             "preload": PRELOAD,
-            "torques_preloaded": vector(&preloaded),
+            "torques_preloaded": matrix(&preloaded),
         },
         "type_two_sweep": sweep(),
     })

@@ -6,6 +6,8 @@
 
 #[path = "../common/cli.rs"]
 mod cli;
+#[path = "../common/json.rs"]
+mod json;
 mod mechanism;
 mod report;
 

@@ -6,14 +6,8 @@ use kinematics::{FkOptions, FkStatus, Kinematics};
 use nalgebra::Vector3;
 use serde_json::{Value, json};
 
+use super::json::{matrix, r, rows_text};
 use super::mechanism::*;
-
-/// Rounded to 10 decimals, so that the output does not depend on the last
-/// bits of the platform's `sin`.
-fn r(v: f64) -> f64 {
-    let x = (v * 1e10).round() / 1e10;
-    if x == 0.0 { 0.0 } else { x }
-}
 
 /// The slider positions the example reports on, m: the home pose's, then
 /// two that tilt the platform.
@@ -50,12 +44,7 @@ pub(crate) fn json() -> Value {
                 &params,
                 &DifferentialOptions::default(),
             ) {
-                Ok(d) => Value::Array(
-                    d.jacobian
-                        .row_iter()
-                        .map(|row| Value::Array(row.iter().map(|v| json!(r(*v))).collect()))
-                        .collect(),
-                ),
+                Ok(d) => matrix(&d.jacobian),
                 Err(e) => json!(e.to_string()),
             };
             json!({
@@ -103,19 +92,10 @@ pub(crate) fn text(j: &Value) -> String {
             f(&p["y"]),
             f(&p["rz"]),
         );
-        let rows = pose["jacobian_rows_x_y_z_rx_ry_rz"]
-            .as_array()
-            .cloned()
-            .unwrap_or_default();
-        for (name, row) in ["x", "y", "z", "rx", "ry", "rz"].iter().zip(rows) {
-            let row: Vec<String> = row
-                .as_array()
-                .into_iter()
-                .flatten()
-                .map(|v| format!("{:+.4}", f(v)))
-                .collect();
-            out += &format!("    J_c[{name:>2}] = [{}]\n", row.join(", "));
-        }
+        out += &rows_text(
+            &pose["jacobian_rows_x_y_z_rx_ry_rz"],
+            &["x", "y", "z", "rx", "ry", "rz"],
+        );
     }
     out
 }

@@ -6,14 +6,8 @@ use kinematics::{FkOptions, FkStatus, IkOptions, IkStatus, Kinematics};
 use nalgebra::Vector3;
 use serde_json::{Value, json};
 
+use super::json::{matrix, r, rows_text};
 use super::mechanism::*;
-
-/// Rounded to 10 decimals, so that the output does not depend on the last
-/// bits of `sin`.
-fn r(v: f64) -> f64 {
-    let x = (v * 1e10).round() / 1e10;
-    if x == 0.0 { 0.0 } else { x }
-}
 
 /// The strut lengths the example reports on, m.
 pub(crate) const STRUTS: [[f64; 3]; 2] = [[0.86, 0.84, 0.82], [0.80, 0.88, 0.86]];
@@ -50,12 +44,7 @@ pub(crate) fn json() -> Value {
                 &params,
                 &DifferentialOptions::default(),
             ) {
-                Ok(d) => Value::Array(
-                    d.jacobian
-                        .row_iter()
-                        .map(|row| Value::Array(row.iter().map(|v| json!(r(*v))).collect()))
-                        .collect(),
-                ),
+                Ok(d) => matrix(&d.jacobian),
                 Err(e) => json!(e.to_string()),
             };
             json!({
@@ -110,19 +99,10 @@ pub(crate) fn text(j: &Value) -> String {
             f(&w[2]),
             f(&setting["column_length"]),
         );
-        let rows = setting["jacobian_rows_x_y_z_rx_ry_rz"]
-            .as_array()
-            .cloned()
-            .unwrap_or_default();
-        for (name, row) in ["x", "y", "z", "rx", "ry", "rz"].iter().zip(rows) {
-            let row: Vec<String> = row
-                .as_array()
-                .into_iter()
-                .flatten()
-                .map(|v| format!("{:+.4}", f(v)))
-                .collect();
-            out += &format!("    J_c[{name:>2}] = [{}]\n", row.join(", "));
-        }
+        out += &rows_text(
+            &setting["jacobian_rows_x_y_z_rx_ry_rz"],
+            &["x", "y", "z", "rx", "ry", "rz"],
+        );
     }
     out
 }

@@ -290,19 +290,7 @@ impl LegSlot {
 
 /// Concatenates the joints' flags of each leg, in leg order.
 pub const fn concat_flags<const NC: usize>(legs: &[&[bool]]) -> [bool; NC] {
-    let mut out = [false; NC];
-    let mut at = 0;
-    let mut l = 0;
-    while l < legs.len() {
-        let mut j = 0;
-        while j < legs[l].len() {
-            out[at] = legs[l][j];
-            at += 1;
-            j += 1;
-        }
-        l += 1;
-    }
-    out
+    concat(legs, false)
 }
 
 /// Concatenates the joints of each leg, in leg order.
@@ -314,7 +302,13 @@ pub const fn concat_joints<const NC: usize>(legs: &[&[Joint]]) -> [Joint; NC] {
         branch: None,
         limits: None,
     };
-    let mut out = [NONE; NC];
+    concat(legs, NONE)
+}
+
+/// Each leg's entries one after the other, at compile time (`fill` past
+/// them).
+const fn concat<T: Copy, const NC: usize>(legs: &[&[T]], fill: T) -> [T; NC] {
+    let mut out = [fill; NC];
     let mut at = 0;
     let mut l = 0;
     while l < legs.len() {
