@@ -5,7 +5,7 @@ mod common;
 
 use common::{Elem, Rng, TestPose, chain_pose, scale};
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_3, PI};
-use kinematics::{JointKind, JointTrig, Leg, PoseOf, TaskSpace};
+use kinematics::{JointKind, JointTrig, Leg, PoseOf, TaskSpace, closed_form};
 use nalgebra::{SMatrix, SVector};
 
 // The paper's R-P-R leg, as the `three_rpr` example declares it.
@@ -480,25 +480,36 @@ fn ups_leg_inverse_in_closed_form() {
             _ => rng.uniform(-PI, PI),
         });
         let target = Ups::pose(&q, &p);
-        let solved = Ups::inverse_closed_form(&target, &p).expect("a closed-form solution");
+        // Seeded near q: of the four solutions, q is the one taken.
+        let seed = q.map(|v| v + rng.uniform(-0.3, 0.3));
+        let solved = closed_form::inverse::<Ups, _, 6, 6>(&target, &seed, &p)
+            .expect("a closed-form solution");
         let back = Ups::pose(&solved, &p);
         assert!((back.position - target.position).amax() < 1e-12, "{q}");
         assert!((back.rotation.matrix() - target.rotation.matrix()).amax() < 1e-12);
         assert!(
             (solved - q).amax() < 1e-9,
-            "the branch with d > 0 and |u2|, |s2| < π/2: {solved} vs {q}"
+            "the solution nearest the seed: {solved} vs {q}"
         );
     }
     // Domain guards: the leg along +x puts asin at exactly 1.
     let along_x = SVector::<f64, 6>::new(0.0, FRAC_PI_2, 1.0, 0.0, -FRAC_PI_2, 0.0);
     let target = Ups::pose(&along_x, &p);
-    let solved = Ups::inverse_closed_form(&target, &p).expect("finite at the boundary");
+    let solved = closed_form::inverse::<Ups, _, 6, 6>(&target, &along_x, &p)
+        .expect("finite at the boundary");
     assert!(solved.iter().all(|v| v.is_finite()));
     assert!((Ups::pose(&solved, &p).position - target.position).amax() < 1e-12);
-    // The platform point on the base point: no direction, no answer.
+    // The platform point on the base point: every direction does, and the
+    // one given puts the end frame where it is.
     let degenerate = SVector::<f64, 6>::new(0.3, 0.2, 0.0, 0.1, 0.0, 0.0);
-    assert!(Ups::inverse_closed_form(&Ups::pose(&degenerate, &p), &p).is_none());
-    // Legs that are not U-P-S have no closed form.
+    let target = Ups::pose(&degenerate, &p);
+    let solved = closed_form::inverse::<Ups, _, 6, 6>(&target, &degenerate, &p)
+        .expect("a strut of no length");
+    let back = Ups::pose(&solved, &p);
+    assert!((back.position - target.position).amax() < 1e-12);
+    assert!((back.rotation.matrix() - target.rotation.matrix()).amax() < 1e-12);
+    // A six-revolute arm with offsets everywhere has none.
     let ur5 = Ur5::pose(&SVector::<f64, 6>::repeat(0.1), &());
-    assert!(<Ur5 as Leg<_, _>>::closed_form_inverse(&ur5, &()).is_none());
+    assert_eq!(<Ur5 as Leg<6, 6>>::CLOSED_FORM, None);
+    assert!(closed_form::inverse::<Ur5, _, 6, 6>(&ur5, &SVector::zeros(), &()).is_none());
 }

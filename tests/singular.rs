@@ -162,7 +162,11 @@ fn three_rrr_with_a_straight_leg_is_type_one_singular() {
     );
     assert!(report.type_two.sigma_min.is_finite());
     // Solved for that pose, the leg reports the singularity, with finite joints.
-    let solved = ThreeRrr::inverse_kinematics(&pose, &q_c, &params, &IkOptions::default()).unwrap();
+    let report = IkOptions {
+        singularity_report: true,
+        ..IkOptions::default()
+    };
+    let solved = ThreeRrr::inverse_kinematics(&pose, &q_c, &params, &report).unwrap();
     assert!(
         matches!(
             solved.status,

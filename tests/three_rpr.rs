@@ -391,18 +391,23 @@ fn every_failure_outcome() {
     let ik =
         ThreeRpr::inverse_kinematics(&PlanarPose::new(1.6, 1.1, 0.2), &q_c, &params, &ik_short)
             .unwrap();
-    assert_eq!(ik.status, IkStatus::DidNotConverge { leg: 0 });
+    // The R-P-R legs are solved in closed form: no iteration is needed.
+    assert_eq!(ik.status, IkStatus::Converged);
+    assert_eq!(ik.legs.iterations, 0);
 
-    // Type I: the target puts leg 0's attachment point on its base, ρ = 0.
-    let ik = ThreeRpr::inverse_kinematics(
-        &PlanarPose::new(0.0, 0.0, 0.3),
-        &q_c,
-        &params,
-        &IkOptions::default(),
-    )
-    .unwrap();
+    // Type I: the target puts leg 0's attachment point on its base, ρ = 0,
+    // reported when the report is asked for.
+    let report = IkOptions {
+        singularity_report: true,
+        ..IkOptions::default()
+    };
+    let at_base = PlanarPose::new(0.0, 0.0, 0.3);
+    let ik = ThreeRpr::inverse_kinematics(&at_base, &q_c, &params, &report).unwrap();
     assert_eq!(ik.status, IkStatus::Singular { leg: 0 }, "{ik:?}");
-    assert!(ik.legs.worst.conditioning.sigma_min < 1e-6);
+    assert!(ik.legs.worst.expect("asked for").conditioning.sigma_min < 1e-6);
+    let ik = ThreeRpr::inverse_kinematics(&at_base, &q_c, &params, &IkOptions::default()).unwrap();
+    assert_eq!(ik.status, IkStatus::Converged);
+    assert_eq!(ik.legs.worst, None);
 }
 
 #[test]

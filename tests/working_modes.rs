@@ -265,8 +265,10 @@ fn the_other_branch_is_reported_when_the_declared_one_is_not_reached() {
     wrong[3] = shoulder + elbow;
     wrong[4] = -elbow;
     wrong[5] = good[5] + elbow;
+    // (The leg's closed form would find the declared elbow at once.)
     let tight = IkOptions {
         max_iterations: 1,
+        closed_form: false,
         ..IkOptions::default()
     };
     let ik = three_rrr::ThreeRrr::inverse_kinematics(&x, &wrong, &params, &tight).expect("finite");

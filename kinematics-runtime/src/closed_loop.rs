@@ -183,11 +183,10 @@ pub trait Kinematics<
             },
             (None, None, Some((leg, outside))) => IkStatus::OutOfLimits { leg, outside },
             (None, None, None)
-                if legs.worst.conditioning.sigma_min < options.singular_threshold =>
+                if let Some(worst) = legs.worst
+                    && worst.conditioning.sigma_min < options.singular_threshold =>
             {
-                IkStatus::Singular {
-                    leg: legs.worst.leg,
-                }
+                IkStatus::Singular { leg: worst.leg }
             }
             (None, None, None) => IkStatus::Converged,
         };

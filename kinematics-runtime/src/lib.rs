@@ -44,6 +44,7 @@ mod solve;
 pub use closed_loop::Kinematics;
 pub use control::{Control, Tracker};
 pub use error::{Input, KinematicsError};
+pub use leg::closed_form;
 pub use leg::{
     Branch, IkOptions, Joint, JointKind, JointTrig, Leg, LegConditioning, LegIk, LegKinematics,
     LegsIk, Limits, OutsideLimits, Planar, PoseOf, SpaceKind, Spatial, TaskSpace,

@@ -4,8 +4,9 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
+use super::closed_form::Choice;
 use super::select::{slice, task_rows, task_rows_vector};
-use super::{Joint, JointKind, Leg, PoseOf};
+use super::{Joint, JointKind, Leg, PoseOf, SpaceKind, TaskSpace};
 use crate::error::all_finite;
 use crate::linalg::{Conditioning, Qr, conditioning};
 use crate::pose::{TaskPose, wrap_angle};
@@ -24,14 +25,23 @@ pub struct IkOptions<T> {
     /// The largest change of any joint in one step (radians or lengths): a
     /// step through a near-singular Jacobian is shortened to this.
     pub max_step: T,
+    /// Whether legs with a closed-form inverse ([`closed_form`](crate::closed_form))
+    /// use it; off, every leg iterates from its seed.
+    pub closed_form: bool,
+    /// Whether each leg Jacobian's singular values are computed at the
+    /// answer (an SVD per leg), for [`LegIk::conditioning`] and
+    /// [`IkStatus::Singular`](crate::IkStatus::Singular). Off, inverse
+    /// kinematics takes no SVD and reports neither.
+    pub singularity_report: bool,
     /// Singular when the smallest singular value of a leg Jacobian (on the
-    /// task rows) is under this: a Type I singularity.
+    /// task rows) is under this: a Type I singularity (with
+    /// `singularity_report`).
     pub singular_threshold: T,
 }
 
 impl<T: RealField + Copy> Default for IkOptions<T> {
-    /// 50 iterations, `‖e‖ ≤ 100 ε`, `λ = √ε`, steps of at most 0.5,
-    /// `σ_min < √ε` singular.
+    /// 50 iterations, `‖e‖ ≤ 100 ε`, `λ = √ε`, steps of at most 0.5, closed
+    /// forms used, no singularity report (`σ_min < √ε` singular when it is asked for).
     fn default() -> Self {
         let eps = T::default_epsilon();
         IkOptions {
@@ -39,6 +49,8 @@ impl<T: RealField + Copy> Default for IkOptions<T> {
             tolerance: eps * nalgebra::convert::<f64, T>(100.0),
             damping: eps.sqrt(),
             max_step: nalgebra::convert::<f64, T>(0.5),
+            closed_form: true,
+            singularity_report: false,
             singular_threshold: eps.sqrt(),
         }
     }
@@ -60,10 +72,12 @@ pub struct LegIk<T> {
     pub converged: bool,
     /// Iterations taken.
     pub iterations: usize,
-    /// `‖target ⊖ F_j(q_j)‖` on the task rows at the end.
+    /// `‖target ⊖ F_j(q_j)‖` on the task rows at the end; zero, with no
+    /// iteration, where the leg's closed form solved them exactly.
     pub residual: T,
-    /// Singular values of the leg Jacobian on the task rows at the end.
-    pub conditioning: Conditioning<T>,
+    /// Singular values of the leg Jacobian on the task rows at the end,
+    /// when [`IkOptions::singularity_report`] asks for them.
+    pub conditioning: Option<Conditioning<T>>,
     /// The first joint (its index in `q_c`) whose declared working mode
     /// the answer is not in, after a second try from the mirrored joints.
     pub other_branch: Option<usize>,
@@ -95,8 +109,9 @@ pub struct LegsIk<T> {
     pub iterations: usize,
     /// The largest residual.
     pub residual: T,
-    /// The worst-conditioned leg.
-    pub worst: LegConditioning<T>,
+    /// The worst-conditioned leg, when [`IkOptions::singularity_report`]
+    /// asks for it.
+    pub worst: Option<LegConditioning<T>>,
     /// The first leg not in its declared working mode, and the joint (in
     /// `q_c`) that says so.
     pub other_branch: Option<(usize, usize)>,
@@ -111,14 +126,7 @@ impl<T: RealField + Copy> LegsIk<T> {
             failed: None,
             iterations: 0,
             residual: T::zero(),
-            worst: LegConditioning {
-                leg: 0,
-                conditioning: Conditioning {
-                    sigma_min: T::max_value().unwrap_or(T::one()),
-                    sigma_max: T::zero(),
-                    converged: true,
-                },
-            },
+            worst: None,
             other_branch: None,
             outside: None,
         }
@@ -137,11 +145,12 @@ impl<T: RealField + Copy> LegsIk<T> {
         }
         self.iterations = self.iterations.max(ik.iterations);
         self.residual = self.residual.max(ik.residual);
-        if ik.conditioning.sigma_min < self.worst.conditioning.sigma_min {
-            self.worst = LegConditioning {
-                leg,
-                conditioning: ik.conditioning,
-            };
+        if let Some(conditioning) = ik.conditioning
+            && self
+                .worst
+                .is_none_or(|w| conditioning.sigma_min < w.conditioning.sigma_min)
+        {
+            self.worst = Some(LegConditioning { leg, conditioning });
         }
     }
 }
@@ -172,20 +181,82 @@ where
     // The leg's joints as the mechanism has them: its declaration's, with
     // the working modes the mechanism sets.
     let leg: &[Joint] = joints.get(offset..).unwrap_or(&L::JOINTS);
-    // A closed form, where the leg has one, replaces the seed (and is then
-    // checked, and polished if need be, by the iteration).
-    let first = match L::closed_form_inverse(target, params) {
-        Some(q) if q.iter().all(|v| v.is_finite()) => q,
-        _ => start,
+    // A closed form, where the leg has one, offers every solution and the
+    // best is taken: when it solves the task rows exactly it is the answer,
+    // otherwise it is checked, and polished if need be, by the iteration.
+    let mut choice = Choice::new(leg, start);
+    if options.closed_form {
+        L::closed_form_inverse(target, params, &mut choice);
+    }
+    let planar = <L::Space as TaskSpace<M>>::KIND == SpaceKind::Planar;
+    let answer = match (choice.best(), L::CLOSED_FORM) {
+        (Some(q), Some(solves)) if solves.rows(planar, task) => Iterated {
+            q,
+            converged: true,
+            iterations: 0,
+            residual: T::zero(),
+            jacobian: None,
+        },
+        (Some(q), _) => iterate::<L, T, M, N, K>(target, q, params, task, options),
+        (None, _) => iterate_in_mode::<L, T, M, N, K>(target, start, leg, params, task, options),
     };
+    let mut q = answer.q;
+    // Revolute joints end within π of where they started, not wound up, or
+    // on the turn that is within their travel.
+    for (i, joint) in leg.iter().take(N).enumerate() {
+        if joint.kind == JointKind::Revolute
+            && let (Some(v), Some(&s)) = (q.get_mut(i), start.get(i))
+        {
+            *v = s + wrap_angle(*v - s);
+            if let Some(limits) = joint.limits {
+                *v = within_turn(*v, limits);
+            }
+        }
+    }
+    for (i, &v) in q.iter().enumerate() {
+        if let Some(slot) = q_c.get_mut(offset + i) {
+            *slot = v;
+        }
+    }
+    LegIk {
+        converged: answer.converged,
+        iterations: answer.iterations,
+        residual: answer.residual,
+        conditioning: options.singularity_report.then(|| {
+            let jacobian = answer
+                .jacobian
+                .unwrap_or_else(|| task_rows(&L::jacobian(&q, params), task));
+            conditioning(&jacobian)
+        }),
+        other_branch: other_branch(leg, &q).map(|i| offset + i),
+        outside: outside_limits(leg, q.as_slice()).map(|mut o| {
+            o.joint += offset;
+            o
+        }),
+    }
+}
+
+/// The iteration from `first`, and when it ends on the other side of a
+/// declared working mode, again from the joints that say so mirrored (an
+/// elbow's angle negated, which starts the iteration bent the declared
+/// way), then from those mirrored and the revolute joints before them half
+/// a turn round (a strut's base joint, which then points the strut the
+/// declared way). A start on the wrong side may also not converge at all:
+/// then the same from the start.
+fn iterate_in_mode<L, T, const M: usize, const N: usize, const K: usize>(
+    target: &PoseOf<L, T, M, N>,
+    first: SVector<T, N>,
+    leg: &[Joint],
+    params: &L::Params<T>,
+    task: &[usize; K],
+    options: &IkOptions<T>,
+) -> Iterated<T, N, K>
+where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+    PoseOf<L, T, M, N>: TaskPose<T, M>,
+{
     let mut answer = iterate::<L, T, M, N, K>(target, first, params, task, options);
-    // On the other side of a declared working mode: again from the joints
-    // that say so mirrored (an elbow's angle negated, which starts the
-    // iteration bent the declared way), then from those mirrored and the
-    // revolute joints before them half a turn round (a strut's base joint,
-    // which then points the strut the declared way).
-    // A start on the wrong side may also not converge at all: then the same
-    // from the start.
     let mut tries = 0;
     while tries < 2 && (!answer.converged || other_branch(leg, &answer.q).is_some()) {
         let base = if answer.converged { answer.q } else { first };
@@ -211,35 +282,7 @@ where
         }
         answer.iterations = iterations;
     }
-    let mut q = answer.q;
-    // Revolute joints end within π of where they started, not wound up, or
-    // on the turn that is within their travel.
-    for (i, joint) in leg.iter().take(N).enumerate() {
-        if joint.kind == JointKind::Revolute
-            && let (Some(v), Some(&s)) = (q.get_mut(i), start.get(i))
-        {
-            *v = s + wrap_angle(*v - s);
-            if let Some(limits) = joint.limits {
-                *v = within_turn(*v, limits);
-            }
-        }
-    }
-    for (i, &v) in q.iter().enumerate() {
-        if let Some(slot) = q_c.get_mut(offset + i) {
-            *slot = v;
-        }
-    }
-    LegIk {
-        converged: answer.converged,
-        iterations: answer.iterations,
-        residual: answer.residual,
-        conditioning: conditioning(&answer.jacobian),
-        other_branch: other_branch(leg, &q).map(|i| offset + i),
-        outside: outside_limits(leg, q.as_slice()).map(|mut o| {
-            o.joint += offset;
-            o
-        }),
-    }
+    answer
 }
 
 /// Where one run of the iteration ended.
@@ -248,7 +291,8 @@ struct Iterated<T, const N: usize, const K: usize> {
     converged: bool,
     iterations: usize,
     residual: T,
-    jacobian: SMatrix<T, K, N>,
+    /// The Jacobian's task rows at `q`, where the iteration took it.
+    jacobian: Option<SMatrix<T, K, N>>,
 }
 
 /// Damped least squares from `q` on the task rows of leg `L`'s Jacobian,
@@ -306,7 +350,7 @@ where
         converged,
         iterations,
         residual,
-        jacobian,
+        jacobian: Some(jacobian),
     }
 }
 
@@ -355,7 +399,7 @@ pub(crate) fn outside_limits<T: RealField + Copy>(
 
 /// The turn `v + 2πk` of a revolute joint's value that is within
 /// `limits`, or, when none is, the one nearest them.
-fn within_turn<T: RealField + Copy>(v: T, limits: super::Limits) -> T {
+pub(crate) fn within_turn<T: RealField + Copy>(v: T, limits: super::Limits) -> T {
     let (lower, upper) = (
         nalgebra::convert::<f64, T>(limits.lower),
         nalgebra::convert::<f64, T>(limits.upper),

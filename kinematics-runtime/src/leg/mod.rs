@@ -10,6 +10,7 @@ use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::pose::{PlanarPose, SpatialPose};
 
+pub mod closed_form;
 mod ik;
 mod select;
 mod trig;
@@ -261,15 +262,18 @@ pub trait Leg<const M: usize, const N: usize> {
     /// declaration order; `None` when all are finite.
     fn non_finite_parameter<T: RealField + Copy>(params: &Self::Params<T>) -> Option<&'static str>;
 
-    /// The joints that put the leg's end frame at `target` in closed form,
-    /// when the generator recognised a chain it can invert (a U-P-S leg);
-    /// `None` otherwise, or at a singular target. Inverse kinematics uses it
-    /// before iterating.
+    /// What the leg's closed-form inverse solves, when `leg!` recognised
+    /// its chain as one it can invert ([`closed_form`]); `None` otherwise.
+    const CLOSED_FORM: Option<closed_form::Solves> = None;
+
+    /// Offers every solution for `target` in closed form to `choice`
+    /// (nothing when the leg has none, or the target is out of reach).
+    /// Inverse kinematics takes the best of them before iterating.
     fn closed_form_inverse<T: RealField + Copy>(
         target: &PoseOf<Self, T, M, N>,
         params: &Self::Params<T>,
-    ) -> Option<SVector<T, N>> {
-        let _ = (target, params);
-        None
+        choice: &mut closed_form::Choice<'_, T, N>,
+    ) {
+        let _ = (target, params, choice);
     }
 }

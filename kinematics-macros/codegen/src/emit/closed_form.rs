@@ -1,108 +1,293 @@
 //! Closed-form inverse kinematics for the chains that have one.
 //!
-//! Recognised: the U-P-S leg of a Stewart-Gough platform, written as
-//! `[translate(b);] revolute about x; revolute about y; prismatic along z;
-//! revolute about x; revolute about y; revolute about z; [translate(t);]`.
-//! Its inverse is the leg vector from the base point to the platform point:
-//! its length is the prismatic joint, its direction the universal joint,
-//! and the spherical joint takes up the remaining rotation. Every `asin`
-//! argument is clamped to `[−1, 1]` against rounding.
+//! A leg is recognised by its shape, whatever its axes, offsets and
+//! parameters (docs/math.md, "Closed-form leg inverses"): a *placement*
+//! that puts one point where the target puts it, then a *wrist* at that
+//! point. Consecutive revolute joints with no translation between them turn
+//! about one point, and that is all the recognition needs:
+//!
+//! - wrist: spatial, the last three joints revolute through one point (a
+//!   spherical joint), in legs of six or five joints; planar, the last
+//!   joint revolute, in legs of three; none in spatial legs of three joints
+//!   and planar legs of two, which place their end point;
+//! - placement, the joints before the wrist (three, or two):
+//!   - *swing*: a first joint of either kind, then one or two revolute
+//!     joints through one point swinging a rod of constant length to the
+//!     placed point (R-U-S, P-U-S, the Delta's R-U arm, P-R-S, planar R-R,
+//!     P-R);
+//!   - *slide*: one or two revolute joints through one point turning a
+//!     prismatic joint (U-P-S, R-P-S, planar R-P).
+//!
+//! The expansion writes the leg as a `closed_form::LegInverse` of constant
+//! transforms (literal ones multiplied out here; those of parameters
+//! evaluated from `params` at run time) and the runtime's subproblems solve
+//! it.
 
 use proc_macro2::TokenStream;
 use quote::quote;
 
 use crate::model::{Const, Element, JointKind, Model, Space};
 
-/// The closed-form inverse of `model`, as the body of a function of
-/// `target: &SpatialPose<T>` and `params` returning `Option<SVector<T, 6>>`,
-/// or `None` when the chain is not one this module knows.
-pub(crate) fn ups_inverse(model: &Model, na: &TokenStream) -> Option<TokenStream> {
-    if model.space != Space::Spatial {
-        return None;
+/// A recognised chain: the body of `closed_form_inverse`, and what it
+/// solves (the name of a `closed_form::Solves` variant).
+pub(crate) struct ClosedForm {
+    pub(crate) body: TokenStream,
+    pub(crate) solves: &'static str,
+}
+
+/// The chain cut at its joints: the constants before the first, and each
+/// joint with the constants after it.
+struct Cut<'a> {
+    before: Vec<&'a Element>,
+    joints: Vec<(JointKind, [f64; 3], Vec<&'a Element>)>,
+}
+
+fn cut(model: &Model) -> Cut<'_> {
+    let mut before = Vec::new();
+    let mut joints: Vec<(JointKind, [f64; 3], Vec<&Element>)> = Vec::new();
+    for element in &model.chain {
+        match element {
+            Element::Joint { index, axis } => {
+                joints.push((model.joints[*index].kind, *axis, Vec::new()));
+            }
+            other => match joints.last_mut() {
+                Some((_, _, after)) => after.push(other),
+                None => before.push(other),
+            },
+        }
     }
-    let chain = &model.chain;
-    let (base, rest) = match chain.first() {
-        Some(Element::Translate(t)) => (Some(t), &chain[1..]),
-        _ => (None, &chain[..]),
-    };
-    let (joints, tail) = rest.split_at(rest.len().min(6));
-    let platform = match tail {
-        [] => None,
-        [Element::Translate(t)] => Some(t),
+    Cut { before, joints }
+}
+
+/// Whether constants move no point: rotations only.
+fn turns_only(elements: &[&Element]) -> bool {
+    elements.iter().all(|e| match e {
+        Element::Translate(t) => t.iter().all(|c| c.number() == Some(0.0)),
+        _ => true,
+    })
+}
+
+/// The closed-form inverse of `model`, when its chain is one of the shapes
+/// above.
+pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
+    let krate = &model.krate;
+    let cf = quote!(#krate::closed_form);
+    let Cut { before, joints } = cut(model);
+    let n = joints.len();
+    let revolute = |i: usize| joints.get(i).is_some_and(|j| j.0 == JointKind::Revolute);
+    let after = |i: usize| joints[i].2.as_slice();
+    let (placing, wrist, solves) = match (model.space, n) {
+        (Space::Spatial, 5 | 6)
+            if (n - 3..n).all(revolute) && turns_only(after(n - 3)) && turns_only(after(n - 2)) =>
+        {
+            let k2 = rotation(after(n - 3), model, na);
+            let k3 = rotation(after(n - 2), model, na);
+            let [a1, a2, a3] = [n - 3, n - 2, n - 1].map(|i| vector(joints[i].1, na));
+            let wrist = quote!(#cf::Wrist::spherical(#a1, #k2, #a2, #k3, #a3));
+            (n - 3, wrist, if n == 6 { "Pose" } else { "Reachable" })
+        }
+        (Space::Planar, 3) if revolute(2) => (2, quote!(#cf::Wrist::Planar), "Pose"),
+        (Space::Spatial, 3) | (Space::Planar, 2) => (n, quote!(#cf::Wrist::None), "Position"),
         _ => return None,
     };
-    const X: [f64; 3] = [1.0, 0.0, 0.0];
-    const Y: [f64; 3] = [0.0, 1.0, 0.0];
-    const Z: [f64; 3] = [0.0, 0.0, 1.0];
-    let pattern = [
-        (JointKind::Revolute, X),
-        (JointKind::Revolute, Y),
-        (JointKind::Prismatic, Z),
-        (JointKind::Revolute, X),
-        (JointKind::Revolute, Y),
-        (JointKind::Revolute, Z),
-    ];
-    if joints.len() != 6 {
-        return None;
-    }
-    for (element, (kind, axis)) in joints.iter().zip(pattern) {
-        match element {
-            Element::Joint { index, axis: a }
-                if model.joints[*index].kind == kind && *a == axis => {}
-            _ => return None,
+    let last = placing - 1;
+    let group_of = |first: usize, count: usize| -> Option<TokenStream> {
+        let a = vector(joints[first].1, na);
+        match count {
+            1 => Some(quote!(#cf::Group::one(#a))),
+            2 if turns_only(after(first)) => {
+                let between = rotation(after(first), model, na);
+                let b = vector(joints[first + 1].1, na);
+                Some(quote!(#cf::Group::two(#a, #between, #b)))
+            }
+            _ => None,
         }
-    }
-    let vec3 = |t: Option<&[Const; 3]>| match t {
-        Some([x, y, z]) => {
-            let (x, y, z) = (
-                constant(x, model, na),
-                constant(y, model, na),
-                constant(z, model, na),
-            );
-            quote!(#na::Vector3::new(#x, #y, #z))
-        }
-        None => quote!(#na::Vector3::<T>::zeros()),
     };
-    let (b, t) = (vec3(base), vec3(platform));
-    Some(quote! {
-        let one = #na::one::<T>();
-        let r = *target.rotation.matrix();
-        // The platform point in the base frame: origin = point + R t.
-        let (base, tool) = (#b, #t);
-        let leg = target.position - r * tool - base;
-        let d = leg.norm();
-        // A leg of (rounding-level) zero length has no direction: singular.
-        let tiny = T::default_epsilon() * #na::convert::<f64, T>(16.0) * (one + target.position.norm() + base.norm() + tool.norm());
-        if !(d > tiny) {
-            return ::core::option::Option::None;
+    let placement = if joints[last].0 == JointKind::Prismatic
+        && (0..last).all(revolute)
+        && (0..last).all(|i| turns_only(after(i)))
+        && last >= 1
+    {
+        // Slide: the group, the prismatic joint, the offset to the point.
+        let group = group_of(0, last)?;
+        let between = rotation(after(last - 1), model, na);
+        let axis = vector(joints[last].1, na);
+        let offset = rigid(after(last), model, na);
+        quote!(#cf::Placement::Slide { group: #group, between: #between, axis: #axis, offset: #offset })
+    } else if (1..=last).all(revolute) && (1..last).all(|i| turns_only(after(i))) && last >= 1 {
+        // Swing: the first joint, its offset, the group, the rod.
+        let rod = after(last);
+        if turns_only(rod) {
+            return None;
         }
-        let n = leg / d;
-        // n = Rx(u1) Ry(u2) ẑ = (sin u2, −sin u1 cos u2, cos u1 cos u2).
-        let u2 = n.x.max(-one).min(one).asin();
-        let u1 = (-n.y).atan2(n.z);
-        let universal = *(#na::Rotation3::from_axis_angle(&#na::Vector3::x_axis(), u1)
-            * #na::Rotation3::from_axis_angle(&#na::Vector3::y_axis(), u2))
-        .matrix();
-        // S = Rx(s1) Ry(s2) Rz(s3) = (Rx(u1) Ry(u2))ᵀ R.
-        let s = universal.transpose() * r;
-        let s2 = s[(0, 2)].max(-one).min(one).asin();
-        let s1 = (-s[(1, 2)]).atan2(s[(2, 2)]);
-        let s3 = (-s[(0, 1)]).atan2(s[(0, 0)]);
-        ::core::option::Option::Some(#na::SVector::<T, 6>::from_column_slice(&[u1, u2, d, s1, s2, s3]))
+        let lead_axis = vector(joints[0].1, na);
+        let lead = match joints[0].0 {
+            JointKind::Revolute => quote!(#cf::Lead::Revolute(#lead_axis)),
+            JointKind::Prismatic => quote!(#cf::Lead::Prismatic(#lead_axis)),
+        };
+        let offset = rigid(after(0), model, na);
+        let group = group_of(1, last)?;
+        let rod = rigid(rod, model, na);
+        quote!(#cf::Placement::Swing { lead: #lead, offset: #offset, group: #group, rod: #rod })
+    } else {
+        return None;
+    };
+    let base = rigid(&before, model, na);
+    let end = if placing == n {
+        quote!(#cf::Rigid::identity())
+    } else {
+        rigid(after(n - 1), model, na)
+    };
+    let frame = match model.space {
+        Space::Planar => quote!(#cf::planar_frame(target)),
+        Space::Spatial => quote!(#cf::spatial_frame(target)),
+    };
+    let body = quote! {
+        let inverse = #cf::LegInverse {
+            base: #base,
+            placement: #placement,
+            wrist: #wrist,
+            end: #end,
+        };
+        let (position, rotation) = #frame;
+        inverse.solve(&position, &rotation, choice);
+    };
+    Some(ClosedForm { body, solves })
+}
+
+/// A unit axis as a vector expression.
+fn vector(v: [f64; 3], na: &TokenStream) -> TokenStream {
+    let unit = match v {
+        [1.0, 0.0, 0.0] => Some(quote!(#na::Vector3::<T>::x())),
+        [0.0, 1.0, 0.0] => Some(quote!(#na::Vector3::<T>::y())),
+        [0.0, 0.0, 1.0] => Some(quote!(#na::Vector3::<T>::z())),
+        [-1.0, 0.0, 0.0] => Some(quote!((-#na::Vector3::<T>::x()))),
+        [0.0, -1.0, 0.0] => Some(quote!((-#na::Vector3::<T>::y()))),
+        [0.0, 0.0, -1.0] => Some(quote!((-#na::Vector3::<T>::z()))),
+        _ => None,
+    };
+    unit.unwrap_or_else(|| {
+        let [x, y, z] = v.map(|c| number(c, na));
+        quote!(#na::Vector3::<T>::new(#x, #y, #z))
     })
+}
+
+/// The rotation part of constants, as a `Matrix3<T>` expression.
+fn rotation(elements: &[&Element], model: &Model, na: &TokenStream) -> TokenStream {
+    if elements.iter().all(|e| matches!(e, Element::Translate(_))) {
+        quote!(#na::Matrix3::<T>::identity())
+    } else {
+        let r = rigid(elements, model, na);
+        quote!((#r).rotation)
+    }
+}
+
+/// A number as an expression of type `T`.
+fn number(v: f64, na: &TokenStream) -> TokenStream {
+    let lit = proc_macro2::Literal::f64_unsuffixed(v.abs());
+    if v < 0.0 {
+        quote!((-#na::convert::<f64, T>(#lit)))
+    } else {
+        quote!(#na::convert::<f64, T>(#lit))
+    }
+}
+
+/// A literal rigid transform: rotation then translation, `x ↦ R x + t`.
+#[derive(Clone, Copy, PartialEq)]
+struct Literal {
+    r: [[f64; 3]; 3],
+    t: [f64; 3],
+}
+
+impl Literal {
+    const IDENTITY: Literal = Literal {
+        r: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        t: [0.0; 3],
+    };
+
+    fn then(&self, next: &Literal) -> Literal {
+        let mut out = Literal {
+            r: [[0.0; 3]; 3],
+            t: self.t,
+        };
+        for i in 0..3 {
+            for j in 0..3 {
+                out.r[i][j] = (0..3).map(|k| self.r[i][k] * next.r[k][j]).sum();
+            }
+            out.t[i] += (0..3).map(|k| self.r[i][k] * next.t[k]).sum::<f64>();
+        }
+        out
+    }
+
+    fn about(axis: [f64; 3], angle: f64) -> Literal {
+        let (s, c) = angle.sin_cos();
+        let v = 1.0 - c;
+        let [x, y, z] = axis;
+        Literal {
+            r: [
+                [c + v * x * x, v * x * y - s * z, v * x * z + s * y],
+                [v * x * y + s * z, c + v * y * y, v * y * z - s * x],
+                [v * x * z - s * y, v * y * z + s * x, c + v * z * z],
+            ],
+            t: [0.0; 3],
+        }
+    }
+}
+
+/// Constants as one `Rigid<T>` expression: literal runs multiplied out at
+/// expansion, parameterised elements evaluated at run time.
+fn rigid(elements: &[&Element], model: &Model, na: &TokenStream) -> TokenStream {
+    let krate = &model.krate;
+    let cf = quote!(#krate::closed_form);
+    let mut factors: Vec<TokenStream> = Vec::new();
+    let mut pending = Literal::IDENTITY;
+    let flush = |pending: &mut Literal, factors: &mut Vec<TokenStream>| {
+        if *pending != Literal::IDENTITY {
+            let r = pending.r.iter().flatten().map(|&v| number(v, na));
+            let [x, y, z] = pending.t.map(|c| number(c, na));
+            factors.push(quote!(#cf::Rigid { rotation: #na::Matrix3::new(#(#r),*), translation: #na::Vector3::new(#x, #y, #z) }));
+        }
+        *pending = Literal::IDENTITY;
+    };
+    for element in elements {
+        match element {
+            Element::Translate(t) => match [t[0].number(), t[1].number(), t[2].number()] {
+                [Some(x), Some(y), Some(z)] => {
+                    pending = pending.then(&Literal {
+                        r: Literal::IDENTITY.r,
+                        t: [x, y, z],
+                    });
+                }
+                _ => {
+                    flush(&mut pending, &mut factors);
+                    let [x, y, z] = t.clone().map(|c| constant(&c, model, na));
+                    factors.push(quote!(#cf::Rigid::translate(#x, #y, #z)));
+                }
+            },
+            Element::Rotate { axis, angle } => match angle.number() {
+                Some(a) => pending = pending.then(&Literal::about(*axis, a)),
+                None => {
+                    flush(&mut pending, &mut factors);
+                    let [x, y, z] = axis.map(|c| number(c, na));
+                    let a = constant(angle, model, na);
+                    factors.push(quote!(#cf::Rigid::about([#x, #y, #z], #a)));
+                }
+            },
+            Element::Joint { .. } => {}
+        }
+    }
+    flush(&mut pending, &mut factors);
+    let mut factors = factors.into_iter();
+    match factors.next() {
+        None => quote!(#cf::Rigid::<T>::identity()),
+        Some(first) => factors.fold(first, |acc, f| quote!(#acc.then(&#f))),
+    }
 }
 
 /// A checked constant as a Rust expression of `params`.
 fn constant(c: &Const, model: &Model, na: &TokenStream) -> TokenStream {
     match c {
-        Const::Number(v) => {
-            let lit = proc_macro2::Literal::f64_unsuffixed(v.abs());
-            if *v < 0.0 {
-                quote!(-#na::convert::<f64, T>(#lit))
-            } else {
-                quote!(#na::convert::<f64, T>(#lit))
-            }
-        }
+        Const::Number(v) => number(*v, na),
         Const::Param(i) => {
             let p = &model.params[*i];
             quote!(params.#p)

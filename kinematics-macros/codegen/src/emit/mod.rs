@@ -164,34 +164,23 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     });
     let non_finite = non_finite_parameter(&model.params, &na);
     // A closed-form inverse, for the chains that have one.
-    let (closed_form, closed_form_fwd) = match closed_form::ups_inverse(model, &na) {
-        Some(body) => (
-            quote! {
-                /// Inverse kinematics in closed form (a U-P-S chain): the
-                /// joints that put the end frame at `target`, or `None` when
-                /// the platform point is on the base point.
-                #[inline]
-                #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
-                pub fn inverse_closed_form<T: #na::RealField + Copy>(
-                    target: &#pose_ty,
-                    params: &#params_ty,
-                ) -> ::core::option::Option<#na::SVector<T, #n>> {
-                    let _ = params;
-                    #body
-                }
-            },
-            quote! {
-                #[inline]
-                fn closed_form_inverse<T: #na::RealField + Copy>(
-                    target: &#pose_ty,
-                    params: &Self::Params<T>,
-                ) -> ::core::option::Option<#na::SVector<T, #n>> {
-                    Self::inverse_closed_form(target, params)
-                }
-            },
-        ),
-        None => (TokenStream::new(), TokenStream::new()),
-    };
+    let closed_form = closed_form::inverse(model, &na).map(|c| {
+        let (body, solves) = (c.body, syn::Ident::new(c.solves, proc_macro2::Span::call_site()));
+        quote! {
+            const CLOSED_FORM: ::core::option::Option<#krate::closed_form::Solves> =
+                ::core::option::Option::Some(#krate::closed_form::Solves::#solves);
+            #[inline]
+            #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
+            fn closed_form_inverse<T: #na::RealField + Copy>(
+                target: &#pose_ty,
+                params: &Self::Params<T>,
+                choice: &mut #krate::closed_form::Choice<'_, T, #n>,
+            ) {
+                let _ = params;
+                #body
+            }
+        }
+    });
     quote! {
         #(#user_docs)*
         #(#[doc = #leg_doc])*
@@ -213,7 +202,6 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             pub const REVOLUTE: [bool; #n] = [#(#revolute_flags),*];
 
             #(#fns)*
-            #closed_form
         }
 
         impl #krate::Leg<#m, #n> for #name {
@@ -224,7 +212,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             const N_ACTIVE: usize = Self::N_ACTIVE;
             #(#fwd)*
             #non_finite
-            #closed_form_fwd
+            #closed_form
         }
     }
 }

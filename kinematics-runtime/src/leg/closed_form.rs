@@ -1,0 +1,666 @@
+//! Closed-form inverses of the standard legs (docs/math.md, "Closed-form
+//! leg inverses").
+//!
+//! `leg!` recognises the shape of a chain and writes it down as a
+//! [`LegInverse`]: a [`Placement`] (the joints that put one point of the
+//! leg, the centre of its wrist or its end, where the target puts it), a
+//! [`Wrist`] (the revolute joints at that point that turn the end frame to
+//! the target's orientation) and the constant transforms around them. This
+//! module solves that description with three geometric subproblems:
+//!
+//! - [`turn_to`]: the rotation about an axis that takes one vector onto the
+//!   direction of another;
+//! - [`turn_to_distance`]: the rotations about an axis that put a point at
+//!   a given distance from another (two, the two elbows);
+//! - [`two_turns`]: the rotations about two axes through one point that take
+//!   one vector onto another (two, the two ways a universal joint or the
+//!   first two axes of a spherical one can do it);
+//!
+//! and [`slide_to_distance`], its prismatic counterpart. Every solution of
+//! every subproblem is offered to a [`Choice`], which keeps the one in the
+//! leg's declared working mode, within its travel and nearest the seed.
+//!
+//! No trigonometric function of a joint is taken but the `atan2` that
+//! returns its value: each subproblem also returns the cosine and sine it
+//! found, which build the rotations the next one needs.
+
+use nalgebra::{Matrix3, RealField, SVector, Vector3};
+
+use super::ik::within_turn;
+use super::{Joint, JointKind, Leg, PoseOf};
+use crate::pose::{PlanarPose, SpatialPose, wrap_angle};
+
+/// A rigid transform `x ↦ R x + t`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rigid<T: nalgebra::Scalar> {
+    /// The rotation `R`.
+    pub rotation: Matrix3<T>,
+    /// The translation `t`.
+    pub translation: Vector3<T>,
+}
+
+impl<T: RealField + Copy> Rigid<T> {
+    /// The identity.
+    pub fn identity() -> Self {
+        Rigid {
+            rotation: Matrix3::identity(),
+            translation: Vector3::zeros(),
+        }
+    }
+
+    /// A translation by `(x, y, z)`.
+    pub fn translate(x: T, y: T, z: T) -> Self {
+        Rigid {
+            rotation: Matrix3::identity(),
+            translation: Vector3::new(x, y, z),
+        }
+    }
+
+    /// A rotation by the matrix `rotation`.
+    pub fn rotate(rotation: Matrix3<T>) -> Self {
+        Rigid {
+            rotation,
+            translation: Vector3::zeros(),
+        }
+    }
+
+    /// A rotation about the unit `axis` by `angle`.
+    pub fn about(axis: [T; 3], angle: T) -> Self {
+        let (sin, cos) = angle.sin_cos();
+        Self::rotate(Angle::new(angle, cos, sin).rotation(&Vector3::from(axis)))
+    }
+
+    /// `self` then `next`, in `self`'s frame: `x ↦ R₁ (R₂ x + t₂) + t₁`.
+    pub fn then(&self, next: &Rigid<T>) -> Self {
+        Rigid {
+            rotation: self.rotation * next.rotation,
+            translation: self.rotation * next.translation + self.translation,
+        }
+    }
+}
+
+/// A joint angle with its cosine and sine.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Angle<T> {
+    /// The angle, in `(−π, π]`.
+    pub value: T,
+    /// Its cosine.
+    pub cos: T,
+    /// Its sine.
+    pub sin: T,
+}
+
+impl<T: RealField + Copy> Angle<T> {
+    fn new(value: T, cos: T, sin: T) -> Self {
+        Angle { value, cos, sin }
+    }
+
+    /// The angle whose cosine and sine are proportional to `x` and `y`;
+    /// zero when both are (the angle is then free, and zero is as good as
+    /// any).
+    fn of(x: T, y: T) -> Self {
+        let r = (x * x + y * y).sqrt();
+        if r > T::zero() && r.is_finite() {
+            Angle::new(y.atan2(x), x / r, y / r)
+        } else {
+            Angle::new(T::zero(), T::one(), T::zero())
+        }
+    }
+
+    /// The rotation by this angle about the unit `axis` (Rodrigues):
+    /// `cos I + sin [k]× + (1 − cos) k kᵀ`.
+    pub fn rotation(&self, axis: &Vector3<T>) -> Matrix3<T> {
+        let k = axis;
+        let (c, s) = (self.cos, self.sin);
+        let v = T::one() - c;
+        Matrix3::new(
+            c + v * k.x * k.x,
+            v * k.x * k.y - s * k.z,
+            v * k.x * k.z + s * k.y,
+            v * k.x * k.y + s * k.z,
+            c + v * k.y * k.y,
+            v * k.y * k.z - s * k.x,
+            v * k.x * k.z - s * k.y,
+            v * k.y * k.z + s * k.x,
+            c + v * k.z * k.z,
+        )
+    }
+}
+
+/// How far past the edge of reach (relative) a subproblem still counts as
+/// on it, against rounding: `1000 ε`.
+fn slack<T: RealField + Copy>() -> T {
+    T::default_epsilon() * nalgebra::convert::<f64, T>(1000.0)
+}
+
+/// `√x` for `x ≥ −slack · scale`, zero between; `None` below.
+fn sqrt_within<T: RealField + Copy>(x: T, scale: T) -> Option<T> {
+    if x >= T::zero() {
+        Some(x.sqrt())
+    } else if x >= -slack::<T>() * scale {
+        Some(T::zero())
+    } else {
+        None
+    }
+}
+
+/// The rotation about the unit axis `k` that takes `p`'s component across
+/// `k` onto the direction of `q`'s (subproblem 1). Where either component
+/// is zero every angle does it, and the answer is zero.
+pub fn turn_to<T: RealField + Copy>(k: &Vector3<T>, p: &Vector3<T>, q: &Vector3<T>) -> Angle<T> {
+    let (p, q) = (p - k * k.dot(p), q - k * k.dot(q));
+    Angle::of(p.dot(&q), k.dot(&p.cross(&q)))
+}
+
+/// The rotations `θ` about the unit axis `k` (through the origin) that put
+/// the point `p` at distance `d` from the point `q`: `‖Rot(k, θ) p − q‖ =
+/// d` (subproblem 3). Two in general, one when `q` is at the edge of
+/// reach, none beyond it or when `p` or `q` is on the axis.
+pub fn turn_to_distance<T: RealField + Copy>(
+    k: &Vector3<T>,
+    p: &Vector3<T>,
+    q: &Vector3<T>,
+    d: T,
+) -> [Option<Angle<T>>; 2] {
+    let along = k.dot(&(p - q));
+    let (pp, qq) = (p - k * k.dot(p), q - k * k.dot(q));
+    let (np, nq) = (pp.norm(), qq.norm());
+    // What is left of d across the axis, and the cosine of the angle
+    // between Rot p and q that leaves it.
+    let across = d * d - along * along;
+    let eps = T::default_epsilon();
+    if !(np > eps * p.norm() && nq > eps * q.norm()) {
+        return [None, None];
+    }
+    let two = nalgebra::convert::<f64, T>(2.0);
+    let c = (np * np + nq * nq - across) / (two * np * nq);
+    let one = T::one();
+    let reached = c.abs() <= one + slack::<T>();
+    if !reached {
+        return [None, None];
+    }
+    let c = c.max(-one).min(one);
+    let s = (one - c * c).sqrt();
+    let base = Angle::of(pp.dot(&qq), k.dot(&pp.cross(&qq)));
+    let turn = |s: T| {
+        let (cos, sin) = (base.cos * c - base.sin * s, base.sin * c + base.cos * s);
+        Angle::new(sin.atan2(cos), cos, sin)
+    };
+    [Some(turn(s)), Some(turn(-s))]
+}
+
+/// The rotations `θ₁` about `k1` and `θ₂` about `k2` (unit axes through the
+/// origin) with `Rot(k1, θ₁) Rot(k2, θ₂) p = q` (subproblem 2). Two in
+/// general, one when they coincide; none when the axes are parallel or no
+/// rotation does it (‖p‖ ≠ ‖q‖, or `q` out of the cone `p` sweeps).
+pub fn two_turns<T: RealField + Copy>(
+    k1: &Vector3<T>,
+    k2: &Vector3<T>,
+    p: &Vector3<T>,
+    q: &Vector3<T>,
+) -> [Option<(Angle<T>, Angle<T>)>; 2] {
+    let c12 = k1.dot(k2);
+    let cross = k1.cross(k2);
+    let den = cross.norm_squared();
+    let across = den > slack::<T>();
+    if !across {
+        return [None, None];
+    }
+    // The vector z = Rot(k2, θ₂) p = Rot(k1, −θ₁) q: its components along
+    // k1 and k2 are q's and p's, its length p's.
+    let (a1, a2) = (k1.dot(q), k2.dot(p));
+    let alpha = (a1 - c12 * a2) / den;
+    let beta = (a2 - c12 * a1) / den;
+    let two = nalgebra::convert::<f64, T>(2.0);
+    let pp = p.norm_squared();
+    let left = pp - alpha * alpha - beta * beta - two * alpha * beta * c12;
+    let Some(gamma) = sqrt_within(left / den, pp / den) else {
+        return [None, None];
+    };
+    let solve = |gamma: T| {
+        let z = k1 * alpha + k2 * beta + cross * gamma;
+        (turn_to(k1, &z, q), turn_to(k2, p, &z))
+    };
+    [Some(solve(gamma)), Some(solve(-gamma))]
+}
+
+/// The values `s` with `‖s a + p‖ = d` for the unit direction `a`: where a
+/// prismatic joint along `a` puts a point at distance `d`. Two in general,
+/// none beyond reach.
+pub fn slide_to_distance<T: RealField + Copy>(
+    a: &Vector3<T>,
+    p: &Vector3<T>,
+    d: T,
+) -> [Option<T>; 2] {
+    let along = a.dot(p);
+    let across = p.norm_squared() - along * along;
+    match sqrt_within(d * d - across, d * d + across) {
+        Some(root) => [Some(-along + root), Some(-along - root)],
+        None => [None, None],
+    }
+}
+
+/// The rotations with `Rot(k1, θ₁) Rot(k2, θ₂) Rot(k3, θ₃) = r` for unit
+/// axes `k1 ∦ k2 ∦ k3` through one point: the three joints of a
+/// spherical wrist (two solutions, the second axis's two signs).
+pub fn three_turns<T: RealField + Copy>(
+    k: &[Vector3<T>; 3],
+    r: &Matrix3<T>,
+) -> [Option<[Angle<T>; 3]>; 2] {
+    let [k1, k2, k3] = k;
+    // Any direction across k3, on which the third rotation is read.
+    let basis = if k3.x.abs() < nalgebra::convert::<f64, T>(0.5) {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
+    let across = k3.cross(&basis);
+    two_turns(k1, k2, k3, &(r * k3)).map(|pair| {
+        pair.map(|(a1, a2)| {
+            let first = a1.rotation(k1) * a2.rotation(k2);
+            let a3 = turn_to(k3, &across, &(first.transpose() * r * across));
+            [a1, a2, a3]
+        })
+    })
+}
+
+/// The joints that place one point of a leg: its wrist centre, or its end
+/// where it has no wrist. Every vector is in the frame just before the
+/// first of these joints; axes are unit vectors.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Placement<T: nalgebra::Scalar> {
+    /// A first joint (revolute or prismatic) carries a group of one or two
+    /// revolute joints at one point, which swing a rod of constant length
+    /// to the placed point: R-U-S, P-U-S, the Delta's R-U arm, planar R-R
+    /// and P-R.
+    Swing {
+        /// The first joint.
+        lead: Lead<T>,
+        /// From the first joint to the group's point.
+        offset: Rigid<T>,
+        /// The group.
+        group: Group<T>,
+        /// From the group's last joint to the placed point: the rod.
+        rod: Rigid<T>,
+    },
+    /// A group of one or two revolute joints at the frame's origin turns a
+    /// prismatic joint: U-P-S, R-P-S, planar R-P.
+    Slide {
+        /// The group.
+        group: Group<T>,
+        /// The rotation from the group's last joint to the prismatic one.
+        between: Matrix3<T>,
+        /// The prismatic joint's axis, in its frame.
+        axis: Vector3<T>,
+        /// From the prismatic joint to the placed point.
+        offset: Rigid<T>,
+    },
+}
+
+/// The first joint of a [`Placement::Swing`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Lead<T: nalgebra::Scalar> {
+    /// Revolute about this unit axis.
+    Revolute(Vector3<T>),
+    /// Prismatic along this unit axis.
+    Prismatic(Vector3<T>),
+}
+
+/// One or two revolute joints at one point, with constant rotations
+/// between them. A rotation `Rot(k₁, θ₁) K Rot(k₂, θ₂)` is
+/// `Rot(k₁, θ₁) Rot(K k₂, θ₂) K`: `axes` holds `k₁` and `K k₂`, both in the
+/// group's first frame, and `rotation` the constant `K`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Group<T: nalgebra::Scalar> {
+    /// The joints' axes, in the group's first frame (the second unused for
+    /// a group of one).
+    pub axes: [Vector3<T>; 2],
+    /// One or two joints.
+    pub joints: usize,
+    /// The constant rotations between them, multiplied.
+    pub rotation: Matrix3<T>,
+}
+
+impl<T: RealField + Copy> Group<T> {
+    /// A group of one joint about `axis`.
+    pub fn one(axis: Vector3<T>) -> Self {
+        Group {
+            axes: [axis, axis],
+            joints: 1,
+            rotation: Matrix3::identity(),
+        }
+    }
+
+    /// Two joints about `first` and `second`, with `between` from the
+    /// first's frame to the second's.
+    pub fn two(first: Vector3<T>, between: Matrix3<T>, second: Vector3<T>) -> Self {
+        Group {
+            axes: [first, between * second],
+            joints: 2,
+            rotation: between,
+        }
+    }
+
+    /// Every way the group turns `p` (in its last frame) onto `q` (in its
+    /// first), with the rotation it makes; for a group of one, the turn
+    /// that points `p` at `q` as nearly as it can.
+    fn turns(&self, p: &Vector3<T>, q: &Vector3<T>) -> [Option<GroupTurn<T>>; 2] {
+        let [k1, k2] = &self.axes;
+        let p = self.rotation * p;
+        if self.joints == 1 {
+            let a = turn_to(k1, &p, q);
+            return [Some(([a, a], a.rotation(k1))), None];
+        }
+        two_turns(k1, k2, &p, q).map(|pair| {
+            pair.map(|(a1, a2)| ([a1, a2], a1.rotation(k1) * a2.rotation(k2) * self.rotation))
+        })
+    }
+}
+
+/// A group's angles (the second unused for a group of one) and the rotation
+/// they make.
+type GroupTurn<T> = ([Angle<T>; 2], Matrix3<T>);
+
+/// The joints at the placed point that turn the end frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Wrist<T: nalgebra::Scalar> {
+    /// None: the leg places a point and its end frame's orientation follows
+    /// (a Delta's arm, a five-bar's).
+    None,
+    /// One revolute joint of a planar leg.
+    Planar,
+    /// Three revolute joints through the point (a spherical joint), axes as
+    /// in [`Group`]: `Rot(k₁) K₁ Rot(k₂) K₂ Rot(k₃) = Rot(k₁) Rot(k₂') Rot(k₃') K₁K₂`.
+    Spherical {
+        /// `k₁`, `K₁ k₂`, `K₁ K₂ k₃`.
+        axes: [Vector3<T>; 3],
+        /// `K₁ K₂`.
+        rotation: Matrix3<T>,
+    },
+}
+
+impl<T: RealField + Copy> Wrist<T> {
+    /// A spherical wrist about `first`, then `second` after the constant
+    /// rotation `k1`, then `third` after `k2`.
+    pub fn spherical(
+        first: Vector3<T>,
+        k1: Matrix3<T>,
+        second: Vector3<T>,
+        k2: Matrix3<T>,
+        third: Vector3<T>,
+    ) -> Self {
+        let k12 = k1 * k2;
+        Wrist::Spherical {
+            axes: [first, k1 * second, k12 * third],
+            rotation: k12,
+        }
+    }
+}
+
+/// A leg's closed-form inverse, as `leg!` recognised it: base, placement,
+/// wrist, end.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegInverse<T: nalgebra::Scalar> {
+    /// From the leg's base frame to its first joint.
+    pub base: Rigid<T>,
+    /// The joints that place the point.
+    pub placement: Placement<T>,
+    /// The joints that turn the end frame.
+    pub wrist: Wrist<T>,
+    /// From the wrist's last joint to the end frame (with no wrist, the
+    /// placement's `rod` or `offset` ends at the end frame and this is the
+    /// identity).
+    pub end: Rigid<T>,
+}
+
+/// What a closed form solves exactly.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Solves {
+    /// Every task row of a reachable target: as many joints as rows.
+    Pose,
+    /// The position rows of a reachable target (x, y and in space z): a
+    /// leg that places a point and no more.
+    Position,
+    /// Any reachable target, but with fewer joints than the rows it is
+    /// solved for a target off the leg's reach is met only in part: its
+    /// answer is to be checked.
+    Reachable,
+}
+
+impl Solves {
+    /// Whether the answer meets every row of `task` when it is found.
+    pub fn rows(self, planar: bool, task: &[usize]) -> bool {
+        let position = if planar { 2 } else { 3 };
+        match self {
+            Solves::Pose => true,
+            Solves::Position => task.iter().all(|&r| r < position),
+            Solves::Reachable => false,
+        }
+    }
+}
+
+impl<T: RealField + Copy> LegInverse<T> {
+    /// Offers every solution for the end frame at (`position`, `rotation`)
+    /// to `choice`, the placement's joints first, then the wrist's.
+    pub fn solve<const N: usize>(
+        &self,
+        position: &Vector3<T>,
+        rotation: &Matrix3<T>,
+        choice: &mut Choice<'_, T, N>,
+    ) {
+        // The placed point: the end frame's origin less the end's offset.
+        let point = match self.wrist {
+            Wrist::None => *position,
+            _ => position - rotation * self.end.rotation.transpose() * self.end.translation,
+        };
+        let base_t = self.base.rotation.transpose();
+        let u = base_t * (point - self.base.translation);
+        // The rotation left to the wrist: R_before_wrist⁻¹ R R_end⁻¹.
+        let target = base_t * rotation * self.end.rotation.transpose();
+        let mut values = [T::zero(); 6];
+        let wrist =
+            |values: &mut [T; 6], at: usize, placed: &Matrix3<T>, choice: &mut Choice<'_, T, N>| {
+                let left = placed.transpose() * target;
+                match &self.wrist {
+                    Wrist::None => choice.offer(values),
+                    Wrist::Planar => {
+                        if let Some(v) = values.get_mut(at) {
+                            *v = left[(1, 0)].atan2(left[(0, 0)]);
+                        }
+                        choice.offer(values);
+                    }
+                    Wrist::Spherical { axes, rotation } => {
+                        for angles in three_turns(axes, &(left * rotation.transpose()))
+                            .into_iter()
+                            .flatten()
+                        {
+                            for (slot, a) in values.iter_mut().skip(at).zip(angles) {
+                                *slot = a.value;
+                            }
+                            choice.offer(values);
+                        }
+                    }
+                }
+            };
+        match &self.placement {
+            Placement::Swing {
+                lead,
+                offset,
+                group,
+                rod,
+            } => {
+                let length = rod.translation.norm();
+                // Each value of the first joint, its rotation, and where it
+                // puts the group's point.
+                let leads: [Option<LeadSolution<T>>; 2] = match lead {
+                    Lead::Revolute(k) => {
+                        turn_to_distance(k, &offset.translation, &u, length).map(|a| {
+                            a.map(|a| {
+                                let r = a.rotation(k);
+                                (a.value, r, r * offset.translation)
+                            })
+                        })
+                    }
+                    Lead::Prismatic(a) => slide_to_distance(a, &(offset.translation - u), length)
+                        .map(|s| s.map(|s| (s, Matrix3::identity(), a * s + offset.translation))),
+                };
+                for (value, r_lead, at) in leads.into_iter().flatten() {
+                    let frame = r_lead * offset.rotation;
+                    let toward = frame.transpose() * (u - at);
+                    for (angles, r_group) in
+                        group.turns(&rod.translation, &toward).into_iter().flatten()
+                    {
+                        values[0] = value;
+                        for (slot, a) in values
+                            .iter_mut()
+                            .skip(1)
+                            .zip(angles.iter().take(group.joints))
+                        {
+                            *slot = a.value;
+                        }
+                        let placed = frame * r_group * rod.rotation;
+                        wrist(&mut values, 1 + group.joints, &placed, choice);
+                    }
+                }
+            }
+            Placement::Slide {
+                group,
+                between,
+                axis,
+                offset,
+            } => {
+                for s in slide_to_distance(axis, &offset.translation, u.norm())
+                    .into_iter()
+                    .flatten()
+                {
+                    let along = between * (axis * s + offset.translation);
+                    for (angles, r_group) in group.turns(&along, &u).into_iter().flatten() {
+                        for (slot, a) in values.iter_mut().zip(angles.iter().take(group.joints)) {
+                            *slot = a.value;
+                        }
+                        if let Some(v) = values.get_mut(group.joints) {
+                            *v = s;
+                        }
+                        let placed = r_group * between * offset.rotation;
+                        wrist(&mut values, group.joints + 1, &placed, choice);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// A value of a swing's first joint, its rotation, and where it puts the
+/// group's point.
+type LeadSolution<T> = (T, Matrix3<T>, Vector3<T>);
+
+/// The end frame of a planar pose, as a point and rotation in space.
+pub fn planar_frame<T: RealField + Copy>(pose: &PlanarPose<T>) -> (Vector3<T>, Matrix3<T>) {
+    let (s, c) = pose.phi.sin_cos();
+    let z = T::zero();
+    (
+        Vector3::new(pose.x, pose.y, z),
+        Matrix3::new(c, -s, z, s, c, z, z, z, T::one()),
+    )
+}
+
+/// The end frame of a spatial pose.
+pub fn spatial_frame<T: RealField + Copy>(pose: &SpatialPose<T>) -> (Vector3<T>, Matrix3<T>) {
+    (pose.position, *pose.rotation.matrix())
+}
+
+/// The best of the solutions offered: in the declared working mode, then
+/// within the travel, then nearest the seed (revolute joints by the
+/// shorter way round).
+#[derive(Clone, Copy, Debug)]
+pub struct Choice<'a, T, const N: usize> {
+    joints: &'a [Joint],
+    seed: SVector<T, N>,
+    best: Option<(Score<T>, SVector<T, N>)>,
+}
+
+/// Misses of the working mode, misses of the travel, distance².
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Score<T> {
+    branch: usize,
+    limits: usize,
+    distance: T,
+}
+
+impl<T: RealField + Copy> Score<T> {
+    fn better_than(&self, other: &Score<T>) -> bool {
+        (self.branch, self.limits) < (other.branch, other.limits)
+            || ((self.branch, self.limits) == (other.branch, other.limits)
+                && self.distance < other.distance)
+    }
+}
+
+impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
+    /// A choice for the leg whose `joints` (as the mechanism has them,
+    /// working modes included) start at `seed`.
+    pub fn new(joints: &'a [Joint], seed: SVector<T, N>) -> Self {
+        Choice {
+            joints,
+            seed,
+            best: None,
+        }
+    }
+
+    /// Offers the joint values `values[..N]`.
+    pub fn offer(&mut self, values: &[T; 6]) {
+        let q = SVector::<T, N>::from_fn(|i, _| values.get(i).copied().unwrap_or(T::zero()));
+        if !q.iter().all(|v| v.is_finite()) {
+            return;
+        }
+        let mut score = Score {
+            branch: 0,
+            limits: 0,
+            distance: T::zero(),
+        };
+        for ((joint, &v), &s) in self.joints.iter().zip(q.iter()).zip(self.seed.iter()) {
+            if joint.branch.is_some_and(|b| !b.holds(joint.kind, v)) {
+                score.branch += 1;
+            }
+            let d = match joint.kind {
+                JointKind::Revolute => wrap_angle(v - s),
+                JointKind::Prismatic => v - s,
+            };
+            score.distance += d * d;
+            if let Some(limits) = joint.limits {
+                let v = match joint.kind {
+                    JointKind::Revolute => within_turn(v, limits),
+                    JointKind::Prismatic => v,
+                };
+                if v < nalgebra::convert(limits.lower) || v > nalgebra::convert(limits.upper) {
+                    score.limits += 1;
+                }
+            }
+        }
+        if self.best.as_ref().is_none_or(|(b, _)| score.better_than(b)) {
+            self.best = Some((score, q));
+        }
+    }
+
+    /// The best solution offered, if any.
+    pub fn best(&self) -> Option<SVector<T, N>> {
+        self.best.map(|(_, q)| q)
+    }
+}
+
+/// Leg `L`'s closed-form inverse for `target`: of every solution, the one
+/// in its declared working mode, within its travel and nearest `seed`;
+/// `None` when the leg has no closed form or the target is out of its
+/// reach.
+pub fn inverse<L, T, const M: usize, const N: usize>(
+    target: &PoseOf<L, T, M, N>,
+    seed: &SVector<T, N>,
+    params: &L::Params<T>,
+) -> Option<SVector<T, N>>
+where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+{
+    let mut choice = Choice::new(&L::JOINTS, *seed);
+    L::closed_form_inverse(target, params, &mut choice);
+    choice.best()
+}
