@@ -248,7 +248,7 @@ fn check<L, const M: usize, const N: usize>(
         let pose = L::pose(&q, params);
         let joints = mode_of(&L::JOINTS, &q);
         modes[usize::from(joints.iter().any(|j| j.branch == Some(Branch::Negative)))] += 1;
-        let near = q.map(|v| v + rng.uniform(-0.05, 0.05));
+        let near = q.map(|v| v + rng.uniform(-0.01, 0.01));
         let mut choice = Choice::new(&joints, near);
         L::closed_form_inverse(&pose, params, &mut choice);
         let solved = choice

@@ -277,7 +277,7 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             true
         }
         "stewart/fk_warm" | "stewart/fk_jc_jdot" | "stewart/cycle" | "stewart/tracker"
-        | "stewart/legs" => {
+        | "stewart/legs" | "stewart/ik" | "stewart/ik_report" => {
             let params = stewart_params();
             let seed = SVector::<f64, 36>::from_fn(|i, _| if i % 6 == 2 { 1.0 } else { 0.0 });
             let pose =
@@ -315,8 +315,29 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             let Ok(mut tracker) = Stewart::tracker(&last, &q_c, &params, &opts) else {
                 return false;
             };
+            let target = pose(
+                Vector3::new(0.0202, -0.0101, 1.0001),
+                Vector3::new(0.0501, -0.0301, 0.0201),
+            );
+            let report = IkOptions {
+                singularity_report: true,
+                ..IkOptions::default()
+            };
             for i in 0..n {
-                if name == "stewart/tracker" {
+                if name == "stewart/ik" || name == "stewart/ik_report" {
+                    let options = if name == "stewart/ik" {
+                        IkOptions::default()
+                    } else {
+                        report
+                    };
+                    black_box(Stewart::inverse_kinematics(
+                        black_box(&target),
+                        &q_c,
+                        &params,
+                        &options,
+                    ))
+                    .ok();
+                } else if name == "stewart/tracker" {
                     let s = if i % 2 == 0 { &state } else { &last };
                     black_box(tracker.step(black_box(s), &params, &opts)).ok();
                 } else if name == "stewart/legs" {

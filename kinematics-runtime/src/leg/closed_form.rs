@@ -21,8 +21,10 @@
 //! leg's declared working mode, within its travel and nearest the seed.
 //!
 //! No trigonometric function of a joint is taken but the `atan2` that
-//! returns its value: each subproblem also returns the cosine and sine it
-//! found, which build the rotations the next one needs.
+//! returns its value, and that only for the solution taken: the
+//! subproblems find cosines and sines, which build the rotations the next
+//! one needs, and the solutions are told apart by a polynomial
+//! approximation of their angles.
 
 use nalgebra::{Matrix3, RealField, SVector, Vector3};
 
@@ -67,7 +69,7 @@ impl<T: RealField + Copy> Rigid<T> {
     /// A rotation about the unit `axis` by `angle`.
     pub fn about(axis: [T; 3], angle: T) -> Self {
         let (sin, cos) = angle.sin_cos();
-        Self::rotate(Angle::new(angle, cos, sin).rotation(&Vector3::from(axis)))
+        Self::rotate(Angle::new(cos, sin).rotation(&Vector3::from(axis)))
     }
 
     /// `self` then `next`, in `self`'s frame: `x ↦ R₁ (R₂ x + t₂) + t₁`.
@@ -79,11 +81,10 @@ impl<T: RealField + Copy> Rigid<T> {
     }
 }
 
-/// A joint angle with its cosine and sine.
+/// A joint angle, held as its cosine and sine; its value is taken (one
+/// `atan2`) only for the solution that is returned.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Angle<T> {
-    /// The angle, in `(−π, π]`.
-    pub value: T,
     /// Its cosine.
     pub cos: T,
     /// Its sine.
@@ -91,8 +92,8 @@ pub struct Angle<T> {
 }
 
 impl<T: RealField + Copy> Angle<T> {
-    fn new(value: T, cos: T, sin: T) -> Self {
-        Angle { value, cos, sin }
+    fn new(cos: T, sin: T) -> Self {
+        Angle { cos, sin }
     }
 
     /// The angle whose cosine and sine are proportional to `x` and `y`;
@@ -101,10 +102,42 @@ impl<T: RealField + Copy> Angle<T> {
     fn of(x: T, y: T) -> Self {
         let r = (x * x + y * y).sqrt();
         if r > T::zero() && r.is_finite() {
-            Angle::new(y.atan2(x), x / r, y / r)
+            Angle::new(x / r, y / r)
         } else {
-            Angle::new(T::zero(), T::one(), T::zero())
+            Angle::new(T::one(), T::zero())
         }
+    }
+
+    /// The angle, in `(−π, π]`.
+    pub fn value(&self) -> T {
+        self.sin.atan2(self.cos)
+    }
+
+    /// The angle to within `2e-5` rad, without `atan2`: enough to tell
+    /// solutions apart by their distance from a seed.
+    pub fn approximate(&self) -> T {
+        let (x, y) = (self.cos, self.sin);
+        let (ax, ay) = (x.abs(), y.abs());
+        let big = ax.max(ay);
+        let some = big > T::zero();
+        if !some {
+            return T::zero();
+        }
+        // atan on [0, 1] by a minimax polynomial in t², then the octant.
+        let t = ax.min(ay) / big;
+        let t2 = t * t;
+        let c = |v: f64| nalgebra::convert::<f64, T>(v);
+        let mut a = t
+            * (c(0.999_866_0)
+                + t2 * (c(-0.330_299_5)
+                    + t2 * (c(0.180_141_0) + t2 * (c(-0.085_133_0) + t2 * c(0.020_835_1)))));
+        if ay > ax {
+            a = T::frac_pi_2() - a;
+        }
+        if x < T::zero() {
+            a = T::pi() - a;
+        }
+        if y < T::zero() { -a } else { a }
     }
 
     /// The rotation by this angle about the unit `axis` (Rodrigues):
@@ -125,6 +158,14 @@ impl<T: RealField + Copy> Angle<T> {
             c + v * k.z * k.z,
         )
     }
+}
+
+/// `f` of each of a pair (straight-line code, where `[_; 2]::map` is not
+/// inlined).
+#[inline(always)]
+fn both<X, Y>(pair: [Option<X>; 2], mut f: impl FnMut(X) -> Y) -> [Option<Y>; 2] {
+    let [a, b] = pair;
+    [a.map(&mut f), b.map(f)]
 }
 
 /// How far past the edge of reach (relative) a subproblem still counts as
@@ -182,10 +223,7 @@ pub fn turn_to_distance<T: RealField + Copy>(
     let c = c.max(-one).min(one);
     let s = (one - c * c).sqrt();
     let base = Angle::of(pp.dot(&qq), k.dot(&pp.cross(&qq)));
-    let turn = |s: T| {
-        let (cos, sin) = (base.cos * c - base.sin * s, base.sin * c + base.cos * s);
-        Angle::new(sin.atan2(cos), cos, sin)
-    };
+    let turn = |s: T| Angle::new(base.cos * c - base.sin * s, base.sin * c + base.cos * s);
     [Some(turn(s)), Some(turn(-s))]
 }
 
@@ -255,13 +293,14 @@ pub fn three_turns<T: RealField + Copy>(
         Vector3::y()
     };
     let across = k3.cross(&basis);
-    two_turns(k1, k2, k3, &(r * k3)).map(|pair| {
-        pair.map(|(a1, a2)| {
+    both(
+        two_turns(k1, k2, k3, &(r * k3)),
+        |(a1, a2): (Angle<T>, Angle<T>)| {
             let first = a1.rotation(k1) * a2.rotation(k2);
             let a3 = turn_to(k3, &across, &(first.transpose() * r * across));
             [a1, a2, a3]
-        })
-    })
+        },
+    )
 }
 
 /// The joints that place one point of a leg: its wrist centre, or its end
@@ -342,24 +381,29 @@ impl<T: RealField + Copy> Group<T> {
     }
 
     /// Every way the group turns `p` (in its last frame) onto `q` (in its
-    /// first), with the rotation it makes; for a group of one, the turn
-    /// that points `p` at `q` as nearly as it can.
-    fn turns(&self, p: &Vector3<T>, q: &Vector3<T>) -> [Option<GroupTurn<T>>; 2] {
+    /// first); for a group of one, the turn that points `p` at `q` as
+    /// nearly as it can (the second angle unused).
+    fn turns(&self, p: &Vector3<T>, q: &Vector3<T>) -> [Option<[Angle<T>; 2]>; 2] {
         let [k1, k2] = &self.axes;
         let p = self.rotation * p;
         if self.joints == 1 {
             let a = turn_to(k1, &p, q);
-            return [Some(([a, a], a.rotation(k1))), None];
+            return [Some([a, a]), None];
         }
-        two_turns(k1, k2, &p, q).map(|pair| {
-            pair.map(|(a1, a2)| ([a1, a2], a1.rotation(k1) * a2.rotation(k2) * self.rotation))
-        })
+        both(two_turns(k1, k2, &p, q), |(a1, a2)| [a1, a2])
+    }
+
+    /// The rotation the group makes at `angles`.
+    fn rotation_at(&self, angles: &[Angle<T>; 2]) -> Matrix3<T> {
+        let [k1, k2] = &self.axes;
+        let first = angles[0].rotation(k1);
+        if self.joints == 1 {
+            first
+        } else {
+            first * angles[1].rotation(k2) * self.rotation
+        }
     }
 }
-
-/// A group's angles (the second unused for a group of one) and the rotation
-/// they make.
-type GroupTurn<T> = ([Angle<T>; 2], Matrix3<T>);
 
 /// The joints at the placed point that turn the end frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -439,9 +483,29 @@ impl Solves {
     }
 }
 
+/// A solution's joint values, the placement's first (six at most): a
+/// revolute joint's angle as its cosine and sine, a prismatic joint's
+/// length as `cos` (and `sin` zero).
+pub type Values<T> = [Angle<T>; 6];
+
+/// A prismatic joint's length, held in a [`Values`] slot.
+fn length<T: RealField + Copy>(s: T) -> Angle<T> {
+    Angle::new(s, T::zero())
+}
+
+/// A value of a swing's first joint, the frame it turns the group's in, and
+/// where it puts the group's point.
+type LeadValue<T> = (Angle<T>, Matrix3<T>, Vector3<T>);
+
+/// A placement found: its joints' values, the rotation of the frame the
+/// group turns in, and the group's angles.
+type Placed<T> = (Values<T>, Matrix3<T>, [Angle<T>; 2]);
+
 impl<T: RealField + Copy> LegInverse<T> {
-    /// Offers every solution for the end frame at (`position`, `rotation`)
-    /// to `choice`, the placement's joints first, then the wrist's.
+    /// Solves for the end frame at (`position`, `rotation`): of the
+    /// placements, the best by `choice` on the placement's joints; then of
+    /// the wrist's solutions for it, the best on all joints, which
+    /// `choice` keeps.
     pub fn solve<const N: usize>(
         &self,
         position: &Vector3<T>,
@@ -455,73 +519,44 @@ impl<T: RealField + Copy> LegInverse<T> {
         };
         let base_t = self.base.rotation.transpose();
         let u = base_t * (point - self.base.translation);
-        // The rotation left to the wrist: R_before_wrist⁻¹ R R_end⁻¹.
-        let target = base_t * rotation * self.end.rotation.transpose();
-        let mut values = [T::zero(); 6];
-        let wrist =
-            |values: &mut [T; 6], at: usize, placed: &Matrix3<T>, choice: &mut Choice<'_, T, N>| {
-                let left = placed.transpose() * target;
-                match &self.wrist {
-                    Wrist::None => choice.offer(values),
-                    Wrist::Planar => {
-                        if let Some(v) = values.get_mut(at) {
-                            *v = left[(1, 0)].atan2(left[(0, 0)]);
-                        }
-                        choice.offer(values);
-                    }
-                    Wrist::Spherical { axes, rotation } => {
-                        for angles in three_turns(axes, &(left * rotation.transpose()))
-                            .into_iter()
-                            .flatten()
-                        {
-                            for (slot, a) in values.iter_mut().skip(at).zip(angles) {
-                                *slot = a.value;
-                            }
-                            choice.offer(values);
-                        }
-                    }
-                }
-            };
-        match &self.placement {
+        let mut placed: [Option<Placed<T>>; 4] = [None; 4];
+        let (group, count, tail) = match &self.placement {
             Placement::Swing {
                 lead,
                 offset,
                 group,
                 rod,
             } => {
-                let length = rod.translation.norm();
-                // Each value of the first joint, its rotation, and where it
-                // puts the group's point.
-                let leads: [Option<LeadSolution<T>>; 2] = match lead {
-                    Lead::Revolute(k) => {
-                        turn_to_distance(k, &offset.translation, &u, length).map(|a| {
-                            a.map(|a| {
-                                let r = a.rotation(k);
-                                (a.value, r, r * offset.translation)
-                            })
-                        })
-                    }
-                    Lead::Prismatic(a) => slide_to_distance(a, &(offset.translation - u), length)
-                        .map(|s| s.map(|s| (s, Matrix3::identity(), a * s + offset.translation))),
+                let rod_length = rod.translation.norm();
+                // Each value of the first joint, the frame it turns the
+                // group's in, and where it puts the group's point.
+                let leads: [Option<LeadValue<T>>; 2] = match lead {
+                    Lead::Revolute(k) => both(
+                        turn_to_distance(k, &offset.translation, &u, rod_length),
+                        |a| {
+                            let r = a.rotation(k);
+                            (a, r * offset.rotation, r * offset.translation)
+                        },
+                    ),
+                    Lead::Prismatic(a) => both(
+                        slide_to_distance(a, &(offset.translation - u), rod_length),
+                        |s| (length(s), offset.rotation, a * s + offset.translation),
+                    ),
                 };
-                for (value, r_lead, at) in leads.into_iter().flatten() {
-                    let frame = r_lead * offset.rotation;
+                let mut slot = placed.iter_mut();
+                for (value, frame, at) in choice.in_mode(0, leads, |l| l.0).into_iter().flatten() {
                     let toward = frame.transpose() * (u - at);
-                    for (angles, r_group) in
-                        group.turns(&rod.translation, &toward).into_iter().flatten()
-                    {
+                    for angles in group.turns(&rod.translation, &toward).into_iter().flatten() {
+                        let mut values = [length(T::zero()); 6];
                         values[0] = value;
-                        for (slot, a) in values
-                            .iter_mut()
-                            .skip(1)
-                            .zip(angles.iter().take(group.joints))
-                        {
-                            *slot = a.value;
+                        values[1] = angles[0];
+                        values[2] = angles[1];
+                        if let Some(slot) = slot.next() {
+                            *slot = Some((values, frame, angles));
                         }
-                        let placed = frame * r_group * rod.rotation;
-                        wrist(&mut values, 1 + group.joints, &placed, choice);
                     }
                 }
+                (group, 1 + group.joints, rod.rotation)
             }
             Placement::Slide {
                 group,
@@ -529,30 +564,84 @@ impl<T: RealField + Copy> LegInverse<T> {
                 axis,
                 offset,
             } => {
-                for s in slide_to_distance(axis, &offset.translation, u.norm())
+                let lengths = both(
+                    slide_to_distance(axis, &offset.translation, u.norm()),
+                    length,
+                );
+                let mut slot = placed.iter_mut();
+                for s in choice
+                    .in_mode(group.joints, lengths, |v| *v)
                     .into_iter()
                     .flatten()
                 {
-                    let along = between * (axis * s + offset.translation);
-                    for (angles, r_group) in group.turns(&along, &u).into_iter().flatten() {
-                        for (slot, a) in values.iter_mut().zip(angles.iter().take(group.joints)) {
-                            *slot = a.value;
+                    let along = between * (axis * s.cos + offset.translation);
+                    for angles in group.turns(&along, &u).into_iter().flatten() {
+                        let mut values = [length(T::zero()); 6];
+                        values[0] = angles[0];
+                        values[1] = angles[1];
+                        values[group.joints] = s;
+                        if let Some(slot) = slot.next() {
+                            *slot = Some((values, Matrix3::identity(), angles));
                         }
-                        if let Some(v) = values.get_mut(group.joints) {
-                            *v = s;
-                        }
-                        let placed = r_group * between * offset.rotation;
-                        wrist(&mut values, group.joints + 1, &placed, choice);
                     }
+                }
+                (group, group.joints + 1, between * offset.rotation)
+            }
+        };
+        // The best placement on its own joints, then its wrist.
+        let mut best: Option<(Score<T>, Placed<T>)> = None;
+        for candidate in placed.into_iter().flatten() {
+            let score = choice.score(&candidate.0, 0, count);
+            if best.as_ref().is_none_or(|(b, _)| score.better_than(b)) {
+                best = Some((score, candidate));
+            }
+        }
+        let Some((placement, (mut values, frame, angles))) = best else {
+            return;
+        };
+        let left = (frame * group.rotation_at(&angles) * tail).transpose()
+            * base_t
+            * rotation
+            * self.end.rotation.transpose();
+        // The wrist's solutions, scored on its own joints with the
+        // placement's score added.
+        let mut keep = |values: &Values<T>| {
+            if values
+                .iter()
+                .take(N)
+                .all(|a| a.cos.is_finite() && a.sin.is_finite())
+            {
+                let wrist = choice.score(values, count, N);
+                let score = Score {
+                    branch: placement.branch + wrist.branch,
+                    limits: placement.limits + wrist.limits,
+                    distance: placement.distance + wrist.distance,
+                };
+                choice.keep(values, score);
+            }
+        };
+        match &self.wrist {
+            Wrist::None => keep(&values),
+            Wrist::Planar => {
+                if let Some(v) = values.get_mut(count) {
+                    *v = Angle::of(left[(0, 0)], left[(1, 0)]);
+                }
+                keep(&values);
+            }
+            Wrist::Spherical { axes, rotation } => {
+                for angles in three_turns(axes, &(left * rotation.transpose()))
+                    .into_iter()
+                    .flatten()
+                {
+                    for (slot, a) in values.iter_mut().skip(count).zip(angles) {
+                        *slot = a;
+                    }
+                    keep(&values);
                 }
             }
         }
     }
 }
-
-/// A value of a swing's first joint, its rotation, and where it puts the
-/// group's point.
-type LeadSolution<T> = (T, Matrix3<T>, Vector3<T>);
 
 /// The end frame of a planar pose, as a point and rotation in space.
 pub fn planar_frame<T: RealField + Copy>(pose: &PlanarPose<T>) -> (Vector3<T>, Matrix3<T>) {
@@ -575,8 +664,9 @@ pub fn spatial_frame<T: RealField + Copy>(pose: &SpatialPose<T>) -> (Vector3<T>,
 #[derive(Clone, Copy, Debug)]
 pub struct Choice<'a, T, const N: usize> {
     joints: &'a [Joint],
+    /// The seed, revolute joints wrapped to `(−π, π]`.
     seed: SVector<T, N>,
-    best: Option<(Score<T>, SVector<T, N>)>,
+    best: Option<(Score<T>, Values<T>)>,
 }
 
 /// Misses of the working mode, misses of the travel, distance².
@@ -599,6 +689,12 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
     /// A choice for the leg whose `joints` (as the mechanism has them,
     /// working modes included) start at `seed`.
     pub fn new(joints: &'a [Joint], seed: SVector<T, N>) -> Self {
+        let mut seed = seed;
+        for (v, joint) in seed.iter_mut().zip(joints) {
+            if joint.kind == JointKind::Revolute {
+                *v = wrap_angle(*v);
+            }
+        }
         Choice {
             joints,
             seed,
@@ -606,44 +702,121 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
         }
     }
 
-    /// Offers the joint values `values[..N]`.
-    pub fn offer(&mut self, values: &[T; 6]) {
-        let q = SVector::<T, N>::from_fn(|i, _| values.get(i).copied().unwrap_or(T::zero()));
-        if !q.iter().all(|v| v.is_finite()) {
-            return;
+    /// Whether joint `index` at `value` is in its declared working mode
+    /// (every value is, for a joint with none): the sign of a revolute
+    /// joint's sine, of a prismatic joint's length.
+    fn holds(&self, index: usize, value: &Angle<T>) -> bool {
+        match self.joints.get(index) {
+            Some(Joint {
+                branch: Some(b),
+                kind,
+                ..
+            }) => {
+                let s = match kind {
+                    JointKind::Revolute => value.sin,
+                    JointKind::Prismatic => value.cos,
+                };
+                b.holds(JointKind::Prismatic, s)
+            }
+            _ => true,
         }
+    }
+
+    /// Of two solutions for joint `index` (its value by `value`), the one
+    /// in its declared mode when only one is; both otherwise.
+    fn in_mode<X: Copy>(
+        &self,
+        index: usize,
+        pair: [Option<X>; 2],
+        value: impl Fn(&X) -> Angle<T>,
+    ) -> [Option<X>; 2] {
+        let keep = [
+            pair[0].is_some_and(|x| self.holds(index, &value(&x))),
+            pair[1].is_some_and(|x| self.holds(index, &value(&x))),
+        ];
+        if keep[0] == keep[1] {
+            pair
+        } else {
+            [pair[0].filter(|_| keep[0]), pair[1].filter(|_| keep[1])]
+        }
+    }
+
+    /// The score of `values[from..to]`.
+    fn score(&self, values: &Values<T>, from: usize, to: usize) -> Score<T> {
         let mut score = Score {
             branch: 0,
             limits: 0,
             distance: T::zero(),
         };
-        for ((joint, &v), &s) in self.joints.iter().zip(q.iter()).zip(self.seed.iter()) {
-            if joint.branch.is_some_and(|b| !b.holds(joint.kind, v)) {
+        let (pi, two_pi) = (T::pi(), T::two_pi());
+        for i in from..to.min(N) {
+            let (Some(joint), Some(value), Some(&s)) =
+                (self.joints.get(i), values.get(i), self.seed.get(i))
+            else {
+                break;
+            };
+            if !self.holds(i, value) {
                 score.branch += 1;
             }
             let d = match joint.kind {
-                JointKind::Revolute => wrap_angle(v - s),
-                JointKind::Prismatic => v - s,
+                JointKind::Revolute => {
+                    // Both in (−π, π]: their difference, the shorter way.
+                    let d = value.approximate() - s;
+                    if d > pi {
+                        d - two_pi
+                    } else if d < -pi {
+                        d + two_pi
+                    } else {
+                        d
+                    }
+                }
+                JointKind::Prismatic => value.cos - s,
             };
             score.distance += d * d;
             if let Some(limits) = joint.limits {
                 let v = match joint.kind {
-                    JointKind::Revolute => within_turn(v, limits),
-                    JointKind::Prismatic => v,
+                    JointKind::Revolute => within_turn(value.value(), limits),
+                    JointKind::Prismatic => value.cos,
                 };
                 if v < nalgebra::convert(limits.lower) || v > nalgebra::convert(limits.upper) {
                     score.limits += 1;
                 }
             }
         }
+        score
+    }
+
+    /// Offers a whole solution.
+    pub fn take(&mut self, values: &Values<T>) {
+        let finite = values
+            .iter()
+            .take(N)
+            .all(|a| a.cos.is_finite() && a.sin.is_finite());
+        if !finite {
+            return;
+        }
+        let score = self.score(values, 0, N);
+        self.keep(values, score);
+    }
+
+    /// Keeps `values` if `score` is better than the best so far.
+    fn keep(&mut self, values: &Values<T>, score: Score<T>) {
         if self.best.as_ref().is_none_or(|(b, _)| score.better_than(b)) {
-            self.best = Some((score, q));
+            self.best = Some((score, *values));
         }
     }
 
-    /// The best solution offered, if any.
+    /// The best solution offered, if any, its angles taken exactly.
     pub fn best(&self) -> Option<SVector<T, N>> {
-        self.best.map(|(_, q)| q)
+        let (_, values) = self.best?;
+        let mut q = SVector::<T, N>::zeros();
+        for ((v, a), joint) in q.iter_mut().zip(values.iter()).zip(self.joints) {
+            *v = match joint.kind {
+                JointKind::Revolute => a.value(),
+                JointKind::Prismatic => a.cos,
+            };
+        }
+        Some(q)
     }
 }
 
