@@ -93,6 +93,54 @@ fn inverse_kinematics_keeps_the_declared_mode_and_forward_kinematics_returns() {
     assert!(failed <= POSES / 100, "{failed} of {}", POSES / 10);
 }
 
+#[test]
+fn forward_kinematics_from_a_pose_guess() {
+    // From guesses 10% of the workspace (6 mm) and up to 15° about a
+    // random axis away, on 10,000 poses in reach. The rotation workspace
+    // is ±0.1 rad about each axis, so many guesses are poses the head
+    // cannot take; from a guess in reach the actuators are taken from the
+    // guess's to the given ones (continuation), from one out of reach the
+    // closure from the legs' nearest joints (a Newton homotopy).
+    let params = params();
+    let mut rng = Rng::new(62);
+    let (mut tried, mut missed, mut missed_in_reach) = (0, 0, 0);
+    while tried < POSES {
+        let x = random_pose(&mut rng);
+        let ik = SixRus::inverse_kinematics(&x, &seed(), &params, &IkOptions::default())
+            .expect("finite");
+        if ik.status != IkStatus::Converged {
+            continue;
+        }
+        tried += 1;
+        let axis = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0)).normalize();
+        let turn = Rotation3::new(axis * rng.uniform(0.0, 15.0f64.to_radians()));
+        let shift = Vector3::from_fn(|_, _| rng.uniform(-0.006, 0.006));
+        let guess = SpatialPose::new(x.position + shift, *(turn * x.rotation).matrix());
+        let fk =
+            SixRus::forward_kinematics_from_pose(&ik.q_a, &guess, &params, &FkOptions::default())
+                .expect("finite");
+        if fk.status != FkStatus::Converged || SixRus::pose_error(&fk.pose, &x).amax() > 1e-9 {
+            missed += 1;
+            let at_guess =
+                SixRus::inverse_kinematics(&guess, &seed(), &params, &IkOptions::default())
+                    .expect("finite");
+            if at_guess.status == IkStatus::Converged {
+                missed_in_reach += 1;
+            }
+        }
+    }
+    // Measured: 116 of the 10,000 (47 from a guess in reach), 12% before
+    // the legs' closed forms and the continuation.
+    eprintln!(
+        "6-RUS from a pose 15° off: {missed} of {tried} missed, {missed_in_reach} from a guess in reach"
+    );
+    assert!(missed * 50 <= tried, "{missed} of {tried}");
+    assert!(
+        missed_in_reach * 100 <= tried,
+        "{missed_in_reach} of {tried}"
+    );
+}
+
 /// The least and greatest distance from leg `leg`'s crank circle (its CAD
 /// motor frame, the crank in the frame's y-z plane) to its platform joint
 /// at `x`: the rod reaches only if its length is between.

@@ -237,10 +237,10 @@ fn a_delta_keeps_its_elbows_out_and_is_found_from_a_position_guess() {
             missed += 1;
         }
     }
-    // Measured: 9 of the 10,000, where Newton on the closure stalls (54
-    // before its steps were bounded and backtracked); a wider basin is the
-    // next step.
-    assert!(missed <= POSES / 100, "{missed} of {POSES}");
+    // Every one, since the arms are solved in closed form at the guess and
+    // the continuation takes over where Newton alone stalls (9 of the
+    // 10,000 stalled before).
+    assert_eq!(missed, 0, "{missed} of {POSES}");
 }
 
 #[test]
@@ -414,6 +414,7 @@ fn planar_guess(x: &PlanarPose<f64>, reach: f64, rng: &mut Rng) -> PlanarPose<f6
 fn forward_kinematics_from_a_pose_guess_on_planar_mechanisms() {
     let mut rng = Rng::new(52);
     let (rrr, rrrr, rpr) = (three_rrr::params(), four_rrr::params(), general_params());
+    let (mut rpr_tried, mut rpr_missed) = (0, 0);
     for _ in 0..POSES {
         let u = [
             rng.uniform(0.0, 1.0),
@@ -460,9 +461,10 @@ fn forward_kinematics_from_a_pose_guess_on_planar_mechanisms() {
 
         // The general 3-RPR about (1.5, 1.2, 0.3): ±0.3 m, ±0.3 rad, where
         // it is well away from its Type II singularities (σ_min(B_p) ≥
-        // 0.05), and guesses 5° away. (Its assembly modes are close there:
-        // from guesses 10° and 15° away Newton lands on another in 1.4% and
-        // 4.5% of these poses; a wider basin is the next step.)
+        // 0.05), from guesses 10% away and 15° off. Its assembly modes are
+        // close together there: a guess 15° off is often nearer another
+        // mode's pose than this one's, and the answer in the guess's
+        // assembly mode is then that pose.
         let x = PlanarPose::new(1.2 + 0.6 * u[0], 0.9 + 0.6 * u[1], 0.6 * u[2]);
         let ik =
             ThreeRpr::inverse_kinematics(&x, &legs::general_seed(), &rpr, &IkOptions::default())
@@ -473,14 +475,32 @@ fn forward_kinematics_from_a_pose_guess_on_planar_mechanisms() {
         let guess = PlanarPose::new(
             x.x + rng.uniform(-0.06, 0.06),
             x.y + rng.uniform(-0.06, 0.06),
-            x.phi + rng.uniform(-5.0f64, 5.0).to_radians(),
+            x.phi + rng.uniform(-15.0f64, 15.0).to_radians(),
         );
         let fk =
             ThreeRpr::forward_kinematics_from_pose(&ik.q_a, &guess, &rpr, &FkOptions::default())
                 .expect("finite");
-        assert_eq!(fk.status, FkStatus::Converged, "3-RPR {x:?}");
-        assert!(ThreeRpr::pose_error(&fk.pose, &x).amax() < 1e-9, "{x:?}");
+        rpr_tried += 1;
+        if fk.status != FkStatus::Converged || ThreeRpr::pose_error(&fk.pose, &x).amax() > 1e-9 {
+            rpr_missed += 1;
+            // Then the answer is another assembly mode's pose for the same
+            // struts, or the guess's mode is not this pose's.
+            let same_struts = ThreeRpr::inverse_kinematics(
+                &fk.pose,
+                &legs::general_seed(),
+                &rpr,
+                &IkOptions::default(),
+            )
+            .expect("finite");
+            assert!(
+                fk.status != FkStatus::Converged || (same_struts.q_a - ik.q_a).amax() < 1e-9,
+                "{x:?}: {fk:?}"
+            );
+        }
     }
+    eprintln!("3-RPR from a pose 15° off: {rpr_missed} of {rpr_tried} on another pose");
+    // Measured: 335 of 7,588 (4.4%), every one a solution for the struts.
+    assert!(rpr_missed * 20 <= rpr_tried, "{rpr_missed} of {rpr_tried}");
 }
 
 #[test]

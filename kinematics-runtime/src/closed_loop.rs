@@ -4,7 +4,7 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::error::{Input, KinematicsError, check_finite};
-use crate::leg::{IkOptions, Joint, OutsideLimits, outside_limits, select};
+use crate::leg::{IkOptions, OutsideLimits, outside_limits, select};
 use crate::linalg::{BlockQr, conditioning};
 use crate::mechanism::{
     Closure, ClosureRates, Differential, DifferentialOptions, Layout, SingularityReport,
@@ -41,15 +41,20 @@ pub trait Kinematics<
     }
 
     /// Forward kinematics from a guess of the platform pose instead of the
-    /// passive joints: each leg's inverse kinematics at `pose_guess`, from
-    /// its actuators at `q_a` and its passive joints at zero, gives the
-    /// passive guess, from which [`forward_kinematics`](Kinematics::forward_kinematics)
-    /// solves the closure at `q_a`. A leg whose inverse kinematics does not
-    /// converge at the guess still gives the joints it ended on. A joint
-    /// with a declared working mode (`branch(…)`) starts well inside it
-    /// (`±π/2`, or `±1` for a prismatic joint), and the legs' inverse
-    /// kinematics keeps it there; a leg with two working modes and none
-    /// declared takes the one nearer its joints at zero.
+    /// passive joints (docs/math.md, "Working modes, travel, and forward
+    /// kinematics from a pose"). Each leg's inverse kinematics at
+    /// `pose_guess` gives the joints there: in closed form, the solution
+    /// whose actuators are nearest `q_a` in the declared working modes;
+    /// iterating, from the actuators at `q_a` and each joint with a declared
+    /// mode well inside it (`±π/2`, or `±1` for a prismatic joint).
+    /// [`forward_kinematics`](Kinematics::forward_kinematics) solves the
+    /// closure at `q_a` from those passive joints. When that does not
+    /// converge, or converges in another assembly mode than the guess's
+    /// (the sign of `det B_p`), and the guess is in reach, the actuators
+    /// are instead taken from the guess's to `q_a` in steps, each solved
+    /// from the last and halved while it fails (continuation), so the
+    /// answer is the pose in the guess's assembly mode. A guess out of reach
+    /// gives the closure solve from the joints the legs ended on.
     fn forward_kinematics_from_pose<T: RealField + Copy>(
         q_a: &SVector<T, NA>,
         pose_guess: &Self::Pose<T>,
@@ -58,18 +63,52 @@ pub trait Kinematics<
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         check_finite(q_a.as_slice(), Input::ActiveJoints)?;
         Self::check_pose(pose_guess, Input::TargetPose)?;
-        let start = Self::PASSIVE.map(|i| match Self::JOINTS.get(i) {
-            Some(Joint {
-                branch: Some(branch),
-                kind,
-                ..
-            }) => branch.inside(*kind),
-            _ => T::zero(),
-        });
-        let mut q_c = Self::compose(q_a, &SVector::from(start));
+        // The passive joints unknown: each leg's inverse kinematics takes
+        // the solution whose actuators are at q_a (in closed form), or
+        // starts them inside their working modes (iterating).
+        let unknown = T::zero() / T::zero();
+        let mut q_c = Self::compose(q_a, &SVector::repeat(unknown));
         Self::solve_each_leg(pose_guess, &mut q_c, params, &IkOptions::default());
         Self::check_kinematics(q_c.as_slice(), params)?;
-        Self::forward_kinematics(q_a, &Self::passive(&q_c), params, options)
+        let direct = Self::forward_kinematics(q_a, &Self::passive(&q_c), params, options)?;
+        let converged = |fk: &ForwardKinematics<T, Self::Pose<T>, NC>| {
+            matches!(fk.status, FkStatus::Converged | FkStatus::OutsideLimits)
+        };
+        // The guess's own configuration: its closure (zero when every leg
+        // reached the guess) and its assembly mode.
+        let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
+        newton.start(q_c, params);
+        let r_0 = newton.closure.residual;
+        let mut mode = newton.qr.determinant_sign();
+        let same_mode = |a: i8, b: i8| a == 0 || b == 0 || a == b;
+        if converged(&direct) && same_mode(direct.branch, mode) {
+            return Ok(direct);
+        }
+        // Continuation: the actuators taken from the guess's to q_a, the
+        // closure from r_0 to zero (a Newton homotopy), each step solved
+        // from the last, doubled after a success and halved after a
+        // failure.
+        let from = select(&q_c, &Self::ACTIVE);
+        let (mut done, mut step) = (T::zero(), nalgebra::convert::<f64, T>(0.25));
+        let smallest = nalgebra::convert::<f64, T>(1.0 / 1024.0);
+        let mut last = q_c;
+        while step >= smallest {
+            let t = (done + step).min(T::one());
+            let at = from + (q_a - from) * t;
+            newton.start(Self::compose(&at, &Self::passive(&last)), params);
+            let offset = r_0 * (T::one() - t);
+            let fk = newton.run_to(params, options, (t < T::one()).then_some(&offset))?;
+            if converged(&fk) && same_mode(fk.branch, mode) {
+                if t >= T::one() {
+                    return Ok(fk);
+                }
+                (done, last, mode) = (t, fk.q_c, fk.branch);
+                step += step;
+            } else {
+                step *= nalgebra::convert::<f64, T>(0.5);
+            }
+        }
+        Ok(direct)
     }
 
     /// Forward kinematics warm-started from the previous cycle: the first

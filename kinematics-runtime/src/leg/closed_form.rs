@@ -687,7 +687,8 @@ impl<T: RealField + Copy> Score<T> {
 
 impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
     /// A choice for the leg whose `joints` (as the mechanism has them,
-    /// working modes included) start at `seed`.
+    /// working modes included) start at `seed`; a seed value that is not
+    /// finite is unknown, and counts for no solution over another.
     pub fn new(joints: &'a [Joint], seed: SVector<T, N>) -> Self {
         let mut seed = seed;
         for (v, joint) in seed.iter_mut().zip(joints) {
@@ -772,7 +773,10 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
                 }
                 JointKind::Prismatic => value.cos - s,
             };
-            score.distance += d * d;
+            // (A seed that is not finite is unknown, and tells nothing.)
+            if d.is_finite() {
+                score.distance += d * d;
+            }
             if let Some(limits) = joint.limits {
                 let v = match joint.kind {
                     JointKind::Revolute => within_turn(value.value(), limits),

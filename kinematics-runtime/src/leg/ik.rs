@@ -177,14 +177,24 @@ where
     T: RealField + Copy,
     PoseOf<L, T, M, N>: TaskPose<T, M>,
 {
-    let start = slice::<T, N, NC>(q_c, offset);
     // The leg's joints as the mechanism has them: its declaration's, with
     // the working modes the mechanism sets.
     let leg: &[Joint] = joints.get(offset..).unwrap_or(&L::JOINTS);
+    // A seed that is not finite is unknown (forward kinematics from a pose
+    // knows the actuators, not the passive joints): a closed form's
+    // solutions are not told apart by it, and an iteration starts it well
+    // inside its joint's working mode, or at zero.
+    let seed = slice::<T, N, NC>(q_c, offset);
+    let mut start = seed;
+    for (v, joint) in start.iter_mut().zip(leg) {
+        if !v.is_finite() {
+            *v = joint.branch.map_or(T::zero(), |b| b.inside(joint.kind));
+        }
+    }
     // A closed form, where the leg has one, offers every solution and the
     // best is taken: when it solves the task rows exactly it is the answer,
     // otherwise it is checked, and polished if need be, by the iteration.
-    let mut choice = Choice::new(leg, start);
+    let mut choice = Choice::new(leg, seed);
     if options.closed_form {
         L::closed_form_inverse(target, params, &mut choice);
     }

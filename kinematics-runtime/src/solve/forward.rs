@@ -194,8 +194,23 @@ where
         params: &M::Params<T>,
         options: &FkOptions<T>,
     ) -> Result<ForwardKinematics<T, M::Pose<T>, NC>, KinematicsError<T>> {
+        self.run_to(params, options, None)
+    }
+
+    /// Iterates to where the closure is `offset` instead of zero (a step
+    /// of a Newton homotopy), or zero with none.
+    pub(crate) fn run_to(
+        &mut self,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+        offset: Option<&SVector<T, R>>,
+    ) -> Result<ForwardKinematics<T, M::Pose<T>, NC>, KinematicsError<T>> {
+        let left = |closure: &Closure<T, M::Pose<T>, K, NA, NP, R>| match offset {
+            Some(o) => closure.residual - o,
+            None => closure.residual,
+        };
         let mut iterations = 0;
-        let mut norm = self.closure.residual.norm();
+        let mut norm = left(&self.closure).norm();
         let status = loop {
             let c = &self.closure;
             M::check_kinematics(c.residual.as_slice(), params)?;
@@ -205,14 +220,15 @@ where
             if iterations >= options.max_iterations {
                 break FkStatus::DidNotConverge;
             }
+            let residual = left(c);
             let mut step = if options.damping == T::zero() {
                 // The Newton step (Gauss-Newton when R > NP).
-                self.qr.solve(&c.residual)
+                self.qr.solve(&residual)
             } else {
                 let bt = c.b_p.transpose();
                 let normal = bt * c.b_p
                     + SMatrix::<T, NP, NP>::identity() * (options.damping * options.damping);
-                Qr::new(normal).solve(&(bt * c.residual))
+                Qr::new(normal).solve(&(bt * residual))
             };
             if !all_finite(step.as_slice()) {
                 // Either B_p is not finite, or it is exactly singular and no
@@ -234,11 +250,11 @@ where
             iterations += 1;
             // A step that made the residual larger goes half as far.
             let mut halvings = 0;
-            let mut moved = self.closure.residual.norm();
+            let mut moved = left(&self.closure).norm();
             while moved > norm && halvings < 4 {
                 step *= nalgebra::convert::<f64, T>(0.5);
                 self.move_passive(&step, T::one(), params);
-                moved = self.closure.residual.norm();
+                moved = left(&self.closure).norm();
                 halvings += 1;
             }
             norm = moved;
@@ -267,7 +283,7 @@ where
             pose: c.pose,
             q_c: self.q_c,
             iterations,
-            residual: c.residual.norm(),
+            residual: left(c).norm(),
             sigma_min,
         })
     }
