@@ -22,6 +22,7 @@ use nalgebra::{SMatrix, SVector};
 #[derive(Debug, Default)]
 struct Worst {
     round_trip: f64,
+    closed_form: f64,
     jacobian: f64,
     jacobian_dot: f64,
     f32_position: f64,
@@ -74,6 +75,17 @@ where
             M::NAME,
             ik.legs
         );
+        // The legs' closed forms and their iteration agree.
+        if let Some(gap) =
+            common::closed_form_gap::<M, K, NC, NA, NP, R>(&target, &nominal.q_c, params)
+        {
+            assert!(
+                gap < 1e-8,
+                "{}: closed form and iteration {gap:e} apart at {target:?}",
+                M::NAME
+            );
+            worst.closed_form = worst.closed_form.max(gap);
+        }
         let guess = M::passive(&ik.q_c) + SVector::<f64, NP>::repeat(0.02);
         let fk = M::forward_kinematics(&ik.q_a, &guess, params, &fk_opts).unwrap();
         assert_eq!(

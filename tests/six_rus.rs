@@ -74,6 +74,9 @@ fn inverse_kinematics_keeps_the_declared_mode_and_forward_kinematics_returns() {
         for j in 0..6 {
             assert!(ik.q_c[6 * j + 1].sin() > 0.0, "leg {j}: {}", ik.q_c);
         }
+        // The R-U-S legs' closed form and their iteration agree.
+        let gap = common::closed_form_gap::<SixRus, _, _, _, _, _>(&x, &seed(), &params);
+        assert!(gap.is_none_or(|g| g < 1e-8), "{gap:?} at {x:?}");
         let near = SpatialPose::new(
             x.position + Vector3::new(0.001, -0.001, 0.001),
             *(Rotation3::new(Vector3::new(0.01, 0.0, -0.01)) * x.rotation).matrix(),

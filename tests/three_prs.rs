@@ -156,6 +156,10 @@ fn inverse_kinematics_returns_the_sliders_of_forward_kinematics_poses() {
             ThreePrs::inverse_kinematics(&at.pose, &home(0.6), &p, &IkOptions::default()).unwrap();
         assert_eq!(ik.status, IkStatus::Converged);
         assert!((ik.q_a - q_a).amax() < 1e-10, "{} vs {q_a}", ik.q_a);
+        // The P-R-S legs' closed form (five joints, checked by one
+        // iteration) and their iteration alone agree.
+        let gap = common::closed_form_gap::<ThreePrs, _, _, _, _, _>(&at.pose, &home(0.6), &p);
+        assert!(gap.is_some_and(|g| g < 1e-8), "{gap:?}");
     }
     // A pose off the head's three-dimensional set (a sideways shift it
     // cannot make with this tilt) is out of every leg's reach.

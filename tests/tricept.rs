@@ -128,6 +128,9 @@ fn inverse_kinematics_returns_the_struts() {
         let ik = Tricept::inverse_kinematics(&at.pose, &home, &p, &IkOptions::default()).unwrap();
         assert_eq!(ik.status, IkStatus::Converged);
         assert!((ik.q_a - q_a).amax() < 1e-10, "{} vs {q_a}", ik.q_a);
+        // The column's and struts' closed forms and their iteration agree.
+        let gap = common::closed_form_gap::<Tricept, _, _, _, _, _>(&at.pose, &home, &p);
+        assert!(gap.is_some_and(|g| g < 1e-8), "{gap:?}");
     }
     // A twisted platform is out of the column's reach.
     let mut twisted = level(0.8);

@@ -151,3 +151,65 @@ where
     }
     (state.q, q_c, last)
 }
+
+/// Inverse kinematics of `target` from `seed` with the legs' closed forms
+/// and without them (every leg iterating): the largest difference of an
+/// actuator between the two answers (revolute ones the shorter way round)
+/// where both converged; `None` where the iteration did not, or where a
+/// leg is within 0.05 (σ_min of its Jacobian) of a singularity of its
+/// joints. (Passive joints may differ: a universal joint takes a direction
+/// in two ways, and the iteration does not always end on the one nearer
+/// the seed, which the closed form takes.)
+pub fn closed_form_gap<
+    M,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    target: &M::Pose<f64>,
+    seed: &SVector<f64, NC>,
+    params: &M::Params<f64>,
+) -> Option<f64>
+where
+    M: kinematics::Kinematics<K, NC, NA, NP, R>,
+{
+    use kinematics::{IkOptions, IkStatus, JointKind};
+    let report = IkOptions {
+        singularity_report: true,
+        ..IkOptions::default()
+    };
+    let closed = M::inverse_kinematics(target, seed, params, &report).ok()?;
+    if closed
+        .legs
+        .worst
+        .is_some_and(|w| w.conditioning.sigma_min < 0.05)
+    {
+        return None;
+    }
+    let iterated = IkOptions {
+        closed_form: false,
+        ..IkOptions::default()
+    };
+    let numeric = M::inverse_kinematics(target, seed, params, &iterated).ok()?;
+    if numeric.status != IkStatus::Converged {
+        return None;
+    }
+    assert_eq!(
+        closed.status,
+        IkStatus::Converged,
+        "{}: {target:?}",
+        M::NAME
+    );
+    let gap = M::JOINTS
+        .iter()
+        .zip(closed.q_c.iter().zip(numeric.q_c.iter()))
+        .filter(|(j, _)| j.active)
+        .map(|(j, (&a, &b))| match j.kind {
+            JointKind::Revolute => kinematics::wrap_angle(a - b).abs(),
+            JointKind::Prismatic => (a - b).abs(),
+        })
+        .fold(0.0, f64::max);
+    Some(gap)
+}
