@@ -165,3 +165,32 @@ fn the_control_step_brings_the_tool_to_a_position() {
     assert!((end.position - target.position).amax() < 1e-9);
     assert!(log_map(&end.rotation).norm() > 1e-3);
 }
+
+#[test]
+fn forward_kinematics_from_a_pose_guess() {
+    // From guesses 10% of the struts' ±3 cm away and up to 15° off, on
+    // 10,000 poses (the guess off the tricept's poses: the column holds
+    // the platform's twist).
+    let (home, mut rng, p) = (home(), Rng::new(84), params());
+    let mut missed = 0;
+    for _ in 0..POSES {
+        let q_a = random_struts(&mut rng, &home);
+        let at = fk(&q_a, &home);
+        let axis = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0)).normalize();
+        let turn = nalgebra::Rotation3::new(axis * rng.uniform(0.0, 15.0f64.to_radians()));
+        let shift = Vector3::from_fn(|_, _| rng.uniform(-0.006, 0.006));
+        let guess = SpatialPose::new(
+            at.pose.position + shift,
+            *(turn * at.pose.rotation).matrix(),
+        );
+        let found = Tricept::forward_kinematics_from_pose(&q_a, &guess, &p, &FkOptions::default())
+            .expect("finite");
+        if found.status != FkStatus::Converged
+            || Tricept::pose_error(&found.pose, &at.pose).amax() > 1e-9
+        {
+            missed += 1;
+        }
+    }
+    eprintln!("tricept from a pose 15° off: {missed} of {POSES} missed");
+    assert_eq!(missed, 0, "{missed} of {POSES}");
+}

@@ -26,7 +26,9 @@ pub trait Kinematics<
 {
     /// Forward kinematics `F_c`: Newton on the closure from the passive
     /// guess `q_p`, with the exact `B_p` (docs/math.md, "Forward
-    /// kinematics").
+    /// kinematics"). Joint order and outcomes:
+    /// [conventions](crate::conventions#joints-in-order),
+    /// [outcomes](crate::conventions#outcomes-and-errors).
     fn forward_kinematics<T: RealField + Copy>(
         q_a: &SVector<T, NA>,
         q_p: &SVector<T, NP>,
@@ -52,9 +54,10 @@ pub trait Kinematics<
     /// converge, or converges in another assembly mode than the guess's
     /// (the sign of `det B_p`), and the guess is in reach, the actuators
     /// are instead taken from the guess's to `q_a` in steps, each solved
-    /// from the last and halved while it fails (continuation), so the
-    /// answer is the pose in the guess's assembly mode. A guess out of reach
-    /// gives the closure solve from the joints the legs ended on.
+    /// from the last and halved while it fails (a Newton homotopy from the
+    /// closure at the legs' joints, zero when the guess is in reach), so
+    /// the answer is the pose in the guess's assembly mode
+    /// ([conventions](crate::conventions#working-modes-assembly-modes-and-travel)).
     fn forward_kinematics_from_pose<T: RealField + Copy>(
         q_a: &SVector<T, NA>,
         pose_guess: &Self::Pose<T>,
@@ -112,7 +115,8 @@ pub trait Kinematics<
     }
 
     /// Forward kinematics warm-started from the previous cycle: the first
-    /// guess is the predictor `q_p + (∂q_p/∂q_a) Δq_a`.
+    /// guess is the predictor `q_p + (∂q_p/∂q_a) Δq_a`
+    /// ([conventions](crate::conventions#joints-in-order)).
     fn forward_kinematics_warm<T: RealField + Copy>(
         q_a: &SVector<T, NA>,
         previous_q_c: &SVector<T, NC>,
@@ -128,7 +132,8 @@ pub trait Kinematics<
     /// the answer's branch signature (the sign of `det B_p`) differs from
     /// `previous`'s, the status is `AssemblyModeChanged` instead of
     /// `Converged`, so that a controller does not silently follow the
-    /// platform onto another mode.
+    /// platform onto another mode
+    /// ([conventions](crate::conventions#working-modes-assembly-modes-and-travel)).
     fn forward_kinematics_tracking<T: RealField + Copy>(
         q_a: &SVector<T, NA>,
         previous: &ForwardKinematics<T, Self::Pose<T>, NC>,
@@ -181,8 +186,9 @@ pub trait Kinematics<
         )
     }
 
-    /// `∂J_c/∂q_a,i`: `J̇_c` along `q̇_a = e_i`. `NoSuchJoint` when `i` is
-    /// not under `NA`.
+    /// `∂J_c/∂q_a,i`: `J̇_c` along `q̇_a = e_i`
+    /// ([conventions](crate::conventions#jacobians-and-their-derivatives)).
+    /// `NoSuchJoint` when `i` is not under `NA`.
     fn jacobian_partial<T: RealField + Copy>(
         q_c: &SVector<T, NC>,
         i: usize,
@@ -200,8 +206,11 @@ pub trait Kinematics<
         Ok(Self::differential(q_c, Some(&e), params, options)?.jacobian_dot)
     }
 
-    /// Position inverse kinematics (docs/math.md, "Inverse kinematics"):
-    /// each leg solved for `target` on its own, from the joints of `seed`.
+    /// Position inverse kinematics (docs/math.md, "Inverse kinematics" and
+    /// "Closed-form leg inverses"): each leg solved for `target` on its
+    /// own, in closed form where `leg!` recognised its shape, else from the
+    /// joints of `seed`; the declared working modes kept
+    /// ([conventions](crate::conventions#working-modes-assembly-modes-and-travel)).
     fn inverse_kinematics<T: RealField + Copy>(
         target: &Self::Pose<T>,
         seed: &SVector<T, NC>,
@@ -239,12 +248,13 @@ pub trait Kinematics<
 
     /// The first joint of `q_c` outside its declared travel (`limits(…)` in
     /// `leg!`; a revolute joint on the turn nearest it), with its value and
-    /// travel.
+    /// travel ([conventions](crate::conventions#working-modes-assembly-modes-and-travel)).
     fn outside_limits<T: RealField + Copy>(q_c: &SVector<T, NC>) -> Option<OutsideLimits<T>> {
         outside_limits(&Self::JOINTS, q_c.as_slice())
     }
 
-    /// Distances to Type I and Type II singularities at `q_c`.
+    /// Distances to Type I and Type II singularities at `q_c`
+    /// ([outcomes](crate::conventions#outcomes-and-errors)).
     fn singularities<T: RealField + Copy>(
         q_c: &SVector<T, NC>,
         params: &Self::Params<T>,

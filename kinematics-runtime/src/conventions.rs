@@ -75,12 +75,17 @@
 //!   its sine (revolute), declared with `branch(positive)` in `leg!` or per
 //!   leg in `mechanism!` (`legs: Arm(b: negative), Arm(b: positive)`).
 //!   Inverse kinematics returns the declared mode or says it could not
-//!   ([`IkStatus::OtherBranch`](crate::IkStatus::OtherBranch)).
+//!   ([`IkStatus::OtherBranch`](crate::IkStatus::OtherBranch)). A leg solved
+//!   in closed form ([`closed_form`](crate::closed_form)) has every mode's
+//!   solutions at hand: the declared one is taken, and of the ways a
+//!   universal or spherical joint takes one direction, the one nearest the
+//!   seed.
 //! - The platform's **assembly mode** (which of the closure's solutions it
 //!   is on for given actuators) is recorded by forward kinematics as the
 //!   sign of `det B_p` ([`ForwardKinematics::branch`](crate::ForwardKinematics::branch)),
 //!   which changes only through a Type II singularity; tracking forward
-//!   kinematics reports a change.
+//!   kinematics reports a change, and forward kinematics from a pose guess
+//!   answers in the guess's assembly mode.
 //! - A joint's **travel**, `limits(lower, upper)` in `leg!`, is checked on
 //!   the answers of inverse and forward kinematics
 //!   ([`IkStatus::OutOfLimits`](crate::IkStatus::OutOfLimits),

@@ -49,8 +49,8 @@ impl TaskSpace<3> for Planar {
     const KIND: SpaceKind = SpaceKind::Planar;
 }
 
-/// Space: pose `(p, R)`, Jacobian rows `∂p/∂q` over the world-frame angular
-/// velocity columns.
+/// Space: pose `(p, R)`, Jacobian rows `(ṗ; ω)`
+/// ([conventions](crate::conventions#poses-and-their-rows)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Spatial;
 
