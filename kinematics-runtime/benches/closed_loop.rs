@@ -247,6 +247,12 @@ fn stewart(c: &mut Criterion) {
             Stewart::forward_kinematics_warm(black_box(&q_a_next), &q_c, &d.dqp_dqa, &params, &opts)
         })
     });
+    let target = SpatialPose::new(Vector3::new(0.0203, -0.0101, 1.0001), Matrix3::identity());
+    g.bench_function("IK (legs in closed form)", |b| {
+        b.iter(|| {
+            Stewart::inverse_kinematics(black_box(&target), &q_c, &params, &IkOptions::default())
+        })
+    });
     g.bench_function("FK cold (pose 8 cm, 0.2 rad away)", |b| {
         b.iter(|| {
             Stewart::forward_kinematics(
