@@ -3,7 +3,7 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use crate::error::{Input, KinematicsError, check_finite};
+use crate::error::{Input, KinematicsError, all_finite, check_finite};
 use crate::leg::{IkOptions, OutsideLimits, outside_limits, select};
 use crate::linalg::{BlockQr, conditioning};
 use crate::mechanism::{
@@ -74,44 +74,16 @@ pub trait Kinematics<
         Self::solve_each_leg(pose_guess, &mut q_c, params, &IkOptions::default());
         Self::check_kinematics(q_c.as_slice(), params)?;
         let direct = Self::forward_kinematics(q_a, &Self::passive(&q_c), params, options)?;
-        let converged = |fk: &ForwardKinematics<T, Self::Pose<T>, NC>| {
-            matches!(fk.status, FkStatus::Converged | FkStatus::OutsideLimits)
-        };
-        // The guess's own configuration: its closure (zero when every leg
-        // reached the guess) and its assembly mode.
+        // The guess's own assembly mode, at the legs' joints there.
         let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
         newton.start(q_c, params);
-        let r_0 = newton.closure.residual;
-        let mut mode = newton.qr.determinant_sign();
-        let same_mode = |a: i8, b: i8| a == 0 || b == 0 || a == b;
-        if converged(&direct) && same_mode(direct.branch, mode) {
+        let mode = newton.qr.determinant_sign();
+        if direct.status.closed() && (mode == 0 || direct.branch == 0 || direct.branch == mode) {
             return Ok(direct);
         }
-        // Continuation: the actuators taken from the guess's to q_a, the
-        // closure from r_0 to zero (a Newton homotopy), each step solved
-        // from the last, doubled after a success and halved after a
-        // failure.
-        let from = select(&q_c, &Self::ACTIVE);
-        let (mut done, mut step) = (T::zero(), nalgebra::convert::<f64, T>(0.25));
-        let smallest = nalgebra::convert::<f64, T>(1.0 / 1024.0);
-        let mut last = q_c;
-        while step >= smallest {
-            let t = (done + step).min(T::one());
-            let at = from + (q_a - from) * t;
-            newton.start(Self::compose(&at, &Self::passive(&last)), params);
-            let offset = r_0 * (T::one() - t);
-            let fk = newton.run_to(params, options, (t < T::one()).then_some(&offset))?;
-            if converged(&fk) && same_mode(fk.branch, mode) {
-                if t >= T::one() {
-                    return Ok(fk);
-                }
-                (done, last, mode) = (t, fk.q_c, fk.branch);
-                step += step;
-            } else {
-                step *= nalgebra::convert::<f64, T>(0.5);
-            }
-        }
-        Ok(direct)
+        Ok(newton
+            .homotopy(q_c, q_a, params, options)?
+            .unwrap_or(direct))
     }
 
     /// Forward kinematics warm-started from the previous cycle: the first
@@ -125,7 +97,16 @@ pub trait Kinematics<
         options: &FkOptions<T>,
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         let guess = Self::predict_passive(q_a, previous_q_c, dqp_dqa);
-        Self::forward_kinematics(q_a, &guess, params, options)
+        let fk = Self::forward_kinematics(q_a, &guess, params, options)?;
+        if fk.status.closed() || !all_finite(previous_q_c.as_slice()) {
+            return Ok(fk);
+        }
+        // A jump too far for Newton from the prediction: taken in steps
+        // from the previous answer.
+        let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
+        Ok(newton
+            .homotopy(*previous_q_c, q_a, params, options)?
+            .unwrap_or(fk))
     }
 
     /// Warm-started forward kinematics that watches the assembly mode: when
@@ -142,11 +123,22 @@ pub trait Kinematics<
         options: &FkOptions<T>,
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         let mut fk = Self::forward_kinematics_warm(q_a, &previous.q_c, dqp_dqa, params, options)?;
-        if fk.status == FkStatus::Converged
-            && previous.branch != 0
-            && fk.branch != 0
-            && fk.branch != previous.branch
-        {
+        let changed = |fk: &ForwardKinematics<T, Self::Pose<T>, NC>| {
+            fk.status.closed()
+                && previous.branch != 0
+                && fk.branch != 0
+                && fk.branch != previous.branch
+        };
+        if changed(&fk) {
+            // Newton may have jumped to another mode: in steps from the
+            // previous answer, the platform's own mode, unless it passes
+            // a Type II singularity on the way.
+            let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
+            if let Some(stepped) = newton.homotopy(previous.q_c, q_a, params, options)? {
+                fk = stepped;
+            }
+        }
+        if fk.status == FkStatus::Converged && changed(&fk) {
             fk.status = FkStatus::AssemblyModeChanged;
         }
         Ok(fk)

@@ -6,7 +6,7 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::error::{KinematicsError, all_finite};
-use crate::leg::{JointTrig, outside_limits};
+use crate::leg::{JointTrig, outside_limits, select};
 use crate::linalg::{BlockQr, Qr, gated_sigma_min};
 use crate::mechanism::{Closure, Layout};
 
@@ -73,6 +73,13 @@ pub enum FkStatus {
     Inconsistent,
 }
 
+impl FkStatus {
+    /// Whether the loop closed: converged, in the travel or not.
+    pub fn closed(self) -> bool {
+        matches!(self, FkStatus::Converged | FkStatus::OutsideLimits)
+    }
+}
+
 /// The answer of forward kinematics, with how it was reached.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ForwardKinematics<T, P, const NC: usize> {
@@ -96,6 +103,10 @@ pub struct ForwardKinematics<T, P, const NC: usize> {
     /// clearly regular, and the SVD was not paid for.
     pub sigma_min: Option<T>,
 }
+
+/// The answer of a homotopy, if it reached the end.
+type Homotopy<T, P, const NC: usize> =
+    Result<Option<ForwardKinematics<T, P, NC>>, KinematicsError<T>>;
 
 /// Newton's iteration on the closure, in place: the joints, the closure
 /// at them and its factored `B_p`. At the end it holds the closure at the
@@ -186,6 +197,55 @@ where
         }
         self.follow(params);
         self.evaluate(params);
+    }
+
+    /// A Newton homotopy from the joints `from` to the actuators `q_a`
+    /// (docs/math.md, "Working modes, travel, and forward kinematics from
+    /// a pose"): with `q_a⁰`, `r⁰` the actuators and closure at `from`,
+    /// `r(q_a⁰ + t (q_a − q_a⁰), q_p) = (1 − t) r⁰` solved for `t` from 0 to
+    /// 1, each step from the last two answers' secant, doubled after a success and
+    /// halved after a failure or a change of assembly mode, down to
+    /// `1/1024` of the way. The answer at `q_a` in `from`'s assembly mode,
+    /// or `None`.
+    pub(crate) fn homotopy(
+        &mut self,
+        from: SVector<T, NC>,
+        q_a: &SVector<T, NA>,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Homotopy<T, M::Pose<T>, NC> {
+        self.start(from, params);
+        let r_0 = self.closure.residual;
+        let mut mode = self.qr.determinant_sign();
+        let same_mode = |a: i8, b: i8| a == 0 || b == 0 || a == b;
+        let start = select(&from, &M::ACTIVE);
+        let (mut done, mut step) = (T::zero(), nalgebra::convert::<f64, T>(0.25));
+        let smallest = nalgebra::convert::<f64, T>(1.0 / 1024.0);
+        // The last two answers on the path, for a secant prediction.
+        let (mut last, mut before, mut last_t, mut before_t) = (from, from, T::zero(), T::zero());
+        while step >= smallest {
+            let t = (done + step).min(T::one());
+            let at = start + (q_a - start) * t;
+            let mut q_p = select(&last, &M::PASSIVE);
+            if last_t > before_t {
+                let slope = (t - last_t) / (last_t - before_t);
+                q_p += (q_p - select(&before, &M::PASSIVE)) * slope;
+            }
+            self.start(M::compose_joints(&at, &q_p), params);
+            let offset = r_0 * (T::one() - t);
+            let fk = self.run_to(params, options, (t < T::one()).then_some(&offset))?;
+            if fk.status.closed() && same_mode(fk.branch, mode) {
+                if t >= T::one() {
+                    return Ok(Some(fk));
+                }
+                (before, before_t) = (last, last_t);
+                (done, last, last_t, mode) = (t, fk.q_c, t, fk.branch);
+                step += step;
+            } else {
+                step *= nalgebra::convert::<f64, T>(0.5);
+            }
+        }
+        Ok(None)
     }
 
     /// Iterates to the answer.
