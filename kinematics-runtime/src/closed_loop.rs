@@ -98,11 +98,26 @@ pub trait Kinematics<
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         let guess = Self::predict_passive(q_a, previous_q_c, dqp_dqa);
         let fk = Self::forward_kinematics(q_a, &guess, params, options)?;
-        if fk.status.closed() || !all_finite(previous_q_c.as_slice()) {
+        if fk.status.closed() {
             return Ok(fk);
         }
-        // A jump too far for Newton from the prediction: taken in steps
-        // from the previous answer.
+        Self::in_steps(fk, previous_q_c, q_a, params, options)
+    }
+
+    /// A jump too far for Newton from the prediction, taken in steps from
+    /// the previous answer (a homotopy); `fk` where that fails too.
+    #[cold]
+    #[inline(never)]
+    fn in_steps<T: RealField + Copy>(
+        fk: ForwardKinematics<T, Self::Pose<T>, NC>,
+        previous_q_c: &SVector<T, NC>,
+        q_a: &SVector<T, NA>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
+        if !all_finite(previous_q_c.as_slice()) {
+            return Ok(fk);
+        }
         let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
         Ok(newton
             .homotopy(*previous_q_c, q_a, params, options)?
@@ -133,10 +148,7 @@ pub trait Kinematics<
             // Newton may have jumped to another mode: in steps from the
             // previous answer, the platform's own mode, unless it passes
             // a Type II singularity on the way.
-            let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
-            if let Some(stepped) = newton.homotopy(previous.q_c, q_a, params, options)? {
-                fk = stepped;
-            }
+            fk = Self::in_steps(fk, &previous.q_c, q_a, params, options)?;
         }
         if fk.status == FkStatus::Converged && changed(&fk) {
             fk.status = FkStatus::AssemblyModeChanged;

@@ -259,6 +259,7 @@ where
 
     /// Iterates to where the closure is `offset` instead of zero (a step
     /// of a Newton homotopy), or zero with none.
+    #[inline(always)]
     pub(crate) fn run_to(
         &mut self,
         params: &M::Params<T>,
