@@ -190,6 +190,11 @@ impl<T: RealField + Copy> TaskPose<T, 6> for SpatialPose<T> {
 /// ```
 pub fn wrap_angle<T: RealField + Copy>(a: T) -> T {
     let pi = T::pi();
+    // Already in (−π, π]: as it is (what the formula below gives too,
+    // without its `floor`).
+    if a > -pi && a <= pi {
+        return a;
+    }
     let two_pi = T::two_pi();
     let w = a - two_pi * ((a + pi) / two_pi).floor();
     if w <= -pi { w + two_pi } else { w }
