@@ -383,6 +383,89 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             }
             true
         }
+        "sixrus/gn_step" | "sixrus/fk_warm" => {
+            let params = six_rus_params();
+            let legs = [params.0, params.1, params.2, params.3, params.4, params.5];
+            let pose =
+                |p: Vector3<f64>, w: Vector3<f64>| SpatialPose::new(p, *Rotation3::new(w).matrix());
+            let ik = |x: &SpatialPose<f64>| {
+                SixRus::inverse_kinematics(x, &six_rus_seed(), &params, &IkOptions::default())
+                    .map_or(six_rus_seed(), |ik| ik.q_c)
+            };
+            let here = pose(
+                Vector3::new(0.01, -0.005, HOME_HEIGHT + 0.004),
+                Vector3::new(0.03, -0.02, 0.01),
+            );
+            let q_c = ik(&here);
+            let next = ik(&pose(
+                Vector3::new(0.0102, -0.0051, HOME_HEIGHT + 0.0041),
+                Vector3::new(0.0301, -0.0201, 0.0101),
+            ));
+            let q_a = SixRus::active(&next);
+            let Ok(d) = SixRus::differential(&q_c, None, &params, &DifferentialOptions::default())
+            else {
+                return false;
+            };
+            // The baseline: one Gauss-Newton step on the six rod lengths
+            // from the last pose, as a product's own FK does it: elbow
+            // points from the motor frames and crank angles, platform
+            // joints from the pose, `f_j = ‖P_j − E_j‖ − L`, its Jacobian
+            // `(n_jᵀ, (R s_j × n_j)ᵀ)`, one 6 × 6 solve.
+            let frames: [(Rotation3<f64>, Vector3<f64>); 6] = core::array::from_fn(|j| {
+                let l = &legs[j];
+                let r = Rotation3::from_euler_angles(l.roll, l.pitch, l.yaw);
+                (r, Vector3::new(l.bx, l.by, l.bz))
+            });
+            let gn_step = |x: &SpatialPose<f64>, q_a: &SVector<f64, 6>| {
+                let r = x.rotation;
+                let mut jac = nalgebra::Matrix6::<f64>::zeros();
+                let mut f = nalgebra::Vector6::<f64>::zeros();
+                for j in 0..6 {
+                    let (motor, at) = &frames[j];
+                    let (s, c) = q_a[j].sin_cos();
+                    let elbow = at + motor * Vector3::new(0.0, 0.06 * c, 0.06 * s);
+                    let arm = r * Vector3::new(legs[j].px, legs[j].py, legs[j].pz);
+                    let rod = x.position + arm - elbow;
+                    let length = rod.norm();
+                    let n = rod / length;
+                    f[j] = length - 0.30;
+                    let w = arm.cross(&n);
+                    for k in 0..3 {
+                        jac[(j, k)] = n[k];
+                        jac[(j, k + 3)] = w[k];
+                    }
+                }
+                let step = jac.lu().solve(&f).unwrap_or_default();
+                let dp = Vector3::new(step[0], step[1], step[2]);
+                let dw = Vector3::new(step[3], step[4], step[5]);
+                SpatialPose::new(x.position - dp, *(Rotation3::new(-dw) * r).matrix())
+            };
+            // Both land on the next pose: the step to within its
+            // second-order lag, the warm FK exactly.
+            let truth = SixRus::forward_kinematics(&q_a, &SixRus::passive(&next), &params, &opts)
+                .map(|fk| fk.pose);
+            let Ok(truth) = truth else { return false };
+            let stepped = gn_step(&here, &q_a);
+            if (stepped.position - truth.position).amax() > 1e-6 {
+                eprintln!("the Gauss-Newton step is off: {stepped:?} vs {truth:?}");
+                return false;
+            }
+            for _ in 0..n {
+                if name == "sixrus/gn_step" {
+                    black_box(gn_step(black_box(&here), black_box(&q_a)));
+                } else {
+                    black_box(SixRus::forward_kinematics_warm(
+                        black_box(&q_a),
+                        &q_c,
+                        &d.dqp_dqa,
+                        &params,
+                        &opts,
+                    ))
+                    .ok();
+                }
+            }
+            true
+        }
         _ => false,
     }
 }
