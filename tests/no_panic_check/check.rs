@@ -1,4 +1,5 @@
-//! Every closed-loop entry point a controller calls each cycle, in `f64`
+//! Every closed-loop entry point a controller calls each cycle (and forward
+//! kinematics from a pose, with its homotopy), in `f64`
 //! on the general 3-RPR and on the redundantly actuated 4-RRR, marked
 //! `#[no_panic]`: if any can panic, linking this binary fails and names it.
 
@@ -43,6 +44,30 @@ fn differential(q_c: &ThreeRprJoints<f64>, rates: &Vector3<f64>, p: &ThreeRprPar
 fn inverse(target: &PlanarPose<f64>, seed: &ThreeRprJoints<f64>, p: &ThreeRprParams<f64>) -> f64 {
     ThreeRpr::inverse_kinematics(target, seed, p, &IkOptions::default())
         .map_or(f64::NAN, |ik| ik.q_a.sum())
+}
+
+#[no_panic]
+fn from_pose(q_a: &Vector3<f64>, guess: &PlanarPose<f64>, p: &ThreeRprParams<f64>) -> f64 {
+    // The legs' closed forms at the guess, then the closure, and the
+    // homotopy where that fails.
+    ThreeRpr::forward_kinematics_from_pose(q_a, guess, p, &FkOptions::default())
+        .map_or(f64::NAN, |fk| fk.pose.x)
+}
+
+#[no_panic]
+fn tracking(q_a: &Vector3<f64>, q_c: &ThreeRprJoints<f64>, p: &ThreeRprParams<f64>) -> f64 {
+    // Warm, then watching the assembly mode, in steps where Newton fails.
+    let options = FkOptions::default();
+    let Ok(d) = ThreeRpr::differential(q_c, None, p, &DifferentialOptions::default()) else {
+        return f64::NAN;
+    };
+    match ThreeRpr::forward_kinematics_warm(q_a, q_c, &d.dqp_dqa, p, &options) {
+        Ok(previous) => {
+            ThreeRpr::forward_kinematics_tracking(q_a, &previous, &d.dqp_dqa, p, &options)
+                .map_or(f64::NAN, |fk| fk.pose.y)
+        }
+        Err(_) => f64::NAN,
+    }
 }
 
 #[no_panic]
@@ -177,7 +202,9 @@ fn main() {
             + redundant_step(&reference, &state, &q_c, &p, &options)
     };
     println!(
-        "{} {} {} {} {} {} {} {} {} {redundant}",
+        "{} {} {} {} {} {} {} {} {} {} {} {redundant}",
+        from_pose(&q, &target, &p),
+        tracking(&q, &q_c, &p),
         leg(&q, &p.0),
         forward(&q, &SVector::repeat(n), &p),
         differential(&q_c, &q, &p),
