@@ -33,6 +33,8 @@ use crate::model::{Const, Element, JointKind, Model, Space};
 pub(crate) struct ClosedForm {
     pub(crate) body: TokenStream,
     pub(crate) solves: &'static str,
+    /// The shape recognised, in words, for the leg's documentation.
+    pub(crate) shape: String,
 }
 
 /// The chain cut at its joints: the constants before the first, and each
@@ -76,7 +78,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
     let n = joints.len();
     let revolute = |i: usize| joints.get(i).is_some_and(|j| j.0 == JointKind::Revolute);
     let after = |i: usize| joints[i].2.as_slice();
-    let (placing, wrist, solves) = match (model.space, n) {
+    let (placing, wrist, solves, wrist_words) = match (model.space, n) {
         (Space::Spatial, 5 | 6)
             if (n - 3..n).all(revolute) && turns_only(after(n - 3)) && turns_only(after(n - 2)) =>
         {
@@ -84,10 +86,26 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
             let k3 = rotation(after(n - 2), model, na);
             let [a1, a2, a3] = [n - 3, n - 2, n - 1].map(|i| vector(joints[i].1, na));
             let wrist = quote!(#cf::Wrist::spherical(#a1, #k2, #a2, #k3, #a3));
-            (n - 3, wrist, if n == 6 { "Pose" } else { "Reachable" })
+            let words = "then a spherical wrist (its last three joints)";
+            (
+                n - 3,
+                wrist,
+                if n == 6 { "Pose" } else { "Reachable" },
+                words,
+            )
         }
-        (Space::Planar, 3) if revolute(2) => (2, quote!(#cf::Wrist::Planar), "Pose"),
-        (Space::Spatial, 3) | (Space::Planar, 2) => (n, quote!(#cf::Wrist::None), "Position"),
+        (Space::Planar, 3) if revolute(2) => (
+            2,
+            quote!(#cf::Wrist::Planar),
+            "Pose",
+            "then its last joint turning the end frame",
+        ),
+        (Space::Spatial, 3) | (Space::Planar, 2) => (
+            n,
+            quote!(#cf::Wrist::None),
+            "Position",
+            "placing its end point",
+        ),
         _ => return None,
     };
     let last = placing - 1;
@@ -103,6 +121,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
             _ => None,
         }
     };
+    let placement_words;
     let placement = if joints[last].0 == JointKind::Prismatic
         && (0..last).all(revolute)
         && (0..last).all(|i| turns_only(after(i)))
@@ -113,6 +132,11 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         let between = rotation(after(last - 1), model, na);
         let axis = vector(joints[last].1, na);
         let offset = rigid(after(last), model, na);
+        placement_words = format!(
+            "a slide: {} revolute joint{} at one point turning the prismatic joint",
+            if last == 1 { "one" } else { "two" },
+            if last == 1 { "" } else { "s" },
+        );
         quote!(#cf::Placement::Slide { group: #group, between: #between, axis: #axis, offset: #offset })
     } else if (1..=last).all(revolute) && (1..last).all(|i| turns_only(after(i))) && last >= 1 {
         // Swing: the first joint, its offset, the group, the rod.
@@ -128,6 +152,12 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         let offset = rigid(after(0), model, na);
         let group = group_of(1, last)?;
         let rod = rigid(rod, model, na);
+        placement_words = format!(
+            "a swing: the {} first joint, then {} revolute joint{} at one point swinging a rod",
+            joints[0].0.keyword(),
+            if last == 1 { "one" } else { "two" },
+            if last == 1 { "" } else { "s" },
+        );
         quote!(#cf::Placement::Swing { lead: #lead, offset: #offset, group: #group, rod: #rod })
     } else {
         return None;
@@ -152,7 +182,12 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         let (position, rotation) = #frame;
         inverse.solve(&position, &rotation, choice);
     };
-    Some(ClosedForm { body, solves })
+    let shape = format!("{placement_words}, {wrist_words}");
+    Some(ClosedForm {
+        body,
+        solves,
+        shape,
+    })
 }
 
 /// A unit axis as a vector expression.

@@ -164,7 +164,15 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     });
     let non_finite = non_finite_parameter(&model.params, &na);
     // A closed-form inverse, for the chains that have one.
-    let closed_form = closed_form::inverse(model, &na).map(|c| {
+    let recognised = closed_form::inverse(model, &na);
+    let shape_doc = recognised.as_ref().map(|c| {
+        format!(
+            " Inverse kinematics in closed form (`kinematics::closed_form`): {}.",
+            c.shape
+        )
+    });
+    let shape_doc = shape_doc.iter().flat_map(|d| [String::new(), d.clone()]);
+    let closed_form = recognised.map(|c| {
         let (body, solves) = (c.body, syn::Ident::new(c.solves, proc_macro2::Span::call_site()));
         quote! {
             const CLOSED_FORM: ::core::option::Option<#krate::closed_form::Solves> =
@@ -184,6 +192,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     quote! {
         #(#user_docs)*
         #(#[doc = #leg_doc])*
+        #(#[doc = #shape_doc])*
         #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
         #vis struct #name;
 
