@@ -1,7 +1,9 @@
 //! The mechanisms of the examples (3-RRR, five-bar, Delta, Stewart-Gough),
 //! each through the same checks: IK → FK round trip, `J_c` against finite
 //! differences of the FK solve, `J̇_c` against finite differences of `J_c`,
-//! finite singularity margins, and the f32 closed loop against the f64 one.
+//! finite singularity margins, the legs' closed forms against their
+//! iteration, and the f32 closed loop and inverse kinematics against the f64
+//! ones.
 
 mod common;
 #[path = "../examples/delta/mechanism.rs"]
@@ -26,6 +28,7 @@ struct Worst {
     jacobian: f64,
     jacobian_dot: f64,
     f32_position: f64,
+    f32_actuators: f64,
 }
 
 fn check<
@@ -151,6 +154,25 @@ where
             .f32_position
             .max((p32 - p64).amax() / p64.amax().max(1.0));
 
+        // Inverse kinematics in f32 (the legs' closed forms in single
+        // precision) returns the same actuators.
+        let ik32 = M::inverse_kinematics(
+            &fk32.pose,
+            &nominal.q_c.cast::<f32>(),
+            params32,
+            &IkOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(
+            ik32.status,
+            IkStatus::Converged,
+            "{}: f32 IK at {target:?}",
+            M::NAME
+        );
+        worst.f32_actuators = worst
+            .f32_actuators
+            .max((ik32.q_a.cast::<f64>() - ik.q_a).amax() / ik.q_a.amax().max(1.0));
+
         let s = M::singularities(&fk.q_c, params);
         assert!(s.type_two.sigma_min.is_finite() && s.type_two.sigma_min > 0.0);
         assert!(s.type_one.conditioning.sigma_min.is_finite());
@@ -159,6 +181,8 @@ where
     assert!(worst.jacobian <= 1e-6, "{}: {worst:?}", M::NAME);
     assert!(worst.jacobian_dot <= 1e-5, "{}: {worst:?}", M::NAME);
     assert!(worst.f32_position <= 1e-5, "{}: {worst:?}", M::NAME);
+    // Measured: 1.0e-6 at most (the Delta), relative.
+    assert!(worst.f32_actuators <= 1e-5, "{}: {worst:?}", M::NAME);
     worst
 }
 
