@@ -16,9 +16,25 @@
 //!   one vector onto another (two, the two ways a universal joint or the
 //!   first two axes of a spherical one can do it);
 //!
-//! and [`slide_to_distance`], its prismatic counterpart. Every solution of
-//! every subproblem is offered to a [`Choice`], which keeps the one in the
-//! leg's declared working mode, within its travel and nearest the seed.
+//! and [`slide_to_distance`], its prismatic counterpart. A [`Choice`]
+//! ranks solutions: in the leg's declared working mode first, then within
+//! its travel, then nearest the seed. Of the placements (up to four), the
+//! best on the placement's own joints is kept; of its wrist's solutions
+//! (two), the best on all joints.
+//!
+//! ```
+//! use kinematics_runtime::closed_form::two_turns;
+//! use nalgebra::Vector3;
+//! // A universal joint (x then y) pointing the z axis at (1, 1, 1)/√3.
+//! let q = Vector3::new(1.0, 1.0, 1.0).normalize();
+//! for (a1, a2) in two_turns(&Vector3::x(), &Vector3::y(), &Vector3::z(), &q)
+//!     .into_iter()
+//!     .flatten()
+//! {
+//!     let r = a1.rotation(&Vector3::x()) * a2.rotation(&Vector3::y());
+//!     assert!((r * Vector3::z() - q).norm() < 1e-15);
+//! }
+//! ```
 //!
 //! No trigonometric function of a joint is taken but the `atan2` that
 //! returns its value, and that only for the solution taken: the
