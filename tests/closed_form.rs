@@ -301,10 +301,15 @@ fn clear(rng: &mut Rng, half_range: f64) -> f64 {
     }
 }
 
+/// A magnitude in `[lo, hi)`, positive or negative with even odds.
+fn either_sign(rng: &mut Rng, lo: f64, hi: f64) -> f64 {
+    let v = rng.uniform(lo, hi);
+    if rng.uniform(0.0, 1.0) < 0.5 { v } else { -v }
+}
+
 /// An elbow angle bent at least 0.1 rad either way, short of folding.
 fn bent(rng: &mut Rng) -> f64 {
-    let v = rng.uniform(0.1, 3.0);
-    if rng.uniform(0.0, 1.0) < 0.5 { v } else { -v }
+    either_sign(rng, 0.1, 3.0)
 }
 
 const SPATIAL: [usize; 6] = [0, 1, 2, 3, 4, 5];
@@ -328,12 +333,7 @@ fn ups() {
         SVector::from([
             rng.uniform(-3.0, 3.0),
             clear(rng, 1.4),
-            rng.uniform(0.2, 2.0)
-                * if rng.uniform(0.0, 1.0) < 0.5 {
-                    1.0
-                } else {
-                    -1.0
-                },
+            either_sign(rng, 0.2, 2.0),
             rng.uniform(-3.0, 3.0),
             clear(rng, 1.4),
             rng.uniform(-3.0, 3.0),
@@ -374,12 +374,7 @@ fn pus() {
     check::<Pus, 6, 6>(&p, &SPATIAL, 3, |rng| {
         SVector::from([
             rng.uniform(-0.5, 0.5),
-            rng.uniform(0.15, 1.4)
-                * if rng.uniform(0.0, 1.0) < 0.5 {
-                    1.0
-                } else {
-                    -1.0
-                },
+            either_sign(rng, 0.15, 1.4),
             clear(rng, 1.4),
             rng.uniform(-3.0, 3.0),
             clear(rng, 1.4),
@@ -412,12 +407,7 @@ fn rps_with_five_joints() {
     check::<Rps, 6, 5>(&p, &SPATIAL, 5, |rng| {
         SVector::from([
             rng.uniform(-3.0, 3.0),
-            rng.uniform(0.2, 1.0)
-                * if rng.uniform(0.0, 1.0) < 0.5 {
-                    1.0
-                } else {
-                    -1.0
-                },
+            either_sign(rng, 0.2, 1.0),
             rng.uniform(-3.0, 3.0),
             clear(rng, 1.4),
             rng.uniform(-3.0, 3.0),
@@ -440,12 +430,7 @@ fn column_places_its_end() {
         SVector::from([
             rng.uniform(-3.0, 3.0),
             clear(rng, 1.4),
-            rng.uniform(0.2, 2.0)
-                * if rng.uniform(0.0, 1.0) < 0.5 {
-                    1.0
-                } else {
-                    -1.0
-                },
+            either_sign(rng, 0.2, 2.0),
         ])
     });
 }
@@ -456,12 +441,7 @@ fn planar_rpr() {
     check::<Rpr, 3, 3>(&p, &PLANAR, 8, |rng| {
         SVector::from([
             rng.uniform(-3.0, 3.0),
-            rng.uniform(0.2, 2.0)
-                * if rng.uniform(0.0, 1.0) < 0.5 {
-                    1.0
-                } else {
-                    -1.0
-                },
+            either_sign(rng, 0.2, 2.0),
             rng.uniform(-3.0, 3.0),
         ])
     });

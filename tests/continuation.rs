@@ -11,19 +11,9 @@ mod six_rus;
 #[allow(dead_code)]
 mod stewart;
 
-use common::Rng;
+use common::{Rng, around};
 use kinematics::prelude::*;
 use kinematics::{DifferentialOptions, FkOptions, FkStatus, IkOptions, IkStatus, SpatialPose};
-use nalgebra::{Rotation3, Vector3};
-
-/// A pose `reach` metres and up to `degrees` about a random axis from
-/// `centre`.
-fn around(centre: &SpatialPose<f64>, reach: f64, degrees: f64, rng: &mut Rng) -> SpatialPose<f64> {
-    let axis = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0)).normalize();
-    let turn = Rotation3::new(axis * rng.uniform(0.0, degrees.to_radians()));
-    let shift = Vector3::from_fn(|_, _| rng.uniform(-reach, reach));
-    SpatialPose::new(centre.position + shift, *(turn * centre.rotation).matrix())
-}
 
 /// Tracks `jumps` poses in reach drawn by `draw`, each from the last:
 /// returns how many Newton alone, from the prediction, did not land on.

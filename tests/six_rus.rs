@@ -115,10 +115,7 @@ fn forward_kinematics_from_a_pose_guess() {
             continue;
         }
         tried += 1;
-        let axis = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0)).normalize();
-        let turn = Rotation3::new(axis * rng.uniform(0.0, 15.0f64.to_radians()));
-        let shift = Vector3::from_fn(|_, _| rng.uniform(-0.006, 0.006));
-        let guess = SpatialPose::new(x.position + shift, *(turn * x.rotation).matrix());
+        let guess = common::around(&x, 0.006, 15.0, &mut rng);
         let fk =
             SixRus::forward_kinematics_from_pose(&ik.q_a, &guess, &params, &FkOptions::default())
                 .expect("finite");
@@ -132,7 +129,7 @@ fn forward_kinematics_from_a_pose_guess() {
             }
         }
     }
-    // Measured: 116 of the 10,000 (47 from a guess in reach), 12% before
+    // Measured: 115 of the 10,000 (47 from a guess in reach), 12% before
     // the legs' closed forms and the continuation.
     eprintln!(
         "6-RUS from a pose 15° off: {missed} of {tried} missed, {missed_in_reach} from a guess in reach"

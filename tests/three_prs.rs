@@ -201,15 +201,6 @@ fn the_control_step_drives_the_task_rows_and_lets_the_parasitic_ones_follow() {
     assert!(e.fixed_rows::<2>(0).amax() > 1e-4, "parasitic x, y: {e}");
 }
 
-/// A guess of the pose `reach` metres and up to `degrees` about a random
-/// axis away from `x`.
-fn guess_near(x: &SpatialPose<f64>, reach: f64, degrees: f64, rng: &mut Rng) -> SpatialPose<f64> {
-    let axis = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0)).normalize();
-    let turn = nalgebra::Rotation3::new(axis * rng.uniform(0.0, degrees.to_radians()));
-    let shift = Vector3::from_fn(|_, _| rng.uniform(-reach, reach));
-    SpatialPose::new(x.position + shift, *(turn * x.rotation).matrix())
-}
-
 #[test]
 fn forward_kinematics_from_a_pose_guess() {
     // From guesses 10% of the sliders' ±4 cm away and up to 15° off, on
@@ -222,7 +213,7 @@ fn forward_kinematics_from_a_pose_guess() {
     for _ in 0..POSES {
         let q_a = random_sliders(&mut rng);
         let at = fk(&q_a);
-        let guess = guess_near(&at.pose, 0.008, 15.0, &mut rng);
+        let guess = common::around(&at.pose, 0.008, 15.0, &mut rng);
         let found = ThreePrs::forward_kinematics_from_pose(&q_a, &guess, &p, &FkOptions::default())
             .expect("finite");
         if found.status != FkStatus::Converged

@@ -176,13 +176,7 @@ fn forward_kinematics_from_a_pose_guess() {
     for _ in 0..POSES {
         let q_a = random_struts(&mut rng, &home);
         let at = fk(&q_a, &home);
-        let axis = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0)).normalize();
-        let turn = nalgebra::Rotation3::new(axis * rng.uniform(0.0, 15.0f64.to_radians()));
-        let shift = Vector3::from_fn(|_, _| rng.uniform(-0.006, 0.006));
-        let guess = SpatialPose::new(
-            at.pose.position + shift,
-            *(turn * at.pose.rotation).matrix(),
-        );
+        let guess = common::around(&at.pose, 0.006, 15.0, &mut rng);
         let found = Tricept::forward_kinematics_from_pose(&q_a, &guess, &p, &FkOptions::default())
             .expect("finite");
         if found.status != FkStatus::Converged

@@ -29,7 +29,7 @@ use kinematics::{
     SpatialPose,
 };
 use legs::{RprParams, ThreeRpr, general_params};
-use nalgebra::{Rotation3, SVector, Vector3};
+use nalgebra::{SVector, Vector3};
 
 kinematics::leg! {
     /// The general 3-RPR's leg with its travel: struts of 0.5 to 2.5, the
@@ -518,10 +518,7 @@ fn forward_kinematics_from_a_pose_guess_on_the_stewart_platform() {
         .expect("finite")
         .q_a;
         // 10% of the ±0.1 m box and up to 15° about a random axis.
-        let axis = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0)).normalize();
-        let turn = Rotation3::new(axis * rng.uniform(0.0, 15.0f64.to_radians()));
-        let shift = Vector3::from_fn(|_, _| rng.uniform(-0.04, 0.04));
-        let guess = SpatialPose::new(x.position + shift, *(turn * x.rotation).matrix());
+        let guess = common::around(&x, 0.04, 15.0, &mut rng);
         let fk = stewart::Stewart::forward_kinematics_from_pose(
             &q_a,
             &guess,

@@ -78,7 +78,7 @@ pub trait Kinematics<
         let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
         newton.start(q_c, params);
         let mode = newton.qr.determinant_sign();
-        if direct.status.closed() && (mode == 0 || direct.branch == 0 || direct.branch == mode) {
+        if direct.status.closed() && !direct.changed_mode_from(mode) {
             return Ok(direct);
         }
         Ok(newton
@@ -138,19 +138,13 @@ pub trait Kinematics<
         options: &FkOptions<T>,
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         let mut fk = Self::forward_kinematics_warm(q_a, &previous.q_c, dqp_dqa, params, options)?;
-        let changed = |fk: &ForwardKinematics<T, Self::Pose<T>, NC>| {
-            fk.status.closed()
-                && previous.branch != 0
-                && fk.branch != 0
-                && fk.branch != previous.branch
-        };
-        if changed(&fk) {
+        if fk.changed_mode_from(previous.branch) {
             // Newton may have jumped to another mode: in steps from the
             // previous answer, the platform's own mode, unless it passes
             // a Type II singularity on the way.
             fk = Self::in_steps(fk, &previous.q_c, q_a, params, options)?;
         }
-        if fk.status == FkStatus::Converged && changed(&fk) {
+        if fk.status == FkStatus::Converged && fk.changed_mode_from(previous.branch) {
             fk.status = FkStatus::AssemblyModeChanged;
         }
         Ok(fk)

@@ -213,3 +213,17 @@ where
         .fold(0.0, f64::max);
     Some(gap)
 }
+
+/// A pose up to `reach` metres along each axis and up to `degrees` about a
+/// random axis from `centre`: a guess of it, or a jump from it.
+pub fn around(
+    centre: &SpatialPose<f64>,
+    reach: f64,
+    degrees: f64,
+    rng: &mut Rng,
+) -> SpatialPose<f64> {
+    let axis = Vector3::from_fn(|_, _| rng.uniform(-1.0, 1.0)).normalize();
+    let turn = Rotation3::new(axis * rng.uniform(0.0, degrees.to_radians()));
+    let shift = Vector3::from_fn(|_, _| rng.uniform(-reach, reach));
+    SpatialPose::new(centre.position + shift, *(turn * centre.rotation).matrix())
+}

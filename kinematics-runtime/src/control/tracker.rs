@@ -7,7 +7,7 @@ use super::forward_block::{ForwardBlock, JointState, check_state, operational};
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::leg::select;
 use crate::mechanism::Layout;
-use crate::solve::{FkOptions, FkStatus, ForwardKinematics, Newton};
+use crate::solve::{FkOptions, FkStatus, Newton};
 
 /// N1 (eqs. 4-6), cycle after cycle: `(q_a, q̇_a, q̈_a) → (x, ẋ, ẍ)` with
 /// `J_c` and `J̇_c`, each cycle warm-started from the last.
@@ -105,13 +105,8 @@ where
         }
         let mut fk = self.newton.run(params, options)?;
         let previous = &self.block.fk;
-        let changed = |fk: &ForwardKinematics<T, M::Pose<T>, NC>| {
-            fk.status.closed()
-                && previous.branch != 0
-                && fk.branch != 0
-                && fk.branch != previous.branch
-        };
-        if (!fk.status.closed() || changed(&fk)) && previous.status.closed() {
+        let branch = previous.branch;
+        if (!fk.status.closed() || fk.changed_mode_from(branch)) && previous.status.closed() {
             // A jump too far for Newton from the prediction, or one that
             // lands in another assembly mode: in steps from the last
             // answer (a Newton homotopy), and if that fails too, the
@@ -126,7 +121,7 @@ where
                     fk = self.newton.run(params, options)?;
                 }
             }
-            if changed(&fk) && fk.status == FkStatus::Converged {
+            if fk.changed_mode_from(branch) && fk.status == FkStatus::Converged {
                 fk.status = FkStatus::AssemblyModeChanged;
             }
         }

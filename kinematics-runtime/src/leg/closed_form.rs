@@ -621,28 +621,13 @@ impl<T: RealField + Copy> LegInverse<T> {
             * self.end.rotation.transpose();
         // The wrist's solutions, scored on its own joints with the
         // placement's score added.
-        let mut keep = |values: &Values<T>| {
-            if values
-                .iter()
-                .take(N)
-                .all(|a| a.cos.is_finite() && a.sin.is_finite())
-            {
-                let wrist = choice.score(values, count, N);
-                let score = Score {
-                    branch: placement.branch + wrist.branch,
-                    limits: placement.limits + wrist.limits,
-                    distance: placement.distance + wrist.distance,
-                };
-                choice.keep(values, score);
-            }
-        };
         match &self.wrist {
-            Wrist::None => keep(&values),
+            Wrist::None => choice.take_after(&values, &placement, count),
             Wrist::Planar => {
                 if let Some(v) = values.get_mut(count) {
                     *v = Angle::of(left[(0, 0)], left[(1, 0)]);
                 }
-                keep(&values);
+                choice.take_after(&values, &placement, count);
             }
             Wrist::Spherical { axes, rotation } => {
                 for angles in three_turns(axes, &(left * rotation.transpose()))
@@ -652,7 +637,7 @@ impl<T: RealField + Copy> LegInverse<T> {
                     for (slot, a) in values.iter_mut().skip(count).zip(angles) {
                         *slot = a;
                     }
-                    keep(&values);
+                    choice.take_after(&values, &placement, count);
                 }
             }
         }
@@ -806,8 +791,9 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
         score
     }
 
-    /// Offers a whole solution.
-    pub fn take(&mut self, values: &Values<T>) {
+    /// Offers a solution whose first `from` joints scored `before`: kept
+    /// if every value is finite and it beats the best so far.
+    fn take_after(&mut self, values: &Values<T>, before: &Score<T>, from: usize) {
         let finite = values
             .iter()
             .take(N)
@@ -815,12 +801,12 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
         if !finite {
             return;
         }
-        let score = self.score(values, 0, N);
-        self.keep(values, score);
-    }
-
-    /// Keeps `values` if `score` is better than the best so far.
-    fn keep(&mut self, values: &Values<T>, score: Score<T>) {
+        let rest = self.score(values, from, N);
+        let score = Score {
+            branch: before.branch + rest.branch,
+            limits: before.limits + rest.limits,
+            distance: before.distance + rest.distance,
+        };
         if self.best.as_ref().is_none_or(|(b, _)| score.better_than(b)) {
             self.best = Some((score, *values));
         }

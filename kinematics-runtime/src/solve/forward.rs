@@ -73,6 +73,14 @@ pub enum FkStatus {
     Inconsistent,
 }
 
+impl<T, P, const NC: usize> ForwardKinematics<T, P, NC> {
+    /// Whether the loop closed in another assembly mode than `branch` (a
+    /// sign of `det B_p`; `0`, unknown, is no other mode).
+    pub fn changed_mode_from(&self, branch: i8) -> bool {
+        self.status.closed() && branch != 0 && self.branch != 0 && self.branch != branch
+    }
+}
+
 impl FkStatus {
     /// Whether the loop closed: converged, in the travel or not.
     pub fn closed(self) -> bool {
@@ -217,7 +225,6 @@ where
         self.start(from, params);
         let r_0 = self.closure.residual;
         let mut mode = self.qr.determinant_sign();
-        let same_mode = |a: i8, b: i8| a == 0 || b == 0 || a == b;
         let start = select(&from, &M::ACTIVE);
         let (mut done, mut step) = (T::zero(), nalgebra::convert::<f64, T>(0.25));
         let smallest = nalgebra::convert::<f64, T>(1.0 / 1024.0);
@@ -234,7 +241,7 @@ where
             self.start(M::compose_joints(&at, &q_p), params);
             let offset = r_0 * (T::one() - t);
             let fk = self.run_to(params, options, (t < T::one()).then_some(&offset))?;
-            if fk.status.closed() && same_mode(fk.branch, mode) {
+            if fk.status.closed() && !fk.changed_mode_from(mode) {
                 if t >= T::one() {
                     return Ok(Some(fk));
                 }
