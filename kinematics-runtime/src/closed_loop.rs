@@ -82,7 +82,7 @@ pub trait Kinematics<
             return Ok(direct);
         }
         Ok(newton
-            .homotopy(q_c, q_a, params, options)?
+            .homotopy_from_here(q_a, params, options)?
             .unwrap_or(direct))
     }
 

@@ -223,6 +223,18 @@ where
         options: &FkOptions<T>,
     ) -> Homotopy<T, M::Pose<T>, NC> {
         self.start(from, params);
+        self.homotopy_from_here(q_a, params, options)
+    }
+
+    /// [`homotopy`](Newton::homotopy) from the joints the iteration was
+    /// started at (and their closure, already evaluated and factored).
+    pub(crate) fn homotopy_from_here(
+        &mut self,
+        q_a: &SVector<T, NA>,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Homotopy<T, M::Pose<T>, NC> {
+        let from = self.q_c;
         let r_0 = self.closure.residual;
         let mut mode = self.qr.determinant_sign();
         let start = select(&from, &M::ACTIVE);
