@@ -29,6 +29,9 @@ struct Worst {
     jacobian_dot: f64,
     f32_position: f64,
     f32_actuators: f64,
+    /// Forward kinematics on the pose against the passive-joint method:
+    /// pose, `J_c`, `J̇_c`.
+    task_space: [f64; 3],
 }
 
 fn check<
@@ -141,6 +144,17 @@ where
             .max((d.jacobian_dot - fd_dot).amax() / d.jacobian_dot.amax().max(1.0));
 
         // The same closed loop in f32 lands on the same pose.
+        // Forward kinematics on the pose, from a guess 0.02 away on every
+        // closure row, against the answer on the joints.
+        let guess = M::pose_moved(&target, &SVector::<f64, K>::repeat(0.02));
+        if let Some(gaps) =
+            common::task_space_gap::<M, K, NC, NA, NP, R>(&fk, &guess, &q_a_dot, params)
+        {
+            for (w, g) in worst.task_space.iter_mut().zip(gaps) {
+                *w = w.max(g);
+            }
+        }
+
         let fk32 = M::forward_kinematics(
             &ik.q_a.cast::<f32>(),
             &M::passive(&fk.q_c).cast::<f32>(),
@@ -183,6 +197,9 @@ where
     assert!(worst.f32_position <= 1e-5, "{}: {worst:?}", M::NAME);
     // Measured: 1.0e-6 at most (the Delta), relative.
     assert!(worst.f32_actuators <= 1e-5, "{}: {worst:?}", M::NAME);
+    assert!(worst.task_space[0] <= 1e-12, "{}: {worst:?}", M::NAME);
+    assert!(worst.task_space[1] <= 1e-12, "{}: {worst:?}", M::NAME);
+    assert!(worst.task_space[2] <= 1e-10, "{}: {worst:?}", M::NAME);
     worst
 }
 

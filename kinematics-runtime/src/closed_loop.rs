@@ -9,7 +9,10 @@ use crate::linalg::{BlockQr, conditioning};
 use crate::mechanism::{
     Closure, ClosureRates, Differential, DifferentialOptions, Layout, SingularityReport,
 };
-use crate::solve::{FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics, Newton};
+use crate::solve::{
+    FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics, Newton,
+    TaskSpaceDifferential, TaskSpaceFk, task_space,
+};
 
 /// The closed-loop kinematics of a [`Mechanism`](crate::Mechanism):
 /// forward kinematics `F_c`, `J_c` and `J̇_c`, inverse kinematics, the
@@ -84,6 +87,53 @@ pub trait Kinematics<
         Ok(newton
             .homotopy_from_here(q_a, params, options)?
             .unwrap_or(direct))
+    }
+
+    /// Forward kinematics on the platform pose itself, from `pose_guess`
+    /// (docs/math.md, "Task-space forward kinematics"), for a mechanism
+    /// whose every actuator is a function of the pose alone
+    /// ([`Mechanism::TASK_SPACE`](crate::Mechanism::TASK_SPACE); `Err(NotTaskSpace)` otherwise): Newton on
+    /// `g(x) = IK_a(x) − q_a`, each leg's actuator in closed form and the
+    /// inverse Jacobian `J_inv = ∂q_a/∂x` from its derivatives, in least
+    /// squares when the actuators are redundant; steps bounded by
+    /// `options.max_step` and halved while `‖g‖` grows or a leg is out of
+    /// reach. Each actuator is taken on the leg's declared working mode,
+    /// else nearest `q_a`. No passive joint is solved for:
+    /// [`forward_kinematics_from_pose`](Kinematics::forward_kinematics_from_pose)
+    /// starts here and completes the joints.
+    fn forward_kinematics_task_space<T: RealField + Copy>(
+        q_a: &SVector<T, NA>,
+        pose_guess: &Self::Pose<T>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<TaskSpaceFk<T, Self::Pose<T>, K, NA>, KinematicsError<T>> {
+        check_finite(q_a.as_slice(), Input::ActiveJoints)?;
+        Self::check_pose(pose_guess, Input::TargetPose)?;
+        task_space::solve::<Self, T, K, NC, NA, NP, R>(q_a, pose_guess, params, options)
+    }
+
+    /// `J_c = J_inv⁻¹` and, given `q̇_a`, `J̇_c = −J_c J̇_inv J_c` at an
+    /// answer of
+    /// [`forward_kinematics_task_space`](Kinematics::forward_kinematics_task_space),
+    /// from the legs' actuators there (docs/math.md, "Task-space forward
+    /// kinematics"): the same matrices as
+    /// [`differential`](Kinematics::differential) gives at the joints of
+    /// that pose. `Err(PoseSingular)` when `σ_min(J_inv)` is under the
+    /// options' threshold.
+    fn task_space_differential<T: RealField + Copy>(
+        fk: &TaskSpaceFk<T, Self::Pose<T>, K, NA>,
+        q_a_dot: Option<&SVector<T, NA>>,
+        options: &DifferentialOptions<T>,
+    ) -> Result<TaskSpaceDifferential<T, K, NA>, KinematicsError<T>> {
+        if let Some(v) = q_a_dot {
+            check_finite(v.as_slice(), Input::ActiveRates)?;
+        }
+        fk.differential(
+            Self::SPACE,
+            &Self::CLOSURE,
+            q_a_dot,
+            options.singular_threshold,
+        )
     }
 
     /// Forward kinematics warm-started from the previous cycle: the first
@@ -271,6 +321,16 @@ pub trait Kinematics<
         actual: &Self::Pose<T>,
     ) -> SVector<T, K> {
         Self::closure_error(target, actual)
+    }
+
+    /// `pose ⊕ step` on the closure rows, the inverse of
+    /// [`pose_error`](Kinematics::pose_error): `pose_error(&pose_moved(a,
+    /// s), a) = s` ([conventions](crate::conventions#differences-of-poses)).
+    fn pose_moved<T: RealField + Copy>(
+        pose: &Self::Pose<T>,
+        step: &SVector<T, K>,
+    ) -> Self::Pose<T> {
+        Self::closure_moved(pose, step)
     }
 
     /// Evaluates every leg at `q_c` and assembles the closure: `r`, `B_a`,

@@ -89,6 +89,22 @@ pub enum KinematicsError<T> {
         /// The threshold it fell under.
         threshold: T,
     },
+    /// `σ_min(J_inv)` is under the threshold, where `J_inv = ∂q_a/∂x` is
+    /// the inverse Jacobian of forward kinematics on the pose: a Type II
+    /// singularity, where `J_c` does not exist.
+    PoseSingular {
+        /// The smallest singular value of `J_inv`.
+        sigma_min: T,
+        /// The threshold it fell under.
+        threshold: T,
+    },
+    /// Forward kinematics on the platform pose was asked of a mechanism
+    /// with a leg it does not apply to
+    /// ([`Mechanism::TASK_SPACE`](crate::Mechanism::TASK_SPACE)).
+    NotTaskSpace {
+        /// The mechanism's name.
+        mechanism: &'static str,
+    },
     /// An index names no active joint.
     NoSuchJoint {
         /// The index given.
@@ -124,6 +140,21 @@ impl<T: fmt::Display> fmt::Display for KinematicsError<T> {
                 write!(
                     f,
                     "Type I singularity: σ_min(J_c N) = {sigma_min} < {threshold}, so some actuator motion leaves the platform still"
+                )
+            }
+            KinematicsError::PoseSingular {
+                sigma_min,
+                threshold,
+            } => {
+                write!(
+                    f,
+                    "Type II singularity: σ_min(J_inv) = {sigma_min} < {threshold}"
+                )
+            }
+            KinematicsError::NotTaskSpace { mechanism } => {
+                write!(
+                    f,
+                    "`{mechanism}` has a leg whose actuator is not a function of the platform pose alone (forward kinematics on the pose needs every leg to have as many joints as closure rows, a closed-form inverse, and one actuator, the joint that sets the distance it reaches)"
                 )
             }
             KinematicsError::NoSuchJoint {

@@ -55,7 +55,10 @@ pub use mechanism::{
     Mechanism, SingularityReport, Task,
 };
 pub use pose::{PlanarPose, SpatialPose, TaskPose, log_so3, wrap_angle};
-pub use solve::{FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics};
+pub use solve::{
+    FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics, TaskSpaceDifferential,
+    TaskSpaceFk,
+};
 
 /// The traits to bring into scope to call everything on legs and
 /// mechanisms: `use kinematics::prelude::*;`.

@@ -150,6 +150,11 @@ pub trait TaskPose<T: RealField + Copy, const M: usize>: Copy {
     /// the rotation error in the base frame.
     fn error(&self, other: &Self) -> nalgebra::SVector<T, M>;
 
+    /// `self ⊕ step`, the inverse of [`error`](TaskPose::error): planar
+    /// `(x + Δx, y + Δy, φ + Δφ)`; spatial `(p + Δp, exp([Δω]×) R)`, the
+    /// rotation by `Δω` about the base axes.
+    fn moved(&self, step: &nalgebra::SVector<T, M>) -> Self;
+
     /// Whether every component is finite.
     fn is_finite(&self) -> bool;
 }
@@ -163,6 +168,10 @@ impl<T: RealField + Copy> TaskPose<T, 3> for PlanarPose<T> {
         )
     }
 
+    fn moved(&self, step: &Vector3<T>) -> Self {
+        PlanarPose::new(self.x + step.x, self.y + step.y, self.phi + step.z)
+    }
+
     fn is_finite(&self) -> bool {
         self.x.is_finite() && self.y.is_finite() && self.phi.is_finite()
     }
@@ -173,6 +182,14 @@ impl<T: RealField + Copy> TaskPose<T, 6> for SpatialPose<T> {
         let dp = self.position - other.position;
         let w = log_so3(&(self.rotation.matrix() * other.rotation.matrix().transpose()));
         nalgebra::SVector::<T, 6>::new(dp.x, dp.y, dp.z, w.x, w.y, w.z)
+    }
+
+    fn moved(&self, step: &nalgebra::SVector<T, 6>) -> Self {
+        let turn = Rotation3::new(Vector3::new(step[3], step[4], step[5]));
+        SpatialPose {
+            position: self.position + Vector3::new(step[0], step[1], step[2]),
+            rotation: turn * self.rotation,
+        }
     }
 
     fn is_finite(&self) -> bool {

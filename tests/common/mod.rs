@@ -227,3 +227,59 @@ pub fn around(
     let shift = Vector3::from_fn(|_, _| rng.uniform(-reach, reach));
     SpatialPose::new(centre.position + shift, *(turn * centre.rotation).matrix())
 }
+
+/// Forward kinematics on the pose from `guess` against the passive-joint
+/// method's answer `fk` at the same actuators, and the differentials of
+/// both along `q_a_dot`: the largest pose difference, and the largest
+/// difference of `J_c` and of `J̇_c` relative to their size. With
+/// redundant actuators the two `J_c` are different left inverses of
+/// `J_inv`, equal only on the actuator rates that keep the loop closed:
+/// then `J_c q̇_a` is compared for such a `q_a_dot`, and `J̇_c` not at all
+/// (zero). `None` when the mechanism has no task-space method.
+pub fn task_space_gap<
+    M,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    fk: &kinematics::ForwardKinematics<f64, M::Pose<f64>, NC>,
+    guess: &M::Pose<f64>,
+    q_a_dot: &SVector<f64, NA>,
+    params: &M::Params<f64>,
+) -> Option<[f64; 3]>
+where
+    M: kinematics::Kinematics<K, NC, NA, NP, R>,
+{
+    use kinematics::{DifferentialOptions, FkOptions, FkStatus};
+    if !M::TASK_SPACE {
+        return None;
+    }
+    let q_a = M::active(&fk.q_c);
+    let pose = M::forward_kinematics_task_space(&q_a, guess, params, &FkOptions::default())
+        .expect("finite");
+    assert_eq!(
+        pose.status,
+        FkStatus::Converged,
+        "{}: task-space FK at {:?} from {guess:?}: {pose:?}",
+        M::NAME,
+        fk.pose
+    );
+    let options = DifferentialOptions::default();
+    let by_pose = M::task_space_differential(&pose, Some(q_a_dot), &options).expect("regular");
+    let by_joints = M::differential(&fk.q_c, Some(q_a_dot), params, &options).expect("regular");
+    let relative = |a: &nalgebra::SMatrix<f64, K, NA>, b: &nalgebra::SMatrix<f64, K, NA>| {
+        (a - b).amax() / b.amax().max(1.0)
+    };
+    let pose_gap = M::pose_error(&fk.pose, &pose.pose).amax();
+    if NA > K {
+        let (a, b) = (by_pose.jacobian * q_a_dot, by_joints.jacobian * q_a_dot);
+        return Some([pose_gap, (a - b).amax() / b.amax().max(1.0), 0.0]);
+    }
+    Some([
+        pose_gap,
+        relative(&by_pose.jacobian, &by_joints.jacobian),
+        relative(&by_pose.jacobian_dot, &by_joints.jacobian_dot),
+    ])
+}

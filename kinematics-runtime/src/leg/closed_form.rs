@@ -42,7 +42,11 @@
 //! one needs, and the solutions are told apart by a polynomial
 //! approximation of their angles.
 
+mod actuator;
+
 use nalgebra::{Matrix3, RealField, SVector, Vector3};
+
+pub use actuator::{Actuator, leg_actuator, task_space_leg};
 
 use super::ik::within_turn;
 use super::{Joint, JointKind, Leg, PoseOf};

@@ -6,7 +6,7 @@
 
 use core::fmt::Debug;
 
-use nalgebra::{RealField, SMatrix, SVector};
+use nalgebra::{Matrix3, RealField, SMatrix, SVector, Vector3};
 
 use crate::pose::{PlanarPose, SpatialPose};
 
@@ -38,6 +38,10 @@ pub trait TaskSpace<const M: usize> {
     type Pose<T: RealField + Copy>: Copy + Debug + PartialEq;
     /// Which space this is.
     const KIND: SpaceKind;
+
+    /// A pose's end frame as a point and a rotation in space (a planar
+    /// pose in the plane `z = 0`).
+    fn frame<T: RealField + Copy>(pose: &Self::Pose<T>) -> (Vector3<T>, Matrix3<T>);
 }
 
 /// The plane: pose `(x, y, φ)`, Jacobian rows `∂(x, y, φ)/∂q`.
@@ -47,6 +51,10 @@ pub struct Planar;
 impl TaskSpace<3> for Planar {
     type Pose<T: RealField + Copy> = PlanarPose<T>;
     const KIND: SpaceKind = SpaceKind::Planar;
+
+    fn frame<T: RealField + Copy>(pose: &PlanarPose<T>) -> (Vector3<T>, Matrix3<T>) {
+        closed_form::planar_frame(pose)
+    }
 }
 
 /// Space: pose `(p, R)`, Jacobian rows `(ṗ; ω)`
@@ -57,6 +65,10 @@ pub struct Spatial;
 impl TaskSpace<6> for Spatial {
     type Pose<T: RealField + Copy> = SpatialPose<T>;
     const KIND: SpaceKind = SpaceKind::Spatial;
+
+    fn frame<T: RealField + Copy>(pose: &SpatialPose<T>) -> (Vector3<T>, Matrix3<T>) {
+        closed_form::spatial_frame(pose)
+    }
 }
 
 /// The kind of a joint.
@@ -266,14 +278,35 @@ pub trait Leg<const M: usize, const N: usize> {
     /// its chain as one it can invert ([`closed_form`]); `None` otherwise.
     const CLOSED_FORM: Option<closed_form::Solves> = None;
 
+    /// The joint of the closed form whose value alone sets the distance
+    /// its placement reaches, a swing's first joint or a slide's prismatic
+    /// one ([`LegInverse::distance_joint`](closed_form::LegInverse::distance_joint));
+    /// `None` without a closed form. Where it is the leg's one actuator,
+    /// the actuator is a function of the platform pose alone
+    /// ([`LegInverse::actuator`](closed_form::LegInverse::actuator)).
+    const DISTANCE_JOINT: Option<usize> = None;
+
+    /// The leg's chain as a closed-form inverse describes it, when `leg!`
+    /// recognised its shape ([`closed_form`]); `None` otherwise.
+    fn leg_inverse<T: RealField + Copy>(
+        params: &Self::Params<T>,
+    ) -> Option<closed_form::LegInverse<T>> {
+        let _ = params;
+        None
+    }
+
     /// Offers every solution for `target` in closed form to `choice`
     /// (nothing when the leg has none, or the target is out of reach).
     /// Inverse kinematics takes the best of them before iterating.
+    #[inline]
     fn closed_form_inverse<T: RealField + Copy>(
         target: &PoseOf<Self, T, M, N>,
         params: &Self::Params<T>,
         choice: &mut closed_form::Choice<'_, T, N>,
     ) {
-        let _ = (target, params, choice);
+        if let Some(inverse) = Self::leg_inverse(params) {
+            let (position, rotation) = Self::Space::frame(target);
+            inverse.solve(&position, &rotation, choice);
+        }
     }
 }

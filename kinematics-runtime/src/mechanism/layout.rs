@@ -7,6 +7,7 @@ use nalgebra::{RealField, SMatrix, SVector};
 
 use super::differential::admissible;
 use super::{Closure, ClosureRates, Differential, Mechanism};
+use crate::closed_form::Actuator;
 use crate::error::{Input, KinematicsError, all_finite};
 use crate::leg::{Branch, IkOptions, Joint, JointKind, JointTrig, LegConditioning, LegsIk, select};
 use crate::linalg::{BlockColumns, BlockQr, Conditioning, gated_sigma_min};
@@ -57,6 +58,24 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
         target: &Self::Pose<T>,
         actual: &Self::Pose<T>,
     ) -> SVector<T, K>;
+
+    /// Each leg's actuator at `pose`, the one nearest `q_a` in its working
+    /// mode, with its derivatives ([`Actuator`]), into `out` at its place
+    /// in `q_a`: `None` there when the pose is out of the leg's reach, or
+    /// the leg has no distance joint.
+    fn actuators_at<T: RealField + Copy>(
+        pose: &Self::Pose<T>,
+        q_a: &SVector<T, NA>,
+        params: &Self::Params<T>,
+        out: &mut [Option<Actuator<T>>; NA],
+    );
+
+    /// `pose ⊕ step`, the step on the closure rows
+    /// ([`TaskPose::moved`](crate::TaskPose::moved)).
+    fn closure_moved<T: RealField + Copy>(
+        pose: &Self::Pose<T>,
+        step: &SVector<T, K>,
+    ) -> Self::Pose<T>;
 
     /// Whether every component of a pose is finite.
     fn pose_finite<T: RealField + Copy>(pose: &Self::Pose<T>) -> bool;

@@ -84,6 +84,12 @@ pub trait Mechanism<
     /// Every joint of `q_c`, leg by leg: its name, kind, actuation, and its
     /// working mode and travel where the leg declares them.
     const JOINTS: [Joint; NC];
+    /// Whether forward kinematics can be solved on the platform pose itself
+    /// ([`Kinematics::forward_kinematics_task_space`](crate::Kinematics::forward_kinematics_task_space)):
+    /// every leg has as many joints as closure rows, a closed form that
+    /// meets them, and one actuator, the joint that sets the distance its
+    /// placement reaches ([`task_space_leg`](crate::closed_form::task_space_leg)).
+    const TASK_SPACE: bool;
 }
 
 /// The task of a mechanism: the `NT` coordinates its controller commands,

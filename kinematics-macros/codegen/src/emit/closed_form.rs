@@ -28,10 +28,13 @@ use quote::quote;
 
 use crate::model::{Const, Element, JointKind, Model, Space};
 
-/// A recognised chain: the body of `closed_form_inverse`, and what it
-/// solves (the name of a `closed_form::Solves` variant).
+/// A recognised chain: the `closed_form::LegInverse` that describes it,
+/// and what it solves (the name of a `closed_form::Solves` variant).
 pub(crate) struct ClosedForm {
-    pub(crate) body: TokenStream,
+    pub(crate) inverse: TokenStream,
+    /// The joint whose value alone sets the distance the placement
+    /// reaches (a swing's first joint, a slide's prismatic one).
+    pub(crate) distance_joint: usize,
     pub(crate) solves: &'static str,
     /// The shape recognised, in words, for the leg's documentation.
     pub(crate) shape: String,
@@ -122,6 +125,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         }
     };
     let placement_words;
+    let distance_joint;
     let placement = if joints[last].0 == JointKind::Prismatic
         && (0..last).all(revolute)
         && (0..last).all(|i| turns_only(after(i)))
@@ -132,6 +136,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         let between = rotation(after(last - 1), model, na);
         let axis = vector(joints[last].1, na);
         let offset = rigid(after(last), model, na);
+        distance_joint = last;
         placement_words = format!(
             "a slide: {} revolute joint{} at one point turning the prismatic joint",
             if last == 1 { "one" } else { "two" },
@@ -152,6 +157,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         let offset = rigid(after(0), model, na);
         let group = group_of(1, last)?;
         let rod = rigid(rod, model, na);
+        distance_joint = 0;
         placement_words = format!(
             "a swing: the {} first joint, then {} revolute joint{} at one point swinging a rod",
             joints[0].0.keyword(),
@@ -168,23 +174,18 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
     } else {
         rigid(after(n - 1), model, na)
     };
-    let frame = match model.space {
-        Space::Planar => quote!(#cf::planar_frame(target)),
-        Space::Spatial => quote!(#cf::spatial_frame(target)),
-    };
-    let body = quote! {
-        let inverse = #cf::LegInverse {
+    let inverse = quote! {
+        #cf::LegInverse {
             base: #base,
             placement: #placement,
             wrist: #wrist,
             end: #end,
-        };
-        let (position, rotation) = #frame;
-        inverse.solve(&position, &rotation, choice);
+        }
     };
     let shape = format!("{placement_words}, {wrist_words}");
     Some(ClosedForm {
-        body,
+        inverse,
+        distance_joint,
         solves,
         shape,
     })

@@ -270,11 +270,6 @@ impl Signatures {
         }
     }
 
-    /// The pose type.
-    pub(crate) fn pose(&self) -> &TokenStream {
-        &self.pose
-    }
-
     /// An `m × n` matrix type.
     pub(crate) fn matrix(&self) -> TokenStream {
         let (na, m, n) = (&self.na, &self.m, &self.n);

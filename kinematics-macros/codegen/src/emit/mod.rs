@@ -39,7 +39,6 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
         Literal::usize_unsuffixed(n_joints),
         Literal::usize_unsuffixed(rows),
     );
-    let pose_ty = sig.pose().clone();
     let space = match model.space {
         Space::Planar => quote!(#krate::Planar),
         Space::Spatial => quote!(#krate::Spatial),
@@ -173,19 +172,19 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     });
     let shape_doc = shape_doc.iter().flat_map(|d| [String::new(), d.clone()]);
     let closed_form = recognised.map(|c| {
-        let (body, solves) = (c.body, syn::Ident::new(c.solves, proc_macro2::Span::call_site()));
+        let (inverse, solves) = (c.inverse, syn::Ident::new(c.solves, proc_macro2::Span::call_site()));
+        let distance = Literal::usize_unsuffixed(c.distance_joint);
         quote! {
             const CLOSED_FORM: ::core::option::Option<#krate::closed_form::Solves> =
                 ::core::option::Option::Some(#krate::closed_form::Solves::#solves);
+            const DISTANCE_JOINT: ::core::option::Option<usize> = ::core::option::Option::Some(#distance);
             #[inline]
             #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
-            fn closed_form_inverse<T: #na::RealField + Copy>(
-                target: &#pose_ty,
+            fn leg_inverse<T: #na::RealField + Copy>(
                 params: &Self::Params<T>,
-                choice: &mut #krate::closed_form::Choice<'_, T, #n>,
-            ) {
+            ) -> ::core::option::Option<#krate::closed_form::LegInverse<T>> {
                 let _ = params;
-                #body
+                ::core::option::Option::Some(#inverse)
             }
         }
     });

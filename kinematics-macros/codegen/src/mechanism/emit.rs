@@ -87,6 +87,12 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
     let rest_idx = &idx[1..];
     let closure_rows = rows.closure.iter().map(|&t| Literal::usize_unsuffixed(t));
     let task_rows = rows.task.iter().map(|&t| Literal::usize_unsuffixed(t));
+    // Whether the legs meet on position rows only (x, y, and in space z).
+    let position = match decl.space {
+        Space::Planar => 2,
+        Space::Spatial => 3,
+    };
+    let position_rows = rows.closure.iter().all(|&r| r < position);
     let name_str = name.to_string();
     let aliases = aliases(decl, &sizes, &pose);
     let checks = checks(decl, &name_str, &pv);
@@ -155,6 +161,13 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
                 joints
             };
             const LEG_OFFSETS: &'static [usize] = &[#(#offsets),*];
+            const TASK_SPACE: bool = true #(&& #krate::closed_form::task_space_leg(
+                &<#legs as #krate::Leg<#m, #leg_n>>::JOINTS,
+                <#legs as #krate::Leg<#m, #leg_n>>::CLOSED_FORM,
+                <#legs as #krate::Leg<#m, #leg_n>>::DISTANCE_JOINT,
+                #kk,
+                #position_rows,
+            ))*;
         }
 
         #(#mode_checks)*
@@ -208,6 +221,28 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
                 let e = <#pose as #krate::TaskPose<T, #m>>::error(target, actual);
                 let task = <Self as #krate::Mechanism<#sizes>>::CLOSURE;
                 #na::SVector::from_fn(|i, _| e[task[i]])
+            }
+
+            #[inline]
+            fn actuators_at<T: #na::RealField + Copy>(
+                pose: &#pose,
+                q_a: &#na::SVector<T, #na_>,
+                params: &#params<T>,
+                out: &mut [::core::option::Option<#krate::closed_form::Actuator<T>>; #na_],
+            ) {
+                let (position, rotation) = <#krate::#space as #krate::TaskSpace<#m>>::frame(pose);
+                let joints = &<Self as #krate::Mechanism<#sizes>>::JOINTS;
+                #(#krate::closed_form::leg_actuator::<#legs, T, #m, #leg_n, #nc, #na_>(&position, &rotation, #slots, joints, &params.#idx, q_a, out);)*
+            }
+
+            fn closure_moved<T: #na::RealField + Copy>(pose: &#pose, step: &#na::SVector<T, #kk>) -> #pose {
+                let mut full = #na::SVector::<T, #m>::zeros();
+                for (&row, &v) in <Self as #krate::Mechanism<#sizes>>::CLOSURE.iter().zip(step.iter()) {
+                    if let ::core::option::Option::Some(slot) = full.get_mut(row) {
+                        *slot = v;
+                    }
+                }
+                <#pose as #krate::TaskPose<T, #m>>::moved(pose, &full)
             }
 
             fn pose_finite<T: #na::RealField + Copy>(pose: &#pose) -> bool {

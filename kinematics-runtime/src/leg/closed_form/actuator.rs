@@ -1,0 +1,236 @@
+//! The actuator of a leg as a function of the platform pose alone
+//! (docs/math.md, "Task-space forward kinematics"): the one joint whose
+//! value sets the distance the leg's placement reaches, with its first and
+//! second derivatives by the placed point.
+//!
+//! Every placement the closed forms know ties its distance joint `v` to the
+//! placed point `u` (in the placement's frame) by one equation,
+//!
+//! ```text
+//! f(v, u) = ‖u − C(v)‖² − ‖D(v)‖² = 0
+//! ```
+//!
+//! - a swing turning its first joint about `k`: `C(θ) = Rot(k, θ) o`, the
+//!   group's point, and `D = ℓ`, the rod;
+//! - a swing sliding its first joint along `a`: `C(s) = o + s a`, `D = ℓ`;
+//! - a slide along `a`: `C = 0` and `D(s) = s a + o`.
+//!
+//! so one implicit differentiation serves all three: with `d = u − C`,
+//! `m = d·C' + D·D'`, the gradient is `∂v/∂u = d / m` and the Hessian
+//! `(I − C' gᵀ − g C'ᵀ + (‖C'‖² − d·C'' − ‖D'‖² − D·D'') g gᵀ) / m`.
+
+use nalgebra::{Matrix3, RealField, SVector, Vector3};
+
+use super::{
+    Angle, Lead, LegInverse, Placement, Solves, Wrist, slide_to_distance, turn_to_distance,
+};
+use crate::leg::{Joint, JointKind, Leg};
+use crate::mechanism::LegSlot;
+use crate::pose::wrap_angle;
+
+/// A leg's distance joint at a platform pose: its value and its first and
+/// second derivatives by the placed point, all in the leg's base frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Actuator<T: nalgebra::Scalar> {
+    /// The joint's value: a revolute joint's angle on the turn nearest the
+    /// seed, a prismatic joint's length.
+    pub value: T,
+    /// `∂v/∂P`, by the placed point `P`.
+    pub gradient: Vector3<T>,
+    /// `∂²v/∂P²`.
+    pub hessian: Matrix3<T>,
+    /// `P − p`: from the end frame's origin to the placed point.
+    pub lever: Vector3<T>,
+}
+
+impl<T: RealField + Copy> LegInverse<T> {
+    /// The joint whose value alone sets the distance the placement
+    /// reaches: a swing's first joint, a slide's prismatic one.
+    pub fn distance_joint(&self) -> usize {
+        match &self.placement {
+            Placement::Swing { .. } => 0,
+            Placement::Slide { group, .. } => group.joints,
+        }
+    }
+
+    /// The [`distance_joint`](LegInverse::distance_joint) for the end frame
+    /// at (`position`, `rotation`): of its two values, the one in `joint`'s
+    /// working mode, then the one nearest `seed`. `None` out of reach, or
+    /// where the distance does not fix it (a straight elbow, a Type I
+    /// singularity of the leg).
+    pub fn actuator(
+        &self,
+        position: &Vector3<T>,
+        rotation: &Matrix3<T>,
+        joint: &Joint,
+        seed: T,
+    ) -> Option<Actuator<T>> {
+        let point = match self.wrist {
+            Wrist::None => *position,
+            _ => position - rotation * self.end.rotation.transpose() * self.end.translation,
+        };
+        let base = &self.base.rotation;
+        let u = base.transpose() * (point - self.base.translation);
+        let zero = Vector3::zeros();
+        // v, C(v), C'(v), C''(v), D(v), D'(v) (D'' is zero in all three).
+        let (value, c, c1, c2, d, d1) = match &self.placement {
+            Placement::Swing {
+                lead, offset, rod, ..
+            } => {
+                let o = &offset.translation;
+                let rod = Vector3::new(rod.translation.norm(), T::zero(), T::zero());
+                match lead {
+                    Lead::Revolute(k) => {
+                        let a = pick(turn_to_distance(k, o, &u, rod.x), joint, seed)?;
+                        let c = a.rotation(k) * o;
+                        let c1 = k.cross(&c);
+                        let angle = seed + wrap_angle(a.value() - seed);
+                        let angle = if seed.is_finite() { angle } else { a.value() };
+                        (angle, c, c1, k.cross(&c1), rod, zero)
+                    }
+                    Lead::Prismatic(axis) => {
+                        let s = pick_length(slide_to_distance(axis, &(o - u), rod.x), joint, seed)?;
+                        (s, o + axis * s, *axis, zero, rod, zero)
+                    }
+                }
+            }
+            Placement::Slide { axis, offset, .. } => {
+                let o = &offset.translation;
+                let s = pick_length(slide_to_distance(axis, o, u.norm()), joint, seed)?;
+                (s, zero, zero, zero, axis * s + o, *axis)
+            }
+        };
+        let to = u - c;
+        let m = to.dot(&c1) + d.dot(&d1);
+        let g = to / m;
+        let curvature = c1.norm_squared() - to.dot(&c2) - d1.norm_squared();
+        let hessian = (Matrix3::identity() - c1 * g.transpose() - g * c1.transpose()
+            + g * g.transpose() * curvature)
+            / m;
+        let gradient = base * g;
+        let ok = m != T::zero() && gradient.iter().all(|v| v.is_finite());
+        ok.then(|| Actuator {
+            value,
+            gradient,
+            hessian: base * hessian * base.transpose(),
+            lever: point - position,
+        })
+    }
+}
+
+/// Of a revolute joint's two values, the one in `joint`'s working mode,
+/// then the one nearest `seed`.
+fn pick<T: RealField + Copy>(
+    pair: [Option<Angle<T>>; 2],
+    joint: &Joint,
+    seed: T,
+) -> Option<Angle<T>> {
+    let distance = |a: &Angle<T>| {
+        let d = wrap_angle(a.approximate() - seed).abs();
+        if d.is_finite() { d } else { T::zero() }
+    };
+    best(pair, |a| holds(joint, a.sin), distance)
+}
+
+/// Of a prismatic joint's two lengths, the one in `joint`'s working mode,
+/// then the one nearest `seed`.
+fn pick_length<T: RealField + Copy>(pair: [Option<T>; 2], joint: &Joint, seed: T) -> Option<T> {
+    let distance = |s: &T| {
+        let d = (*s - seed).abs();
+        if d.is_finite() { d } else { T::zero() }
+    };
+    best(pair, |s| holds(joint, *s), distance)
+}
+
+/// Whether a joint's sign (a revolute joint's sine, a prismatic joint's
+/// length) is in its declared mode.
+fn holds<T: RealField + Copy>(joint: &Joint, sign: T) -> bool {
+    joint
+        .branch
+        .is_none_or(|b| b.holds(JointKind::Prismatic, sign))
+}
+
+/// The better of two: in mode first, then nearer.
+fn best<X: Copy, T: RealField + Copy>(
+    pair: [Option<X>; 2],
+    in_mode: impl Fn(&X) -> bool,
+    distance: impl Fn(&X) -> T,
+) -> Option<X> {
+    match pair {
+        [Some(a), Some(b)] => {
+            let (a_in, b_in) = (in_mode(&a), in_mode(&b));
+            let second = if a_in == b_in {
+                distance(&b) < distance(&a)
+            } else {
+                b_in
+            };
+            Some(if second { b } else { a })
+        }
+        [a, b] => a.or(b),
+    }
+}
+
+/// Whether forward kinematics can be solved on the platform pose for a
+/// leg of `joints` whose closed form solves `solves` with `distance` its
+/// distance joint, on `rows` closure rows (`position_rows` when they are
+/// all position rows): as many joints as rows, a closed form that meets
+/// them exactly, and one actuator, its distance joint. Evaluated at
+/// compile time for each leg of a mechanism.
+pub const fn task_space_leg(
+    joints: &[Joint],
+    solves: Option<Solves>,
+    distance: Option<usize>,
+    rows: usize,
+    position_rows: bool,
+) -> bool {
+    let exact = match solves {
+        Some(Solves::Pose) => true,
+        Some(Solves::Position) => position_rows,
+        _ => false,
+    };
+    let Some(d) = distance else {
+        return false;
+    };
+    if !exact || joints.len() != rows || d >= joints.len() || !joints[d].active {
+        return false;
+    }
+    let mut active = 0;
+    let mut i = 0;
+    while i < joints.len() {
+        if joints[i].active {
+            active += 1;
+        }
+        i += 1;
+    }
+    active == 1
+}
+
+/// Leg `L`'s actuator at the end frame (`position`, `rotation`), into
+/// `out` at its place in `q_a` (`slot`), seeded by `q_a` there; `None`
+/// there when it is out of reach. Nothing for a leg without a distance
+/// joint. `joints` are the mechanism's, working modes included.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn leg_actuator<L, T, const M: usize, const N: usize, const NC: usize, const NA: usize>(
+    position: &Vector3<T>,
+    rotation: &Matrix3<T>,
+    slot: LegSlot,
+    joints: &[Joint; NC],
+    params: &L::Params<T>,
+    q_a: &SVector<T, NA>,
+    out: &mut [Option<Actuator<T>>; NA],
+) where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+{
+    let (Some(j), Some(inverse)) = (L::DISTANCE_JOINT, L::leg_inverse(params)) else {
+        return;
+    };
+    if let (Some(joint), Some(&seed), Some(at)) = (
+        joints.get(slot.joint + j),
+        q_a.get(slot.active),
+        out.get_mut(slot.active),
+    ) {
+        *at = inverse.actuator(position, rotation, joint, seed);
+    }
+}

@@ -1,0 +1,309 @@
+//! Forward kinematics on the platform pose itself (docs/math.md,
+//! "Task-space forward kinematics"), for mechanisms whose every actuator is
+//! a function of the pose alone ([`Mechanism::TASK_SPACE`](crate::Mechanism::TASK_SPACE)): Newton on
+//! `g(x) = IK_a(x) − q_a` with the inverse Jacobian `J_inv = ∂q_a/∂x` from
+//! the legs, then `J_c = J_inv⁺` and `J̇_c` from the same legs.
+
+use nalgebra::{RealField, SMatrix, SVector, Vector3};
+
+use super::{FkOptions, FkStatus};
+use crate::closed_form::Actuator;
+use crate::error::{KinematicsError, all_finite};
+use crate::leg::SpaceKind;
+use crate::linalg::{Qr, gated_sigma_min};
+use crate::mechanism::Layout;
+
+/// The answer of forward kinematics on the pose
+/// ([`Kinematics::forward_kinematics_task_space`](crate::Kinematics::forward_kinematics_task_space)).
+#[derive(Clone, Copy, Debug)]
+pub struct TaskSpaceFk<T: RealField + Copy, P, const K: usize, const NA: usize> {
+    /// How the solve ended: `Converged`, `DidNotConverge` (also when the
+    /// guess is out of a leg's reach), `Singular` (`σ_min(J_inv)` under the
+    /// threshold), or `Inconsistent` (redundant actuators that disagree).
+    pub status: FkStatus,
+    /// The platform pose.
+    pub pose: P,
+    /// Newton steps taken.
+    pub iterations: usize,
+    /// `‖IK_a(x) − q_a‖` at the answer (infinite out of reach).
+    pub residual: T,
+    /// The sign of `det J_inv` at the answer (`0` when it is exactly
+    /// singular or not square): the assembly mode, which changes only
+    /// across a Type II singularity. (Not the sign of `det B_p` that
+    /// [`ForwardKinematics::branch`](crate::ForwardKinematics::branch)
+    /// holds: compare it only with answers of this method.)
+    pub branch: i8,
+    /// `σ_min(J_inv)` when the QR of `J_inv` puts it near the threshold
+    /// (as [`ForwardKinematics::sigma_min`](crate::ForwardKinematics::sigma_min));
+    /// `None`: clearly regular.
+    pub sigma_min: Option<T>,
+    /// `J_inv = ∂q_a/∂x` on the closure rows at the answer.
+    pub inverse_jacobian: SMatrix<T, NA, K>,
+    /// Each leg's actuator there, with the derivatives `J̇_inv` needs.
+    actuators: [Option<Actuator<T>>; NA],
+    /// `J_inv`, factored.
+    qr: Qr<T, NA, K>,
+}
+
+/// `J_c` and `J̇_c` from forward kinematics on the pose
+/// ([`Kinematics::task_space_differential`](crate::Kinematics::task_space_differential)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TaskSpaceDifferential<T, const K: usize, const NA: usize> {
+    /// `J_c = J_inv⁻¹` (`J_inv⁺` with redundant actuators): `ẋ = J_c q̇_a`.
+    pub jacobian: SMatrix<T, K, NA>,
+    /// `J̇_c = −J_c J̇_inv J_c` along `q̇_a` (with redundant actuators, plus
+    /// the term of the pseudo-inverse's derivative across `J_inv`'s range);
+    /// zero when no `q̇_a` was given.
+    pub jacobian_dot: SMatrix<T, K, NA>,
+}
+
+/// The closure rows of a velocity of the end frame given by its linear and
+/// angular parts (planar: `(ẋ, ẏ, φ̇)` from the first two and the third).
+#[inline(always)]
+fn on_rows<T: RealField + Copy, const K: usize>(
+    space: SpaceKind,
+    closure: &[usize; K],
+    linear: &Vector3<T>,
+    angular: &Vector3<T>,
+) -> SVector<T, K> {
+    let full = match space {
+        SpaceKind::Planar => [
+            linear.x,
+            linear.y,
+            angular.z,
+            T::zero(),
+            T::zero(),
+            T::zero(),
+        ],
+        SpaceKind::Spatial => [
+            linear.x, linear.y, linear.z, angular.x, angular.y, angular.z,
+        ],
+    };
+    SVector::from_fn(|i, _| {
+        closure
+            .get(i)
+            .and_then(|&r| full.get(r))
+            .copied()
+            .unwrap_or(T::zero())
+    })
+}
+
+/// The linear and angular parts of a velocity on the closure rows.
+#[inline(always)]
+fn from_rows<T: RealField + Copy, const K: usize>(
+    space: SpaceKind,
+    closure: &[usize; K],
+    x_dot: &SVector<T, K>,
+) -> (Vector3<T>, Vector3<T>) {
+    let mut full = [T::zero(); 6];
+    for (&r, &v) in closure.iter().zip(x_dot.iter()) {
+        let at = match (space, r) {
+            (SpaceKind::Planar, 2) => 5,
+            _ => r,
+        };
+        if let Some(slot) = full.get_mut(at) {
+            *slot = v;
+        }
+    }
+    (
+        Vector3::new(full[0], full[1], full[2]),
+        Vector3::new(full[3], full[4], full[5]),
+    )
+}
+
+/// `g(x) = IK_a(x) − q_a` and `J_inv(x)` at `pose`, the actuators into
+/// `actuators`; `None` when a leg cannot reach it.
+#[inline(always)]
+fn evaluate<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    pose: &M::Pose<T>,
+    q_a: &SVector<T, NA>,
+    params: &M::Params<T>,
+    actuators: &mut [Option<Actuator<T>>; NA],
+) -> Option<(SVector<T, NA>, SMatrix<T, NA, K>)>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    M::actuators_at(pose, q_a, params, actuators);
+    let mut g = SVector::<T, NA>::zeros();
+    let mut j = SMatrix::<T, NA, K>::zeros();
+    for (i, (a, &q)) in actuators.iter().zip(q_a.iter()).enumerate() {
+        let a = a.as_ref()?;
+        g[i] = a.value - q;
+        let row = on_rows(
+            M::SPACE,
+            &M::CLOSURE,
+            &a.gradient,
+            &a.lever.cross(&a.gradient),
+        );
+        j.set_row(i, &row.transpose());
+    }
+    Some((g, j))
+}
+
+/// Newton on the pose from `guess` (docs/math.md, "Task-space forward
+/// kinematics").
+pub(crate) fn solve<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    q_a: &SVector<T, NA>,
+    guess: &M::Pose<T>,
+    params: &M::Params<T>,
+    options: &FkOptions<T>,
+) -> Result<TaskSpaceFk<T, M::Pose<T>, K, NA>, KinematicsError<T>>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    if !M::TASK_SPACE {
+        return Err(KinematicsError::NotTaskSpace { mechanism: M::NAME });
+    }
+    let mut actuators = [None; NA];
+    let mut pose = *guess;
+    let Some((mut g, mut j)) =
+        evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, params, &mut actuators)
+    else {
+        M::check_kinematics(q_a.as_slice(), params)?;
+        let unreached = T::one() / T::zero();
+        let qr = Qr::new(SMatrix::zeros());
+        return Ok(TaskSpaceFk {
+            status: FkStatus::DidNotConverge,
+            pose,
+            iterations: 0,
+            residual: unreached,
+            branch: 0,
+            sigma_min: None,
+            inverse_jacobian: SMatrix::zeros(),
+            actuators,
+            qr,
+        });
+    };
+    let half = nalgebra::convert::<f64, T>(0.5);
+    let mut norm = g.norm();
+    let mut iterations = 0;
+    let mut qr = Qr::new(j);
+    let status = loop {
+        if norm <= options.tolerance {
+            break FkStatus::Converged;
+        }
+        if iterations >= options.max_iterations {
+            break FkStatus::DidNotConverge;
+        }
+        let mut step = qr.solve(&g);
+        if !all_finite(step.as_slice()) {
+            break FkStatus::Singular;
+        }
+        if NA > K && (j * step).norm() <= options.tolerance {
+            break FkStatus::Inconsistent;
+        }
+        let largest = step.amax();
+        if largest > options.max_step {
+            step *= options.max_step / largest;
+        }
+        iterations += 1;
+        // A step that makes ‖g‖ larger goes half as far, up to four times;
+        // one that leaves a leg's reach, up to ten.
+        let mut halvings = 0;
+        let moved = loop {
+            let next = M::closure_moved(&pose, &(-step));
+            let at = evaluate::<M, T, K, NC, NA, NP, R>(&next, q_a, params, &mut actuators);
+            match at {
+                Some((g2, j2)) if g2.norm() <= norm || halvings >= 4 => break Some((next, g2, j2)),
+                _ if halvings >= 10 => break None,
+                _ => {}
+            }
+            step *= half;
+            halvings += 1;
+        };
+        let Some((next, g2, j2)) = moved else {
+            // Out of reach every way it was tried: the last pose in reach
+            // is the answer, and its actuators are those at it.
+            evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, params, &mut actuators);
+            break FkStatus::DidNotConverge;
+        };
+        (pose, g, j) = (next, g2, j2);
+        norm = g.norm();
+        qr = Qr::new(j);
+    };
+    M::check_kinematics(j.as_slice(), params)?;
+    let sigma_min = gated_sigma_min(qr.min_abs_diagonal(), &j, options.singular_threshold);
+    let status = match sigma_min {
+        Some(sigma) if sigma < options.singular_threshold => FkStatus::Singular,
+        _ => status,
+    };
+    Ok(TaskSpaceFk {
+        status,
+        pose,
+        iterations,
+        residual: norm,
+        branch: if NA == K { qr.determinant_sign() } else { 0 },
+        sigma_min,
+        inverse_jacobian: j,
+        actuators,
+        qr,
+    })
+}
+
+impl<T: RealField + Copy, P, const K: usize, const NA: usize> TaskSpaceFk<T, P, K, NA> {
+    /// `J_c` and, along `q_a_dot`, `J̇_c` at the answer, for the mechanism
+    /// `space` with closure rows `closure`.
+    pub(crate) fn differential(
+        &self,
+        space: SpaceKind,
+        closure: &[usize; K],
+        q_a_dot: Option<&SVector<T, NA>>,
+        singular_threshold: T,
+    ) -> Result<TaskSpaceDifferential<T, K, NA>, KinematicsError<T>> {
+        let j = &self.inverse_jacobian;
+        if let Some(sigma_min) = gated_sigma_min(self.qr.min_abs_diagonal(), j, singular_threshold)
+            && sigma_min < singular_threshold
+        {
+            return Err(KinematicsError::PoseSingular {
+                sigma_min,
+                threshold: singular_threshold,
+            });
+        }
+        let jacobian = self.qr.solve(&SMatrix::<T, NA, NA>::identity());
+        let mut out = TaskSpaceDifferential {
+            jacobian,
+            jacobian_dot: SMatrix::zeros(),
+        };
+        let Some(q_a_dot) = q_a_dot else {
+            return Ok(out);
+        };
+        // J̇_inv, row by row: q̇_a,i = gᵀ Ṗ with Ṗ = ṗ + ω × r, so its rate
+        // is (ġ; ṙ × g + r × ġ) with ġ = H Ṗ and ṙ = ω × r.
+        let (v, w) = from_rows(space, closure, &(jacobian * q_a_dot));
+        let mut j_dot = SMatrix::<T, NA, K>::zeros();
+        for (i, a) in self.actuators.iter().enumerate() {
+            let Some(a) = a else {
+                continue;
+            };
+            let lever_dot = w.cross(&a.lever);
+            let g_dot = a.hessian * (v + lever_dot);
+            let angular = lever_dot.cross(&a.gradient) + a.lever.cross(&g_dot);
+            j_dot.set_row(i, &on_rows(space, closure, &g_dot, &angular).transpose());
+        }
+        out.jacobian_dot = -(jacobian * j_dot * jacobian);
+        if NA > K {
+            // d(A⁺) = −A⁺ Ȧ A⁺ + (AᵀA)⁻¹ Ȧᵀ (I − A A⁺) for A of full column rank.
+            let across = SMatrix::<T, NA, NA>::identity() - j * jacobian;
+            out.jacobian_dot += jacobian * jacobian.transpose() * j_dot.transpose() * across;
+        }
+        Ok(out)
+    }
+}
