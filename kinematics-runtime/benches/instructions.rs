@@ -163,7 +163,7 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
     let opts = FkOptions::default();
     match name {
         "3rpr/fk_warm" | "3rpr/fk_jc_jdot" | "3rpr/cycle" | "3rpr/tracker" | "3rpr/legs"
-        | "3rpr/step" => {
+        | "3rpr/step" | "3rpr/pose_fk" | "3rpr/pose_cycle" => {
             let params = rpr_params();
             let seed = SVector::<f64, 9>::from_column_slice(&[
                 0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7,
@@ -181,6 +181,16 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             };
             let rates = Vector3::new(0.1, -0.2, 0.3);
             let legs = [params.0, params.1, params.2];
+            // The last cycle's pose, for forward kinematics on the pose.
+            let Ok(here) = ThreeRpr::forward_kinematics(
+                &ThreeRpr::active(&q_c),
+                &ThreeRpr::passive(&q_c),
+                &params,
+                &opts,
+            ) else {
+                return false;
+            };
+            let here = here.pose;
             let state = JointState {
                 q: q_a,
                 q_dot: rates,
@@ -238,6 +248,31 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                         ))
                         .ok();
                     }
+                    "3rpr/pose_fk" => {
+                        black_box(ThreeRpr::forward_kinematics_task_space(
+                            black_box(&q_a),
+                            &here,
+                            &params,
+                            &opts,
+                        ))
+                        .ok();
+                    }
+                    "3rpr/pose_cycle" => {
+                        let fk = ThreeRpr::forward_kinematics_task_space(
+                            black_box(&q_a),
+                            &here,
+                            &params,
+                            &opts,
+                        );
+                        black_box(fk.map(|fk| {
+                            ThreeRpr::task_space_differential(
+                                &fk,
+                                Some(&rates),
+                                &DifferentialOptions::default(),
+                            )
+                        }))
+                        .ok();
+                    }
                     "3rpr/legs" => {
                         for (j, p) in legs.iter().enumerate() {
                             let q = q_c.fixed_rows::<3>(3 * j).into_owned();
@@ -277,7 +312,8 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             true
         }
         "stewart/fk_warm" | "stewart/fk_jc_jdot" | "stewart/cycle" | "stewart/tracker"
-        | "stewart/legs" | "stewart/ik" | "stewart/ik_report" => {
+        | "stewart/legs" | "stewart/ik" | "stewart/ik_report" | "stewart/pose_fk"
+        | "stewart/pose_cycle" => {
             let params = stewart_params();
             let seed = SVector::<f64, 36>::from_fn(|i, _| if i % 6 == 2 { 1.0 } else { 0.0 });
             let pose =
@@ -323,8 +359,40 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                 singularity_report: true,
                 ..IkOptions::default()
             };
+            let Ok(here) = Stewart::forward_kinematics(
+                &Stewart::active(&q_c),
+                &Stewart::passive(&q_c),
+                &params,
+                &opts,
+            ) else {
+                return false;
+            };
+            let here = here.pose;
             for i in 0..n {
-                if name == "stewart/ik" || name == "stewart/ik_report" {
+                if name == "stewart/pose_fk" {
+                    black_box(Stewart::forward_kinematics_task_space(
+                        black_box(&q_a),
+                        &here,
+                        &params,
+                        &opts,
+                    ))
+                    .ok();
+                } else if name == "stewart/pose_cycle" {
+                    let fk = Stewart::forward_kinematics_task_space(
+                        black_box(&q_a),
+                        &here,
+                        &params,
+                        &opts,
+                    );
+                    black_box(fk.map(|fk| {
+                        Stewart::task_space_differential(
+                            &fk,
+                            Some(&rates),
+                            &DifferentialOptions::default(),
+                        )
+                    }))
+                    .ok();
+                } else if name == "stewart/ik" || name == "stewart/ik_report" {
                     let options = if name == "stewart/ik" {
                         IkOptions::default()
                     } else {
@@ -383,7 +451,7 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             }
             true
         }
-        "sixrus/gn_step" | "sixrus/fk_warm" => {
+        "sixrus/gn_step" | "sixrus/fk_warm" | "sixrus/pose_fk" => {
             let params = six_rus_params();
             let legs = [params.0, params.1, params.2, params.3, params.4, params.5];
             let pose =
@@ -453,6 +521,14 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             for _ in 0..n {
                 if name == "sixrus/gn_step" {
                     black_box(gn_step(black_box(&here), black_box(&q_a)));
+                } else if name == "sixrus/pose_fk" {
+                    black_box(SixRus::forward_kinematics_task_space(
+                        black_box(&q_a),
+                        &here,
+                        &params,
+                        &opts,
+                    ))
+                    .ok();
                 } else {
                     black_box(SixRus::forward_kinematics_warm(
                         black_box(&q_a),

@@ -59,6 +59,13 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
         actual: &Self::Pose<T>,
     ) -> SVector<T, K>;
 
+    /// Each leg's closed form ([`Leg::leg_inverse`](crate::Leg::leg_inverse)), in leg order.
+    type LegInverses<T: RealField + Copy>: Copy;
+
+    /// Each leg's closed form at `params`, built once for the evaluations
+    /// of [`actuators_at`](Layout::actuators_at).
+    fn leg_inverses<T: RealField + Copy>(params: &Self::Params<T>) -> Self::LegInverses<T>;
+
     /// Each leg's actuator at `pose`, the one nearest `q_a` in its working
     /// mode, with its derivatives ([`Actuator`]), into `out` at its place
     /// in `q_a`: `None` there when the pose is out of the leg's reach, or
@@ -66,7 +73,7 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
     fn actuators_at<T: RealField + Copy>(
         pose: &Self::Pose<T>,
         q_a: &SVector<T, NA>,
-        params: &Self::Params<T>,
+        inverses: &Self::LegInverses<T>,
         out: &mut [Option<Actuator<T>>; NA],
     );
 

@@ -125,14 +125,14 @@ fn evaluate<
 >(
     pose: &M::Pose<T>,
     q_a: &SVector<T, NA>,
-    params: &M::Params<T>,
+    inverses: &M::LegInverses<T>,
     actuators: &mut [Option<Actuator<T>>; NA],
 ) -> Option<(SVector<T, NA>, SMatrix<T, NA, K>)>
 where
     M: Layout<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
-    M::actuators_at(pose, q_a, params, actuators);
+    M::actuators_at(pose, q_a, inverses, actuators);
     let mut g = SVector::<T, NA>::zeros();
     let mut j = SMatrix::<T, NA, K>::zeros();
     for (i, (a, &q)) in actuators.iter().zip(q_a.iter()).enumerate() {
@@ -172,10 +172,11 @@ where
     if !M::TASK_SPACE {
         return Err(KinematicsError::NotTaskSpace { mechanism: M::NAME });
     }
+    let inverses = M::leg_inverses(params);
     let mut actuators = [None; NA];
     let mut pose = *guess;
     let Some((mut g, mut j)) =
-        evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, params, &mut actuators)
+        evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, &inverses, &mut actuators)
     else {
         M::check_kinematics(q_a.as_slice(), params)?;
         let unreached = T::one() / T::zero();
@@ -220,7 +221,7 @@ where
         let mut halvings = 0;
         let moved = loop {
             let next = M::closure_moved(&pose, &(-step));
-            let at = evaluate::<M, T, K, NC, NA, NP, R>(&next, q_a, params, &mut actuators);
+            let at = evaluate::<M, T, K, NC, NA, NP, R>(&next, q_a, &inverses, &mut actuators);
             match at {
                 Some((g2, j2)) if g2.norm() <= norm || halvings >= 4 => break Some((next, g2, j2)),
                 _ if halvings >= 10 => break None,
@@ -232,7 +233,7 @@ where
         let Some((next, g2, j2)) = moved else {
             // Out of reach every way it was tried: the last pose in reach
             // is the answer, and its actuators are those at it.
-            evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, params, &mut actuators);
+            evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, &inverses, &mut actuators);
             break FkStatus::DidNotConverge;
         };
         (pose, g, j) = (next, g2, j2);
@@ -294,7 +295,7 @@ impl<T: RealField + Copy, P, const K: usize, const NA: usize> TaskSpaceFk<T, P, 
                 continue;
             };
             let lever_dot = w.cross(&a.lever);
-            let g_dot = a.hessian * (v + lever_dot);
+            let g_dot = a.hessian_times(&(v + lever_dot));
             let angular = lever_dot.cross(&a.gradient) + a.lever.cross(&g_dot);
             j_dot.set_row(i, &on_rows(space, closure, &g_dot, &angular).transpose());
         }

@@ -24,7 +24,7 @@ use nalgebra::{Matrix3, RealField, SVector, Vector3};
 use super::{
     Angle, Lead, LegInverse, Placement, Solves, Wrist, slide_to_distance, turn_to_distance,
 };
-use crate::leg::{Joint, JointKind, Leg};
+use crate::leg::{Joint, JointKind};
 use crate::mechanism::LegSlot;
 use crate::pose::wrap_angle;
 
@@ -35,12 +35,35 @@ pub struct Actuator<T: nalgebra::Scalar> {
     /// The joint's value: a revolute joint's angle on the turn nearest the
     /// seed, a prismatic joint's length.
     pub value: T,
-    /// `∂v/∂P`, by the placed point `P`.
+    /// `∂v/∂P = d / m`, by the placed point `P`.
     pub gradient: Vector3<T>,
-    /// `∂²v/∂P²`.
-    pub hessian: Matrix3<T>,
     /// `P − p`: from the end frame's origin to the placed point.
     pub lever: Vector3<T>,
+    /// `C'`, the way the first joint moves the group's point.
+    sweep: Vector3<T>,
+    /// `(‖C'‖² − d·C'' − ‖D'‖²) / m`.
+    curvature: T,
+    /// `1 / m`.
+    inverse_scale: T,
+}
+
+impl<T: RealField + Copy> Actuator<T> {
+    /// `(∂²v/∂P²) x`, the Hessian by the placed point applied to `x`, in
+    /// dot products: `(x − C' (g·x) − g (C'·x)) / m + κ g (g·x)`.
+    pub fn hessian_times(&self, x: &Vector3<T>) -> Vector3<T> {
+        let (g, c) = (&self.gradient, &self.sweep);
+        let gx = g.dot(x);
+        (x - c * gx - g * c.dot(x)) * self.inverse_scale + g * (self.curvature * gx)
+    }
+
+    /// `∂²v/∂P²`.
+    pub fn hessian(&self) -> Matrix3<T> {
+        Matrix3::from_columns(&[
+            self.hessian_times(&Vector3::x()),
+            self.hessian_times(&Vector3::y()),
+            self.hessian_times(&Vector3::z()),
+        ])
+    }
 }
 
 impl<T: RealField + Copy> LegInverse<T> {
@@ -67,7 +90,7 @@ impl<T: RealField + Copy> LegInverse<T> {
     ) -> Option<Actuator<T>> {
         let point = match self.wrist {
             Wrist::None => *position,
-            _ => position - rotation * self.end.rotation.transpose() * self.end.translation,
+            _ => position - rotation * (self.end.rotation.transpose() * self.end.translation),
         };
         let base = &self.base.rotation;
         let u = base.transpose() * (point - self.base.translation);
@@ -102,22 +125,25 @@ impl<T: RealField + Copy> LegInverse<T> {
         };
         let to = u - c;
         let m = to.dot(&c1) + d.dot(&d1);
-        let g = to / m;
-        let curvature = c1.norm_squared() - to.dot(&c2) - d1.norm_squared();
-        let hessian = (Matrix3::identity() - c1 * g.transpose() - g * c1.transpose()
-            + g * g.transpose() * curvature)
-            / m;
-        let gradient = base * g;
+        let inverse_scale = T::one() / m;
+        let gradient = base * (to * inverse_scale);
+        // The Hessian is B (I − C' gᵀ − g C'ᵀ + κ m g gᵀ) Bᵀ / m with g in
+        // the placement's frame: with g and C' turned to the base frame,
+        // B I Bᵀ = I leaves dot products only.
+        let curvature = (c1.norm_squared() - to.dot(&c2) - d1.norm_squared()) * inverse_scale;
         let ok = m != T::zero() && gradient.iter().all(|v| v.is_finite());
         ok.then(|| Actuator {
             value,
             gradient,
-            hessian: base * hessian * base.transpose(),
             lever: point - position,
+            sweep: base * c1,
+            curvature,
+            inverse_scale,
         })
     }
 }
 
+#[inline(always)]
 /// Of a revolute joint's two values, the one in `joint`'s working mode,
 /// then the one nearest `seed`.
 fn pick<T: RealField + Copy>(
@@ -132,6 +158,7 @@ fn pick<T: RealField + Copy>(
     best(pair, |a| holds(joint, a.sin), distance)
 }
 
+#[inline(always)]
 /// Of a prismatic joint's two lengths, the one in `joint`'s working mode,
 /// then the one nearest `seed`.
 fn pick_length<T: RealField + Copy>(pair: [Option<T>; 2], joint: &Joint, seed: T) -> Option<T> {
@@ -150,6 +177,7 @@ fn holds<T: RealField + Copy>(joint: &Joint, sign: T) -> bool {
         .is_none_or(|b| b.holds(JointKind::Prismatic, sign))
 }
 
+#[inline(always)]
 /// The better of two: in mode first, then nearer.
 fn best<X: Copy, T: RealField + Copy>(
     pair: [Option<X>; 2],
@@ -205,25 +233,24 @@ pub const fn task_space_leg(
     active == 1
 }
 
-/// Leg `L`'s actuator at the end frame (`position`, `rotation`), into
-/// `out` at its place in `q_a` (`slot`), seeded by `q_a` there; `None`
-/// there when it is out of reach. Nothing for a leg without a distance
-/// joint. `joints` are the mechanism's, working modes included.
+/// The actuator of the leg whose closed form is `inverse` (`None`: it has
+/// none), with `distance` its distance joint, at the end frame
+/// (`position`, `rotation`), into `out` at its place in `q_a` (`slot`),
+/// seeded by `q_a` there; `None` there when it is out of reach. `joints`
+/// are the mechanism's, working modes included.
 #[allow(clippy::too_many_arguments)]
 #[inline]
-pub fn leg_actuator<L, T, const M: usize, const N: usize, const NC: usize, const NA: usize>(
+pub fn leg_actuator<T: RealField + Copy, const NC: usize, const NA: usize>(
     position: &Vector3<T>,
     rotation: &Matrix3<T>,
     slot: LegSlot,
     joints: &[Joint; NC],
-    params: &L::Params<T>,
+    inverse: Option<&LegInverse<T>>,
+    distance: Option<usize>,
     q_a: &SVector<T, NA>,
     out: &mut [Option<Actuator<T>>; NA],
-) where
-    L: Leg<M, N>,
-    T: RealField + Copy,
-{
-    let (Some(j), Some(inverse)) = (L::DISTANCE_JOINT, L::leg_inverse(params)) else {
+) {
+    let (Some(j), Some(inverse)) = (distance, inverse) else {
         return;
     };
     if let (Some(joint), Some(&seed), Some(at)) = (
