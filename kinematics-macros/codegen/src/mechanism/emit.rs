@@ -415,7 +415,7 @@ fn aliases(decl: &MechanismDecl, sizes: &TokenStream, pose: &TokenStream) -> Tok
     );
     let r = quote!({ #name::CLOSURE_EQUATIONS });
     let nt = quote!({ #name::TASK_ROWS });
-    let table: [(&str, &str, TokenStream); 15] = [
+    let table: [(&str, &str, TokenStream); 17] = [
         (
             "Joints",
             "All joints `q_c` (active and passive, leg by leg)",
@@ -450,6 +450,16 @@ fn aliases(decl: &MechanismDecl, sizes: &TokenStream, pose: &TokenStream) -> Tok
             "ForwardKinematics",
             "A forward kinematics answer",
             quote!(#krate::ForwardKinematics<T, #pose, #nc>),
+        ),
+        (
+            "TaskSpaceFk",
+            "An answer of forward kinematics on the pose",
+            quote!(#krate::TaskSpaceFk<T, #pose, #k, #na_>),
+        ),
+        (
+            "TaskSpaceDifferential",
+            "`J_c` and `J̇_c` from forward kinematics on the pose",
+            quote!(#krate::TaskSpaceDifferential<T, #k, #na_>),
         ),
         (
             "InverseKinematics",
