@@ -648,6 +648,19 @@ impl<T: RealField + Copy> LegInverse<T> {
     }
 }
 
+/// Whether `joint` at `value` (held as in [`Values`]) is in its declared
+/// working mode (every value is, for a joint with none): the sign of a
+/// revolute joint's sine, of a prismatic joint's length.
+fn in_declared_mode<T: RealField + Copy>(joint: &Joint, value: &Angle<T>) -> bool {
+    joint.branch.is_none_or(|b| {
+        let s = match joint.kind {
+            JointKind::Revolute => value.sin,
+            JointKind::Prismatic => value.cos,
+        };
+        b.holds(JointKind::Prismatic, s)
+    })
+}
+
 /// The end frame of a planar pose, as a point and rotation in space.
 pub fn planar_frame<T: RealField + Copy>(pose: &PlanarPose<T>) -> (Vector3<T>, Matrix3<T>) {
     let (s, c) = pose.phi.sin_cos();
@@ -712,20 +725,9 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
     /// (every value is, for a joint with none): the sign of a revolute
     /// joint's sine, of a prismatic joint's length.
     fn holds(&self, index: usize, value: &Angle<T>) -> bool {
-        match self.joints.get(index) {
-            Some(Joint {
-                branch: Some(b),
-                kind,
-                ..
-            }) => {
-                let s = match kind {
-                    JointKind::Revolute => value.sin,
-                    JointKind::Prismatic => value.cos,
-                };
-                b.holds(JointKind::Prismatic, s)
-            }
-            _ => true,
-        }
+        self.joints
+            .get(index)
+            .is_none_or(|j| in_declared_mode(j, value))
     }
 
     /// Of two solutions for joint `index` (its value by `value`), the one

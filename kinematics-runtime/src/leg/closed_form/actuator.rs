@@ -22,9 +22,10 @@
 use nalgebra::{Matrix3, RealField, SVector, Vector3};
 
 use super::{
-    Angle, Lead, LegInverse, Placement, Solves, Wrist, slide_to_distance, turn_to_distance,
+    Angle, Lead, LegInverse, Placement, Solves, Wrist, in_declared_mode, length, slide_to_distance,
+    turn_to_distance,
 };
-use crate::leg::{Joint, JointKind};
+use crate::leg::Joint;
 use crate::mechanism::LegSlot;
 use crate::pose::wrap_angle;
 
@@ -107,8 +108,13 @@ impl<T: RealField + Copy> LegInverse<T> {
                         let a = pick(turn_to_distance(k, o, &u, rod.x), joint, seed)?;
                         let c = a.rotation(k) * o;
                         let c1 = k.cross(&c);
-                        let angle = seed + wrap_angle(a.value() - seed);
-                        let angle = if seed.is_finite() { angle } else { a.value() };
+                        // On the seed's turn, when there is a seed.
+                        let exact = a.value();
+                        let angle = if seed.is_finite() {
+                            seed + wrap_angle(exact - seed)
+                        } else {
+                            exact
+                        };
                         (angle, c, c1, k.cross(&c1), rod, zero)
                     }
                     Lead::Prismatic(axis) => {
@@ -155,7 +161,7 @@ fn pick<T: RealField + Copy>(
         let d = wrap_angle(a.approximate() - seed).abs();
         if d.is_finite() { d } else { T::zero() }
     };
-    best(pair, |a| holds(joint, a.sin), distance)
+    best(pair, |a| in_declared_mode(joint, a), distance)
 }
 
 #[inline(always)]
@@ -166,15 +172,7 @@ fn pick_length<T: RealField + Copy>(pair: [Option<T>; 2], joint: &Joint, seed: T
         let d = (*s - seed).abs();
         if d.is_finite() { d } else { T::zero() }
     };
-    best(pair, |s| holds(joint, *s), distance)
-}
-
-/// Whether a joint's sign (a revolute joint's sine, a prismatic joint's
-/// length) is in its declared mode.
-fn holds<T: RealField + Copy>(joint: &Joint, sign: T) -> bool {
-    joint
-        .branch
-        .is_none_or(|b| b.holds(JointKind::Prismatic, sign))
+    best(pair, |s| in_declared_mode(joint, &length(*s)), distance)
 }
 
 #[inline(always)]
