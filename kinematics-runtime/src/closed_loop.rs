@@ -47,19 +47,26 @@ pub trait Kinematics<
 
     /// Forward kinematics from a guess of the platform pose instead of the
     /// passive joints (docs/math.md, "Working modes, travel, and forward
-    /// kinematics from a pose"). Each leg's inverse kinematics at
-    /// `pose_guess` gives the joints there: in closed form, the solution
+    /// kinematics from a pose"). Where every actuator is a function of the
+    /// pose alone ([`Mechanism::TASK_SPACE`](crate::Mechanism::TASK_SPACE)),
+    /// first
+    /// [`forward_kinematics_task_space`](Kinematics::forward_kinematics_task_space)
+    /// from the guess and, when it converges in the guess's assembly mode
+    /// (the sign of `det J_inv`), the joints there by
+    /// [`joints_at_pose`](Kinematics::joints_at_pose). Otherwise, and for
+    /// every other mechanism: each leg's inverse kinematics at
+    /// `pose_guess` gives the joints there (in closed form, the solution
     /// whose actuators are nearest `q_a` in the declared working modes;
-    /// iterating, from the actuators at `q_a` and each joint with a declared
-    /// mode well inside it (`±π/2`, or `±1` for a prismatic joint).
-    /// [`forward_kinematics`](Kinematics::forward_kinematics) solves the
-    /// closure at `q_a` from those passive joints. When that does not
-    /// converge, or converges in another assembly mode than the guess's
-    /// (the sign of `det B_p`), and the guess is in reach, the actuators
-    /// are instead taken from the guess's to `q_a` in steps, each solved
-    /// from the last and halved while it fails (a Newton homotopy from the
-    /// closure at the legs' joints, zero when the guess is in reach), so
-    /// the answer is the pose in the guess's assembly mode
+    /// iterating, from the actuators at `q_a` and each joint with a
+    /// declared mode well inside it, `±π/2`, or `±1` for a prismatic
+    /// joint), and [`forward_kinematics`](Kinematics::forward_kinematics)
+    /// solves the closure at `q_a` from those passive joints. When that
+    /// does not converge, or converges in another assembly mode than the
+    /// guess's (the sign of `det B_p`), and the guess is in reach, the
+    /// actuators are instead taken from the guess's to `q_a` in steps, each
+    /// solved from the last and halved while it fails (a Newton homotopy
+    /// from the closure at the legs' joints, zero when the guess is in
+    /// reach), so the answer is the pose in the guess's assembly mode
     /// ([conventions](crate::conventions#working-modes-assembly-modes-and-travel)).
     fn forward_kinematics_from_pose<T: RealField + Copy>(
         q_a: &SVector<T, NA>,
@@ -69,13 +76,20 @@ pub trait Kinematics<
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         check_finite(q_a.as_slice(), Input::ActiveJoints)?;
         Self::check_pose(pose_guess, Input::TargetPose)?;
+        if Self::TASK_SPACE {
+            let on_pose =
+                task_space::solve::<Self, T, K, NC, NA, NP, R>(q_a, pose_guess, params, options)?;
+            if on_pose.status == FkStatus::Converged && on_pose.branch == on_pose.guess_branch {
+                let fk = Self::joints_at_pose(q_a, &on_pose.pose, params, options)?;
+                if fk.status.closed() {
+                    return Ok(fk);
+                }
+            }
+        }
         // The passive joints unknown: each leg's inverse kinematics takes
         // the solution whose actuators are at q_a (in closed form), or
         // starts them inside their working modes (iterating).
-        let unknown = T::zero() / T::zero();
-        let mut q_c = Self::compose(q_a, &SVector::repeat(unknown));
-        Self::solve_each_leg(pose_guess, &mut q_c, params, &IkOptions::default());
-        Self::check_kinematics(q_c.as_slice(), params)?;
+        let q_c = legs_at::<Self, T, K, NC, NA, NP, R>(q_a, pose_guess, params)?;
         let direct = Self::forward_kinematics(q_a, &Self::passive(&q_c), params, options)?;
         // The guess's own assembly mode, at the legs' joints there.
         let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
@@ -87,6 +101,27 @@ pub trait Kinematics<
         Ok(newton
             .homotopy_from_here(q_a, params, options)?
             .unwrap_or(direct))
+    }
+
+    /// All the joints at `pose`, the platform pose of actuators `q_a` (an
+    /// answer of
+    /// [`forward_kinematics_task_space`](Kinematics::forward_kinematics_task_space)
+    /// or a [`PoseTracker`](crate::control::PoseTracker)): each leg's inverse
+    /// kinematics there, the solution whose actuators are at `q_a`, then
+    /// [`forward_kinematics`](Kinematics::forward_kinematics) from those
+    /// passive joints, which closes the loop to its tolerance (none or one
+    /// step from an answer on the pose) and gives the sign of `det B_p` and
+    /// its status.
+    fn joints_at_pose<T: RealField + Copy>(
+        q_a: &SVector<T, NA>,
+        pose: &Self::Pose<T>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
+        check_finite(q_a.as_slice(), Input::ActiveJoints)?;
+        Self::check_pose(pose, Input::TargetPose)?;
+        let q_c = legs_at::<Self, T, K, NC, NA, NP, R>(q_a, pose, params)?;
+        Self::forward_kinematics(q_a, &Self::passive(&q_c), params, options)
     }
 
     /// Forward kinematics on the platform pose itself, from `pose_guess`
@@ -132,6 +167,7 @@ pub trait Kinematics<
             Self::SPACE,
             &Self::CLOSURE,
             q_a_dot,
+            None,
             options.singular_threshold,
         )
     }
@@ -406,4 +442,32 @@ impl<M, const K: usize, const NC: usize, const NA: usize, const NP: usize, const
 where
     M: Layout<K, NC, NA, NP, R>,
 {
+}
+
+/// The joints each leg's inverse kinematics gives at `pose`, the actuators
+/// sought `q_a` and the passive joints unknown (in closed form, the
+/// solution whose actuators are at `q_a`; iterating, from each joint with a
+/// declared mode well inside it).
+fn legs_at<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    q_a: &SVector<T, NA>,
+    pose: &M::Pose<T>,
+    params: &M::Params<T>,
+) -> Result<SVector<T, NC>, KinematicsError<T>>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    let unknown = T::zero() / T::zero();
+    let mut q_c = M::compose_joints(q_a, &SVector::repeat(unknown));
+    M::solve_each_leg(pose, &mut q_c, params, &IkOptions::default());
+    M::check_kinematics(q_c.as_slice(), params)?;
+    Ok(q_c)
 }

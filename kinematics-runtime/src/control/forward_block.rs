@@ -1,10 +1,10 @@
 //! The forward block N1 (docs/math.md, "N1"): joint state to operational
 //! state, with the forward kinematics and differential it took.
 
-use nalgebra::{RealField, SVector};
+use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::error::{Input, KinematicsError, check_finite};
-use crate::mechanism::{Differential, Layout};
+use crate::mechanism::{Actuation, Differential, Layout};
 use crate::solve::{FkOptions, ForwardKinematics, Newton};
 
 /// The joint state `y = [q_a; q̇_a; q̈_a]`.
@@ -40,6 +40,39 @@ pub struct ForwardBlock<T, P, const K: usize, const NC: usize, const NA: usize, 
     pub differential: Differential<T, K, NA, NP>,
 }
 
+/// What the control step takes from N1, whichever way N1 solved: the
+/// operational state, `J_c`, `J̇_c` and, with redundant actuators, which
+/// actuator motions keep the loop closed. [`ForwardBlock`] (forward
+/// kinematics on the passive joints) and
+/// [`PoseBlock`](super::PoseBlock) (on the pose) have it.
+pub trait ForwardOutput<T, P, const K: usize, const NA: usize>: Copy {
+    /// `(x, ẋ, ẍ)`.
+    fn state(&self) -> &OperationalState<T, P, K>;
+    /// `J_c` at the answer.
+    fn jacobian(&self) -> &SMatrix<T, K, NA>;
+    /// `J̇_c` at the answer, along N1's `q̇_a`.
+    fn jacobian_dot(&self) -> &SMatrix<T, K, NA>;
+    /// The admissible actuator motions, when the actuators are redundant.
+    fn actuation(&self) -> Option<&Actuation<T, NA>>;
+}
+
+impl<T: Copy, P: Copy, const K: usize, const NC: usize, const NA: usize, const NP: usize>
+    ForwardOutput<T, P, K, NA> for ForwardBlock<T, P, K, NC, NA, NP>
+{
+    fn state(&self) -> &OperationalState<T, P, K> {
+        &self.state
+    }
+    fn jacobian(&self) -> &SMatrix<T, K, NA> {
+        &self.differential.jacobian
+    }
+    fn jacobian_dot(&self) -> &SMatrix<T, K, NA> {
+        &self.differential.jacobian_dot
+    }
+    fn actuation(&self) -> Option<&Actuation<T, NA>> {
+        self.differential.actuation.as_ref()
+    }
+}
+
 /// Joint values, rates and accelerations all finite.
 pub(crate) fn check_state<T: RealField + Copy, const NA: usize>(
     state: &JointState<T, NA>,
@@ -71,7 +104,12 @@ where
         let fk = self.run(params, options)?;
         let differential = self.differential(state, params, options)?;
         Ok(ForwardBlock {
-            state: operational(fk.pose, &differential, state),
+            state: operational(
+                fk.pose,
+                &differential.jacobian,
+                &differential.jacobian_dot,
+                state,
+            ),
             fk,
             differential,
         })
@@ -99,20 +137,15 @@ where
 }
 
 /// `(x, ẋ, ẍ)` at `pose`: `ẋ = J_c q̇_a`, `ẍ = J_c q̈_a + J̇_c q̇_a`.
-pub(crate) fn operational<
-    T: RealField + Copy,
-    P,
-    const K: usize,
-    const NA: usize,
-    const NP: usize,
->(
+pub(crate) fn operational<T: RealField + Copy, P, const K: usize, const NA: usize>(
     pose: P,
-    d: &Differential<T, K, NA, NP>,
+    jacobian: &SMatrix<T, K, NA>,
+    jacobian_dot: &SMatrix<T, K, NA>,
     state: &JointState<T, NA>,
 ) -> OperationalState<T, P, K> {
     OperationalState {
         pose,
-        velocity: d.jacobian * state.q_dot,
-        acceleration: d.jacobian * state.q_ddot + d.jacobian_dot * state.q_dot,
+        velocity: jacobian * state.q_dot,
+        acceleration: jacobian * state.q_ddot + jacobian_dot * state.q_dot,
     }
 }

@@ -8,16 +8,20 @@ mod damping;
 mod forward_block;
 mod inverse_block;
 mod null_space;
+mod pose_tracker;
 mod step;
 mod tracker;
 mod weights;
 
+use core::marker::PhantomData;
+
 use nalgebra::{RealField, SMatrix, SVector};
 
 pub use damping::{DampedInverse, Damping, damped_inverse};
-pub use forward_block::{ForwardBlock, JointState, OperationalState};
+pub use forward_block::{ForwardBlock, ForwardOutput, JointState, OperationalState};
 pub use inverse_block::{JointCorrection, OperationalError, inverse_block};
 pub use null_space::{SecondaryMotion, null_space_projector};
+pub use pose_tracker::{PoseBlock, PoseTracker};
 
 use inverse_block::inverse_block_svd;
 use null_space::null_space_of;
@@ -92,6 +96,22 @@ pub trait Control<
         Tracker::new(state, q_c_guess, params, options)
     }
 
+    /// A [`PoseTracker`]: N1 on the platform pose for a control loop, for
+    /// a mechanism whose every actuator is a function of the pose alone
+    /// ([`Mechanism::TASK_SPACE`](crate::Mechanism::TASK_SPACE);
+    /// `Err(NotTaskSpace)` otherwise). Its output is the
+    /// [`tracker`](Control::tracker)'s but the passive joints, at a
+    /// fraction of the cost. Starts with forward kinematics on the pose
+    /// from `pose_guess`.
+    fn pose_tracker<T: RealField + Copy>(
+        state: &JointState<T, NA>,
+        pose_guess: &Self::Pose<T>,
+        params: &Self::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<PoseTracker<Self, T, K, NC, NA, NP, R>, KinematicsError<T>> {
+        PoseTracker::new(state, pose_guess, params, options)
+    }
+
     /// One control step with the clamp out of the loop (eq. 48), on the
     /// task rows: `Δx = clamp(x_ref ⊖ x)`, `Δẋ = ẋ_ref − ẋ`,
     /// `Δẍ = ẍ_ref − ẍ`, then N2 through the task rows of `J_c`. N1 is
@@ -110,17 +130,18 @@ pub trait Control<
 
     /// The control step after N1, from its output `forward`: the clamp and
     /// N2 of [`control_step`](Control::control_step), for a loop whose N1 is
-    /// a [`Tracker`].
-    fn control_step_after<T: RealField + Copy>(
+    /// a [`Tracker`] (a [`ForwardBlock`]) or a [`PoseTracker`] (a
+    /// [`PoseBlock`]).
+    fn control_step_after<T: RealField + Copy, F: ForwardOutput<T, Self::Pose<T>, K, NA>>(
         reference: &Reference<T, Self::Pose<T>, NT>,
-        forward: &ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>,
+        forward: &F,
         options: &ControlOptions<T, NT>,
-    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT>, KinematicsError<T>> {
+    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT, F>, KinematicsError<T>> {
         let (error, unclamped_norm, j, j_dot) =
-            task_error::<Self, T, K, NC, NA, NP, R, NT>(reference, forward, options)?;
+            task_error::<Self, T, K, NC, NA, NP, R, NT, F>(reference, forward, options)?;
         let (mut correction, inverse) =
             inverse_block(&error, &j, &j_dot, options.damping, &options.weights)?;
-        if let Some(actuation) = &forward.differential.actuation {
+        if let Some(actuation) = forward.actuation() {
             correct_actuation(&mut correction, actuation);
         }
         Ok(ControlStep {
@@ -129,6 +150,7 @@ pub trait Control<
             unclamped_norm,
             forward: *forward,
             inverse,
+            pose: PhantomData,
         })
     }
 
@@ -143,24 +165,24 @@ pub trait Control<
     /// and what is added does not move the task rows (`J_T N = 0`). Where
     /// the task takes every degree of freedom, `N = 0` and this is
     /// `control_step_after`.
-    fn control_step_after_with<T: RealField + Copy>(
+    fn control_step_after_with<T: RealField + Copy, F: ForwardOutput<T, Self::Pose<T>, K, NA>>(
         reference: &Reference<T, Self::Pose<T>, NT>,
-        forward: &ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>,
+        forward: &F,
         state: &JointState<T, NA>,
         options: &ControlOptions<T, NT>,
         secondary: &SecondaryMotion<T, NA>,
-    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT>, KinematicsError<T>> {
+    ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT, F>, KinematicsError<T>> {
         check_finite(secondary.q_dot.as_slice(), Input::SecondaryMotion)?;
         check_finite(secondary.q_ddot.as_slice(), Input::SecondaryMotion)?;
         check_state(state)?;
         // The null space of the task rows of J_c is that of the weighted ones,
         // whose SVD N2 has taken.
         let (error, unclamped_norm, j, j_dot) =
-            task_error::<Self, T, K, NC, NA, NP, R, NT>(reference, forward, options)?;
+            task_error::<Self, T, K, NC, NA, NP, R, NT, F>(reference, forward, options)?;
         let (mut correction, inverse, svd) =
             inverse_block_svd(&error, &j, &j_dot, options.damping, &options.weights)?;
         let mut n = null_space_of(&svd, T::default_epsilon().sqrt());
-        if let Some(actuation) = &forward.differential.actuation {
+        if let Some(actuation) = forward.actuation() {
             // The null space of J_T N holds the forbidden rates, P, which the
             // free motion must not take.
             n -= actuation.forbidden;
@@ -174,6 +196,7 @@ pub trait Control<
             unclamped_norm,
             forward: *forward,
             inverse,
+            pose: PhantomData,
         })
     }
 
@@ -237,9 +260,10 @@ fn task_error<
     const NP: usize,
     const R: usize,
     const NT: usize,
+    F,
 >(
     reference: &Reference<T, M::Pose<T>, NT>,
-    forward: &ForwardBlock<T, M::Pose<T>, K, NC, NA, NP>,
+    forward: &F,
     options: &ControlOptions<T, NT>,
 ) -> Result<
     (
@@ -253,22 +277,28 @@ fn task_error<
 where
     M: Kinematics<K, NC, NA, NP, R> + Task<NT>,
     T: RealField + Copy,
+    F: ForwardOutput<T, M::Pose<T>, K, NA>,
 {
     M::check_pose(&reference.pose, Input::TargetPose)?;
     let task = &M::TASK;
-    let dx = select(&M::pose_error(&reference.pose, &forward.state.pose), task);
+    let state = forward.state();
+    let dx = select(&M::pose_error(&reference.pose, &state.pose), task);
     let unclamped_norm = options.weights.apply(&dx).norm();
     let mut error = OperationalError {
         dx: clamp(&dx, options.d_max, &options.weights),
-        dx_dot: reference.velocity - select(&forward.state.velocity, task),
-        dx_ddot: reference.acceleration - select(&forward.state.acceleration, task),
+        dx_dot: reference.velocity - select(&state.velocity, task),
+        dx_ddot: reference.acceleration - select(&state.acceleration, task),
     };
-    let d = &forward.differential;
-    let mut j = task_rows(&d.jacobian, task);
-    if let Some(a) = &d.actuation {
+    let mut j = task_rows(forward.jacobian(), task);
+    if let Some(a) = forward.actuation() {
         error.dx -= j * a.position_correction;
         error.dx_ddot -= j * a.acceleration_correction;
         j *= SMatrix::<T, NA, NA>::identity() - a.forbidden;
     }
-    Ok((error, unclamped_norm, j, task_rows(&d.jacobian_dot, task)))
+    Ok((
+        error,
+        unclamped_norm,
+        j,
+        task_rows(forward.jacobian_dot(), task),
+    ))
 }

@@ -1,5 +1,7 @@
 //! The control step (eq. 48): N1, the clamped operational error, N2.
 
+use core::marker::PhantomData;
+
 use nalgebra::SVector;
 
 use super::damping::{DampedInverse, Damping};
@@ -36,6 +38,8 @@ pub struct ControlOptions<T, const NT: usize> {
 
 /// One control step (eq. 48): N1 at the joint state, the error to the
 /// reference on the task rows with the clamp taken out of the loop, and N2.
+/// `F` is N1's output: a [`ForwardBlock`], or a
+/// [`PoseBlock`](super::PoseBlock) for N1 on the pose.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ControlStep<
     T,
@@ -45,6 +49,7 @@ pub struct ControlStep<
     const NA: usize,
     const NP: usize,
     const NT: usize,
+    F = ForwardBlock<T, P, K, NC, NA, NP>,
 > {
     /// The joint correction to apply.
     pub correction: JointCorrection<T, NA>,
@@ -53,7 +58,9 @@ pub struct ControlStep<
     /// `‖W Δx‖` before the clamp.
     pub unclamped_norm: T,
     /// N1's output and what it computed.
-    pub forward: ForwardBlock<T, P, K, NC, NA, NP>,
+    pub forward: F,
+    /// The pose type N1's output is on (which `F`'s default names).
+    pub(crate) pose: PhantomData<fn() -> P>,
     /// The `J*` of the task rows of `J_c` used, with its damping and `σ_min`.
     pub inverse: DampedInverse<T, NT, NA>,
 }

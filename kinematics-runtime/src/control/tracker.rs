@@ -127,7 +127,12 @@ where
         }
         let differential = self.newton.differential(state, params, options)?;
         // Field by field, not built and then moved in: the block is large.
-        self.block.state = operational(fk.pose, &differential, state);
+        self.block.state = operational(
+            fk.pose,
+            &differential.jacobian,
+            &differential.jacobian_dot,
+            state,
+        );
         self.block.fk = fk;
         self.block.differential = differential;
         self.moved = moved + 1;

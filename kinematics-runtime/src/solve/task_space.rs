@@ -11,7 +11,7 @@ use crate::closed_form::Actuator;
 use crate::error::{KinematicsError, all_finite};
 use crate::leg::SpaceKind;
 use crate::linalg::{Qr, gated_sigma_min};
-use crate::mechanism::Layout;
+use crate::mechanism::{Actuation, Layout};
 
 /// The answer of forward kinematics on the pose
 /// ([`Kinematics::forward_kinematics_task_space`](crate::Kinematics::forward_kinematics_task_space)).
@@ -41,8 +41,12 @@ pub struct TaskSpaceFk<T: RealField + Copy, P, const K: usize, const NA: usize> 
     pub inverse_jacobian: SMatrix<T, NA, K>,
     /// Each leg's actuator there, with the derivatives `J̇_inv` needs.
     actuators: [Option<Actuator<T>>; NA],
+    /// `g = IK_a(x) − q_a` there.
+    gap: SVector<T, NA>,
     /// `J_inv`, factored.
     qr: Qr<T, NA, K>,
+    /// The sign of `det J_inv` at the guess (`0` out of reach).
+    pub(crate) guess_branch: i8,
 }
 
 /// `J_c` and `J̇_c` from forward kinematics on the pose
@@ -55,6 +59,11 @@ pub struct TaskSpaceDifferential<T, const K: usize, const NA: usize> {
     /// the term of the pseudo-inverse's derivative across `J_inv`'s range);
     /// zero when no `q̇_a` was given.
     pub jacobian_dot: SMatrix<T, K, NA>,
+    /// Which actuator motions keep the loop closed, when the actuators are
+    /// redundant (as [`Differential::actuation`](crate::Differential::actuation),
+    /// from `J_inv`: docs/math.md, "Task-space forward kinematics");
+    /// `None` when every actuator motion does.
+    pub actuation: Option<Actuation<T, NA>>,
 }
 
 /// The closure rows of a velocity of the end frame given by its linear and
@@ -190,13 +199,16 @@ where
             sigma_min: None,
             inverse_jacobian: SMatrix::zeros(),
             actuators,
+            gap: SVector::repeat(unreached),
             qr,
+            guess_branch: 0,
         });
     };
     let half = nalgebra::convert::<f64, T>(0.5);
     let mut norm = g.norm();
     let mut iterations = 0;
     let mut qr = Qr::new(j);
+    let guess_branch = branch_of(&qr);
     let status = loop {
         if norm <= options.tolerance {
             break FkStatus::Converged;
@@ -251,22 +263,32 @@ where
         pose,
         iterations,
         residual: norm,
-        branch: if NA == K { qr.determinant_sign() } else { 0 },
+        branch: branch_of(&qr),
         sigma_min,
         inverse_jacobian: j,
         actuators,
+        gap: g,
         qr,
+        guess_branch,
     })
+}
+
+/// The sign of `det J_inv` from its QR; `0` when it is not square.
+fn branch_of<T: RealField + Copy, const NA: usize, const K: usize>(qr: &Qr<T, NA, K>) -> i8 {
+    if NA == K { qr.determinant_sign() } else { 0 }
 }
 
 impl<T: RealField + Copy, P, const K: usize, const NA: usize> TaskSpaceFk<T, P, K, NA> {
     /// `J_c` and, along `q_a_dot`, `J̇_c` at the answer, for the mechanism
     /// `space` with closure rows `closure`.
+    /// With redundant actuators, also which actuator motions keep the loop
+    /// closed, to second order along `q_a_dot` and `q_a_ddot`.
     pub(crate) fn differential(
         &self,
         space: SpaceKind,
         closure: &[usize; K],
         q_a_dot: Option<&SVector<T, NA>>,
+        q_a_ddot: Option<&SVector<T, NA>>,
         singular_threshold: T,
     ) -> Result<TaskSpaceDifferential<T, K, NA>, KinematicsError<T>> {
         let j = &self.inverse_jacobian;
@@ -282,8 +304,27 @@ impl<T: RealField + Copy, P, const K: usize, const NA: usize> TaskSpaceFk<T, P, 
         let mut out = TaskSpaceDifferential {
             jacobian,
             jacobian_dot: SMatrix::zeros(),
+            actuation: None,
+        };
+        // With redundant actuators, the rates that keep the loop closed are
+        // J_inv's range, q̇_a = J_inv ẋ: P = I − J_inv J_c is the projector
+        // onto the others. The least-squares answer leaves g in them, and
+        // q_a + g agrees. Along q̇_a, P q̈_a = P J̇_inv ẋ is what keeps the
+        // loop closed to second order.
+        let forbidden = SMatrix::<T, NA, NA>::identity() - j * jacobian;
+        let redundant = |drift: SVector<T, NA>| Actuation {
+            forbidden,
+            position_correction: self.gap,
+            acceleration_correction: match q_a_ddot {
+                Some(q_a_ddot) => drift - forbidden * q_a_ddot,
+                None => drift,
+            },
+            degrees_of_freedom: K,
         };
         let Some(q_a_dot) = q_a_dot else {
+            if NA > K {
+                out.actuation = Some(redundant(SVector::zeros()));
+            }
             return Ok(out);
         };
         // J̇_inv, row by row: q̇_a,i = gᵀ Ṗ with Ṗ = ṗ + ω × r, so its rate
@@ -302,8 +343,9 @@ impl<T: RealField + Copy, P, const K: usize, const NA: usize> TaskSpaceFk<T, P, 
         out.jacobian_dot = -(jacobian * j_dot * jacobian);
         if NA > K {
             // d(A⁺) = −A⁺ Ȧ A⁺ + (AᵀA)⁻¹ Ȧᵀ (I − A A⁺) for A of full column rank.
-            let across = SMatrix::<T, NA, NA>::identity() - j * jacobian;
-            out.jacobian_dot += jacobian * jacobian.transpose() * j_dot.transpose() * across;
+            out.jacobian_dot += jacobian * jacobian.transpose() * j_dot.transpose() * forbidden;
+            let x_dot = jacobian * q_a_dot;
+            out.actuation = Some(redundant(forbidden * (j_dot * x_dot)));
         }
         Ok(out)
     }

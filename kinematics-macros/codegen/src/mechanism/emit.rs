@@ -415,7 +415,7 @@ fn aliases(decl: &MechanismDecl, sizes: &TokenStream, pose: &TokenStream) -> Tok
     );
     let r = quote!({ #name::CLOSURE_EQUATIONS });
     let nt = quote!({ #name::TASK_ROWS });
-    let table: [(&str, &str, TokenStream); 17] = [
+    let table: [(&str, &str, TokenStream); 19] = [
         (
             "Joints",
             "All joints `q_c` (active and passive, leg by leg)",
@@ -500,6 +500,16 @@ fn aliases(decl: &MechanismDecl, sizes: &TokenStream, pose: &TokenStream) -> Tok
             "Tracker",
             "N1 across the cycles of a control loop",
             quote!(#krate::Tracker<#name, T, #sizes>),
+        ),
+        (
+            "PoseBlock",
+            "N1's output on the pose",
+            quote!(#krate::control::PoseBlock<T, #pose, #k, #na_>),
+        ),
+        (
+            "PoseTracker",
+            "N1 on the pose across the cycles of a control loop",
+            quote!(#krate::control::PoseTracker<#name, T, #sizes>),
         ),
     ];
     let items = table.iter().map(|(suffix, what, ty)| {

@@ -1,0 +1,232 @@
+//! N1 on the platform pose (docs/math.md, "N1 on the pose"): for a
+//! mechanism whose every actuator is a function of the pose alone, the
+//! forward block by forward kinematics on the pose, cycle after cycle.
+
+use core::marker::PhantomData;
+
+use nalgebra::{RealField, SMatrix, SVector};
+
+use super::forward_block::{ForwardOutput, JointState, OperationalState, check_state, operational};
+use crate::error::{Input, KinematicsError};
+use crate::mechanism::{Actuation, Layout};
+use crate::solve::{FkOptions, FkStatus, ForwardKinematics, TaskSpaceDifferential, TaskSpaceFk};
+use crate::{Kinematics, solve::task_space};
+
+/// N1's output on the pose: `(x, ẋ, ẍ)`, with the forward kinematics on
+/// the pose and the `J_c`, `J̇_c` it took. No passive joint is in it:
+/// [`PoseTracker::joints`] solves for them when they are wanted.
+#[derive(Clone, Copy, Debug)]
+pub struct PoseBlock<T: RealField + Copy, P, const K: usize, const NA: usize> {
+    /// `(x, ẋ, ẍ)`.
+    pub state: OperationalState<T, P, K>,
+    /// The forward kinematics solve on the pose (status, iterations, the
+    /// sign of `det J_inv`, `J_inv`).
+    pub fk: TaskSpaceFk<T, P, K, NA>,
+    /// `J_c`, `J̇_c` and, with redundant actuators, the admissible actuator
+    /// motions.
+    pub differential: TaskSpaceDifferential<T, K, NA>,
+}
+
+impl<T: RealField + Copy, P: Copy, const K: usize, const NA: usize> ForwardOutput<T, P, K, NA>
+    for PoseBlock<T, P, K, NA>
+{
+    fn state(&self) -> &OperationalState<T, P, K> {
+        &self.state
+    }
+    fn jacobian(&self) -> &SMatrix<T, K, NA> {
+        &self.differential.jacobian
+    }
+    fn jacobian_dot(&self) -> &SMatrix<T, K, NA> {
+        &self.differential.jacobian_dot
+    }
+    fn actuation(&self) -> Option<&Actuation<T, NA>> {
+        self.differential.actuation.as_ref()
+    }
+}
+
+/// N1 (eqs. 4-6) on the platform pose, cycle after cycle, for a mechanism
+/// whose every actuator is a function of the pose alone
+/// ([`Mechanism::TASK_SPACE`](crate::Mechanism::TASK_SPACE)): what
+/// [`Tracker`](super::Tracker) gives but the passive joints, at a fraction
+/// of its cost (measured in `kinematics-runtime/benches`).
+///
+/// Each cycle is Newton on `g(x) = IK_a(x) − q_a`
+/// ([`forward_kinematics_task_space`](Kinematics::forward_kinematics_task_space))
+/// from the predictor `x ⊕ J_c Δq_a`, then `J_c = J_inv⁻¹` and
+/// `J̇_c = −J_c J̇_inv J_c` from the same legs. A jump too far for Newton,
+/// or one that lands in another assembly mode (the sign of `det J_inv`),
+/// is taken again in steps from the last answer, halved while they fail;
+/// one that still lands in another mode is `AssemblyModeChanged`.
+///
+/// Keep one per loop, in place. Nothing is allocated.
+#[derive(Clone, Copy, Debug)]
+pub struct PoseTracker<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+> where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    block: PoseBlock<T, M::Pose<T>, K, NA>,
+    /// The actuators of the last answer.
+    q_a: SVector<T, NA>,
+    mechanism: PhantomData<M>,
+}
+
+impl<M, T, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
+    PoseTracker<M, T, K, NC, NA, NP, R>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    /// Starts tracking with N1 at `state`, forward kinematics on the pose
+    /// from `pose_guess`. `Err(NotTaskSpace)` for a mechanism with an
+    /// actuator that is not a function of the pose alone.
+    pub fn new(
+        state: &JointState<T, NA>,
+        pose_guess: &M::Pose<T>,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<Self, KinematicsError<T>> {
+        check_state(state)?;
+        M::check_pose(pose_guess, Input::TargetPose)?;
+        let fk =
+            task_space::solve::<M, T, K, NC, NA, NP, R>(&state.q, pose_guess, params, options)?;
+        Ok(PoseTracker {
+            block: Self::block_at(fk, state, options)?,
+            q_a: state.q,
+            mechanism: PhantomData,
+        })
+    }
+
+    /// One control cycle: N1 at `state`, from the last cycle's answer.
+    ///
+    /// On an error the last answer stays (and [`block`](PoseTracker::block)
+    /// returns it): the next cycle starts from it.
+    pub fn step(
+        &mut self,
+        state: &JointState<T, NA>,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<&PoseBlock<T, M::Pose<T>, K, NA>, KinematicsError<T>> {
+        check_state(state)?;
+        let previous = &self.block;
+        let guess = M::closure_moved(
+            &previous.state.pose,
+            &(previous.differential.jacobian * (state.q - self.q_a)),
+        );
+        let mut fk =
+            task_space::solve::<M, T, K, NC, NA, NP, R>(&state.q, &guess, params, options)?;
+        let branch = previous.fk.branch;
+        let jumped = fk.status == FkStatus::DidNotConverge || changed(fk.branch, branch);
+        if jumped && previous.fk.status.closed() {
+            if let Some(stepped) = self.in_steps(&state.q, params, options)? {
+                fk = stepped;
+            }
+            if fk.status == FkStatus::Converged && changed(fk.branch, branch) {
+                fk.status = FkStatus::AssemblyModeChanged;
+            }
+        }
+        self.block = Self::block_at(fk, state, options)?;
+        self.q_a = state.q;
+        Ok(&self.block)
+    }
+
+    /// The last cycle's output.
+    pub fn block(&self) -> &PoseBlock<T, M::Pose<T>, K, NA> {
+        &self.block
+    }
+
+    /// All the joints at the last cycle's pose
+    /// ([`joints_at_pose`](Kinematics::joints_at_pose)): for a cycle that
+    /// needs the passive joints too, or to hand over to a
+    /// [`Tracker`](super::Tracker).
+    pub fn joints(
+        &self,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Result<ForwardKinematics<T, M::Pose<T>, NC>, KinematicsError<T>> {
+        M::joints_at_pose(&self.q_a, &self.block.state.pose, params, options)
+    }
+
+    /// N1's output from the answer `fk` at `state`.
+    fn block_at(
+        fk: TaskSpaceFk<T, M::Pose<T>, K, NA>,
+        state: &JointState<T, NA>,
+        options: &FkOptions<T>,
+    ) -> Result<PoseBlock<T, M::Pose<T>, K, NA>, KinematicsError<T>> {
+        let differential = fk.differential(
+            M::SPACE,
+            &M::CLOSURE,
+            Some(&state.q_dot),
+            Some(&state.q_ddot),
+            options.singular_threshold,
+        )?;
+        Ok(PoseBlock {
+            state: operational(
+                fk.pose,
+                &differential.jacobian,
+                &differential.jacobian_dot,
+                state,
+            ),
+            fk,
+            differential,
+        })
+    }
+
+    /// The actuators taken from the last answer's to `q_a` in steps, each
+    /// solved from the last answer and its `J_c`: a quarter of the way
+    /// first, doubled after each success and halved after a failure or a
+    /// change of assembly mode, down to `1/1024` of the way. The answer at
+    /// `q_a` in the last answer's mode, or `None`.
+    #[cold]
+    #[inline(never)]
+    fn in_steps(
+        &self,
+        q_a: &SVector<T, NA>,
+        params: &M::Params<T>,
+        options: &FkOptions<T>,
+    ) -> Stepped<T, M::Pose<T>, K, NA> {
+        let from = self.q_a;
+        let (mut pose, mut jacobian) = (self.block.state.pose, self.block.differential.jacobian);
+        let (mut done, mut step) = (T::zero(), nalgebra::convert::<f64, T>(0.25));
+        let mut mode = self.block.fk.branch;
+        let smallest = nalgebra::convert::<f64, T>(1.0 / 1024.0);
+        while step >= smallest {
+            let t = (done + step).min(T::one());
+            let at = from + (q_a - from) * t;
+            let guess = M::closure_moved(&pose, &(jacobian * (q_a - from) * (t - done)));
+            let fk = task_space::solve::<M, T, K, NC, NA, NP, R>(&at, &guess, params, options)?;
+            let differential = (fk.status == FkStatus::Converged && !changed(fk.branch, mode))
+                .then(|| {
+                    fk.differential(M::SPACE, &M::CLOSURE, None, None, T::zero())
+                        .ok()
+                })
+                .flatten();
+            match differential {
+                Some(_) if t >= T::one() => return Ok(Some(fk)),
+                Some(d) => {
+                    (done, pose, jacobian, mode) = (t, fk.pose, d.jacobian, fk.branch);
+                    step += step;
+                }
+                None => step *= nalgebra::convert::<f64, T>(0.5),
+            }
+        }
+        Ok(None)
+    }
+}
+
+/// The answer of [`PoseTracker::in_steps`], if it reached the end.
+type Stepped<T, P, const K: usize, const NA: usize> =
+    Result<Option<TaskSpaceFk<T, P, K, NA>>, KinematicsError<T>>;
+
+/// Whether the sign of `det J_inv` is another than `branch` (`0`, unknown,
+/// is no other).
+fn changed(now: i8, branch: i8) -> bool {
+    now != 0 && branch != 0 && now != branch
+}
