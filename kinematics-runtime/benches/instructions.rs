@@ -163,7 +163,7 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
     let opts = FkOptions::default();
     match name {
         "3rpr/fk_warm" | "3rpr/fk_jc_jdot" | "3rpr/cycle" | "3rpr/tracker" | "3rpr/legs"
-        | "3rpr/step" | "3rpr/pose_fk" | "3rpr/pose_cycle" => {
+        | "3rpr/step" | "3rpr/pose_fk" | "3rpr/pose_cycle" | "3rpr/pose_tracker" => {
             let params = rpr_params();
             let seed = SVector::<f64, 9>::from_column_slice(&[
                 0.7, 1.9, -0.4, 2.6, 3.0, -2.3, -1.4, 1.6, 1.7,
@@ -207,6 +207,9 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             let Ok(mut tracker) = ThreeRpr::tracker(&last, &q_c, &params, &opts) else {
                 return false;
             };
+            let Ok(mut pose_tracker) = ThreeRpr::pose_tracker(&last, &here, &params, &opts) else {
+                return false;
+            };
             // The rest of a control step after N1: the clamp and N2, to a
             // reference 2 mm and 1 mrad away.
             let reference = kinematics_runtime::control::Reference {
@@ -238,6 +241,10 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                         // every cycle the same move from the last answer.
                         let s = if i % 2 == 0 { &state } else { &last };
                         black_box(tracker.step(black_box(s), &params, &opts)).ok();
+                    }
+                    "3rpr/pose_tracker" => {
+                        let s = if i % 2 == 0 { &state } else { &last };
+                        black_box(pose_tracker.step(black_box(s), &params, &opts)).ok();
                     }
                     "3rpr/cycle" => {
                         black_box(ThreeRpr::forward_block_warm(
@@ -313,7 +320,7 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
         }
         "stewart/fk_warm" | "stewart/fk_jc_jdot" | "stewart/cycle" | "stewart/tracker"
         | "stewart/legs" | "stewart/ik" | "stewart/ik_report" | "stewart/pose_fk"
-        | "stewart/pose_cycle" => {
+        | "stewart/pose_cycle" | "stewart/pose_tracker" => {
             let params = stewart_params();
             let seed = SVector::<f64, 36>::from_fn(|i, _| if i % 6 == 2 { 1.0 } else { 0.0 });
             let pose =
@@ -368,8 +375,14 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                 return false;
             };
             let here = here.pose;
+            let Ok(mut pose_tracker) = Stewart::pose_tracker(&last, &here, &params, &opts) else {
+                return false;
+            };
             for i in 0..n {
-                if name == "stewart/pose_fk" {
+                if name == "stewart/pose_tracker" {
+                    let s = if i % 2 == 0 { &state } else { &last };
+                    black_box(pose_tracker.step(black_box(s), &params, &opts)).ok();
+                } else if name == "stewart/pose_fk" {
                     black_box(Stewart::forward_kinematics_task_space(
                         black_box(&q_a),
                         &here,
