@@ -15,9 +15,7 @@ mod stewart;
 use common::{Rng, around};
 use kinematics::control::JointState;
 use kinematics::prelude::*;
-use kinematics::{
-    DifferentialOptions, FkOptions, FkStatus, IkOptions, IkStatus, SpatialPose,
-};
+use kinematics::{DifferentialOptions, FkOptions, FkStatus, IkOptions, IkStatus, SpatialPose};
 use nalgebra::SVector;
 
 /// Tracks `jumps` poses in reach drawn by `draw`, each from the last:
@@ -210,7 +208,9 @@ fn a_jumpy_trajectory_of_the_6rus_head_on_the_pose() {
         &FkOptions::default(),
         |rng| around(&home, 0.03, 40.0, rng),
     );
-    eprintln!("6-RUS on the pose, jumps within 3 cm and 40° of home: alone missed {missed} of 1,000");
+    eprintln!(
+        "6-RUS on the pose, jumps within 3 cm and 40° of home: alone missed {missed} of 1,000"
+    );
 }
 
 #[test]
@@ -224,7 +224,9 @@ fn a_jumpy_trajectory_of_the_stewart_platform_on_the_pose() {
         &FkOptions::default(),
         |rng| around(&home, 0.1, 25.0, rng),
     );
-    eprintln!("Stewart on the pose, jumps within 10 cm and 25° of home: alone missed {missed} of 1,000");
+    eprintln!(
+        "Stewart on the pose, jumps within 10 cm and 25° of home: alone missed {missed} of 1,000"
+    );
 }
 
 #[test]

@@ -90,7 +90,12 @@ where
         let (state, _, x) = state_at(t);
         let joints = *tracker.step(&state, params, &options).unwrap();
         let pose = *on_pose.step(&state, params, &options).unwrap();
-        assert_eq!(joints.fk.status, FkStatus::Converged, "{}: t = {t}", M::NAME);
+        assert_eq!(
+            joints.fk.status,
+            FkStatus::Converged,
+            "{}: t = {t}",
+            M::NAME
+        );
         assert_eq!(pose.fk.status, FkStatus::Converged, "{}: t = {t}", M::NAME);
         let (a, b) = (&pose.state, &joints.state);
         worst[0] = worst[0].max(M::pose_error(&a.pose, &b.pose).amax());
@@ -103,7 +108,10 @@ where
         ));
         if NA == K {
             worst[2] = worst[2]
-                .max(gap(&pose.differential.jacobian, &joints.differential.jacobian))
+                .max(gap(
+                    &pose.differential.jacobian,
+                    &joints.differential.jacobian,
+                ))
                 .max(gap(
                     &pose.differential.jacobian_dot,
                     &joints.differential.jacobian_dot,
@@ -119,7 +127,9 @@ where
         let after_pose = M::control_step_after(&reference, &pose, &control).unwrap();
         let after_joints = M::control_step_after(&reference, &joints, &control).unwrap();
         let (p, j) = (&after_pose.correction, &after_joints.correction);
-        worst[3] = worst[3].max(gap(&p.dq, &j.dq)).max(gap(&p.dq_dot, &j.dq_dot));
+        worst[3] = worst[3]
+            .max(gap(&p.dq, &j.dq))
+            .max(gap(&p.dq_dot, &j.dq_dot));
         if NA == K {
             // (With redundant actuators N2's J̇_c Δq̇_a differs: on
             // admissible rates each method's J̇_c is that of another left
@@ -163,7 +173,11 @@ fn admissible_acceleration<P, const K: usize, const NA: usize>(
 /// The pose of `pose(u)` for `u` swinging about the middle of its range,
 /// each component at its own phase.
 fn swing<P, const U: usize>(pose: impl Fn([f64; U]) -> P, reach: f64) -> impl Fn(f64) -> P {
-    move |t| pose(core::array::from_fn(|i| 0.5 + reach * (6.0 * t + i as f64).sin()))
+    move |t| {
+        pose(core::array::from_fn(|i| {
+            0.5 + reach * (6.0 * t + i as f64).sin()
+        }))
+    }
 }
 
 #[test]
@@ -211,8 +225,13 @@ fn a_mechanism_with_a_leg_it_does_not_fit_has_no_pose_tracker() {
         q_dot: SVector::zeros(),
         q_ddot: SVector::zeros(),
     };
-    let err = ThreePrs::pose_tracker(&state, &Default::default(), &params(), &FkOptions::default())
-        .unwrap_err();
+    let err = ThreePrs::pose_tracker(
+        &state,
+        &Default::default(),
+        &params(),
+        &FkOptions::default(),
+    )
+    .unwrap_err();
     assert_eq!(
         err,
         KinematicsError::NotTaskSpace {

@@ -318,9 +318,16 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             }
             true
         }
-        "stewart/fk_warm" | "stewart/fk_jc_jdot" | "stewart/cycle" | "stewart/tracker"
-        | "stewart/legs" | "stewart/ik" | "stewart/ik_report" | "stewart/pose_fk"
-        | "stewart/pose_cycle" | "stewart/pose_tracker" => {
+        "stewart/fk_warm"
+        | "stewart/fk_jc_jdot"
+        | "stewart/cycle"
+        | "stewart/tracker"
+        | "stewart/legs"
+        | "stewart/ik"
+        | "stewart/ik_report"
+        | "stewart/pose_fk"
+        | "stewart/pose_cycle"
+        | "stewart/pose_tracker" => {
             let params = stewart_params();
             let seed = SVector::<f64, 36>::from_fn(|i, _| if i % 6 == 2 { 1.0 } else { 0.0 });
             let pose =
