@@ -23,7 +23,7 @@
 //! | `mechanism` | the [`Mechanism`] description, the loop closure, `J_c` and `J̇_c`, the singularity report |
 //! | `solve` | forward kinematics (Newton on the closure) and inverse kinematics |
 //! | `closed_loop` | [`Kinematics`], the solvers on every mechanism |
-//! | [`control`] | N1 and its [`Tracker`], N2, the clamp, the control step: [`Control`] |
+//! | [`control`] | N1 and its [`Tracker`] (and [`PoseTracker`], on the pose), N2, the clamp, the control step: [`Control`] |
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 #![cfg_attr(
@@ -42,7 +42,7 @@ mod pose;
 mod solve;
 
 pub use closed_loop::Kinematics;
-pub use control::{Control, Tracker};
+pub use control::{Control, PoseTracker, Tracker};
 pub use error::{Input, KinematicsError};
 pub use leg::closed_form;
 pub use leg::{
