@@ -122,6 +122,43 @@ fn tracked(
 }
 
 #[no_panic]
+fn tracked_on_pose(
+    state: &ThreeRprJointState<f64>,
+    guess: &PlanarPose<f64>,
+    reference: &ThreeRprReference<f64>,
+    p: &ThreeRprParams<f64>,
+    options: &ThreeRprControlOptions<f64>,
+) -> f64 {
+    // N1 on the pose started, stepped, N2 after it, and the joints there.
+    let Ok(mut tracker) = ThreeRpr::pose_tracker(state, guess, p, &options.fk) else {
+        return f64::NAN;
+    };
+    let n2 = match tracker.step(state, p, &options.fk) {
+        Ok(forward) => ThreeRpr::control_step_after(reference, forward, options)
+            .map_or(f64::NAN, |s| s.unclamped_norm),
+        Err(_) => f64::NAN,
+    };
+    n2 + tracker
+        .joints(p, &options.fk)
+        .map_or(f64::NAN, |fk| fk.q_c.sum())
+}
+
+#[no_panic]
+fn redundant_on_pose(
+    reference: &FourRrrReference<f64>,
+    state: &JointState<f64, 4>,
+    guess: &PlanarPose<f64>,
+    p: &FourRrrParams<f64>,
+    options: &FourRrrControlOptions<f64>,
+) -> f64 {
+    let Ok(tracker) = FourRrr::pose_tracker(state, guess, p, &options.fk) else {
+        return f64::NAN;
+    };
+    FourRrr::control_step_after(reference, tracker.block(), options)
+        .map_or(f64::NAN, |s| s.correction.dq_ddot.sum())
+}
+
+#[no_panic]
 fn redundant_forward(q_a: &Vector4<f64>, q_p: &SVector<f64, 8>, p: &FourRrrParams<f64>) -> f64 {
     FourRrr::forward_kinematics(q_a, q_p, p, &FkOptions::default())
         .map_or(f64::NAN, |fk| fk.residual)
@@ -200,9 +237,10 @@ fn main() {
         redundant_forward(&q, &SVector::repeat(n), &p)
             + redundant_statics(&q_c, &q, &p)
             + redundant_step(&reference, &state, &q_c, &p, &options)
+            + redundant_on_pose(&reference, &state, &target, &p, &options)
     };
     println!(
-        "{} {} {} {} {} {} {} {} {} {} {} {redundant}",
+        "{} {} {} {} {} {} {} {} {} {} {} {} {redundant}",
         from_pose(&q, &target, &p),
         tracking(&q, &q_c, &p),
         leg(&q, &p.0),
@@ -213,6 +251,7 @@ fn main() {
         step(&reference, &state, &q_c, &p, &options),
         cycle(&state, &q_c, &p, &options.fk),
         tracked(&state, &q_c, &reference, &p, &options),
+        tracked_on_pose(&state, &target, &reference, &p, &options),
         <Rpr as Leg<_, _>>::N_ACTIVE,
     );
 }

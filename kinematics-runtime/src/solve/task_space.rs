@@ -143,19 +143,20 @@ where
 {
     M::actuators_at(pose, q_a, inverses, actuators);
     let mut g = SVector::<T, NA>::zeros();
-    let mut j = SMatrix::<T, NA, K>::zeros();
-    for (i, (a, &q)) in actuators.iter().zip(q_a.iter()).enumerate() {
+    // J_inv by its columns' transposes, its rows.
+    let mut rows = SMatrix::<T, K, NA>::zeros();
+    let each = actuators.iter().zip(q_a.iter());
+    for (((a, &q), g), mut row) in each.zip(g.iter_mut()).zip(rows.column_iter_mut()) {
         let a = a.as_ref()?;
-        g[i] = a.value - q;
-        let row = on_rows(
+        *g = a.value - q;
+        row.copy_from(&on_rows(
             M::SPACE,
             &M::CLOSURE,
             &a.gradient,
             &a.lever.cross(&a.gradient),
-        );
-        j.set_row(i, &row.transpose());
+        ));
     }
-    Some((g, j))
+    Some((g, rows.transpose()))
 }
 
 /// Newton on the pose from `guess` (docs/math.md, "Task-space forward
@@ -330,16 +331,17 @@ impl<T: RealField + Copy, P, const K: usize, const NA: usize> TaskSpaceFk<T, P, 
         // J̇_inv, row by row: q̇_a,i = gᵀ Ṗ with Ṗ = ṗ + ω × r, so its rate
         // is (ġ; ṙ × g + r × ġ) with ġ = H Ṗ and ṙ = ω × r.
         let (v, w) = from_rows(space, closure, &(jacobian * q_a_dot));
-        let mut j_dot = SMatrix::<T, NA, K>::zeros();
-        for (i, a) in self.actuators.iter().enumerate() {
+        let mut rows = SMatrix::<T, K, NA>::zeros();
+        for (a, mut row) in self.actuators.iter().zip(rows.column_iter_mut()) {
             let Some(a) = a else {
                 continue;
             };
             let lever_dot = w.cross(&a.lever);
             let g_dot = a.hessian_times(&(v + lever_dot));
             let angular = lever_dot.cross(&a.gradient) + a.lever.cross(&g_dot);
-            j_dot.set_row(i, &on_rows(space, closure, &g_dot, &angular).transpose());
+            row.copy_from(&on_rows(space, closure, &g_dot, &angular));
         }
+        let j_dot = rows.transpose();
         out.jacobian_dot = -(jacobian * j_dot * jacobian);
         if NA > K {
             // d(A⁺) = −A⁺ Ȧ A⁺ + (AᵀA)⁻¹ Ȧᵀ (I − A A⁺) for A of full column rank.
