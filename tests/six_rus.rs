@@ -129,14 +129,15 @@ fn forward_kinematics_from_a_pose_guess() {
             }
         }
     }
-    // Measured: 115 of the 10,000 (47 from a guess in reach), 12% before
-    // the legs' closed forms and the continuation.
+    // Measured: 68 of the 10,000, none from a guess in reach (forward
+    // kinematics on the pose first; 115 and 47 on the passive joints
+    // alone, 12% before the legs' closed forms and the continuation).
     eprintln!(
         "6-RUS from a pose 15° off: {missed} of {tried} missed, {missed_in_reach} from a guess in reach"
     );
     assert!(missed * 50 <= tried, "{missed} of {tried}");
     assert!(
-        missed_in_reach * 100 <= tried,
+        missed_in_reach * 1000 <= tried,
         "{missed_in_reach} of {tried}"
     );
 }

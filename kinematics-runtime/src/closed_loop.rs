@@ -183,8 +183,10 @@ pub trait Kinematics<
         options: &FkOptions<T>,
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         let guess = Self::predict_passive(q_a, previous_q_c, dqp_dqa);
-        let fk = Self::forward_kinematics(q_a, &guess, params, options)?;
+        let mut fk = Self::forward_kinematics(q_a, &guess, params, options)?;
         if fk.status.closed() {
+            // A passive revolute joint on its turn nearest the last answer.
+            Self::unwind(&mut fk.q_c, previous_q_c);
             return Ok(fk);
         }
         Self::in_steps(fk, previous_q_c, q_a, params, options)

@@ -125,6 +125,10 @@ where
                 fk.status = FkStatus::AssemblyModeChanged;
             }
         }
+        // A passive revolute joint on its turn nearest the last answer
+        // (the closure held is periodic in it).
+        M::unwind(&mut self.newton.q_c, &previous.q_c);
+        fk.q_c = self.newton.q_c;
         let differential = self.newton.differential(state, params, options)?;
         // Field by field, not built and then moved in: the block is large.
         self.block.state = operational(

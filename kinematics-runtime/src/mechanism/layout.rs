@@ -11,6 +11,7 @@ use crate::closed_form::Actuator;
 use crate::error::{Input, KinematicsError, all_finite};
 use crate::leg::{Branch, IkOptions, Joint, JointKind, JointTrig, LegConditioning, LegsIk, select};
 use crate::linalg::{BlockColumns, BlockQr, Conditioning, gated_sigma_min};
+use crate::pose::wrap_angle;
 
 /// The functions `mechanism!` writes for each mechanism: each evaluates
 /// every leg at its joints of `q_c`, in place, so that the algorithms
@@ -165,14 +166,49 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
     /// The warm start of forward kinematics from a previous answer
     /// `previous_q_c` and its `∂q_p/∂q_a`: the first-order predictor
     /// `q_p + (∂q_p/∂q_a)(q_a − q_a,previous)` of the passive joints at
-    /// `q_a`.
+    /// `q_a`, a revolute joint's move taken within half a turn (a longer
+    /// one is the same angle, and past what a first-order prediction means).
     #[inline]
     fn predict_passive<T: RealField + Copy>(
         q_a: &SVector<T, NA>,
         previous_q_c: &SVector<T, NC>,
         dqp_dqa: &SMatrix<T, NP, NA>,
     ) -> SVector<T, NP> {
-        select(previous_q_c, &Self::PASSIVE) + dqp_dqa * (q_a - select(previous_q_c, &Self::ACTIVE))
+        let mut moves = dqp_dqa * (q_a - select(previous_q_c, &Self::ACTIVE));
+        Self::within_half_turns(&mut moves);
+        select(previous_q_c, &Self::PASSIVE) + moves
+    }
+
+    /// Each passive revolute joint of `q_c` taken to its turn nearest its
+    /// value in `reference` (within `π` of it): the same configuration, and
+    /// never a joint wound up by whole turns. A joint already within half
+    /// a turn stays bit for bit.
+    #[inline]
+    fn unwind<T: RealField + Copy>(q_c: &mut SVector<T, NC>, reference: &SVector<T, NC>) {
+        let pi = T::pi();
+        for &at in Self::PASSIVE.iter() {
+            // The distance first: the joint's kind is looked up only for
+            // the rare one that moved more than half a turn.
+            if let (Some(q), Some(&r)) = (q_c.get_mut(at), reference.get(at))
+                && (*q - r).abs() > pi
+                && Self::REVOLUTE.get(at).copied().unwrap_or(false)
+            {
+                *q = r + wrap_angle(*q - r);
+            }
+        }
+    }
+
+    /// Each revolute joint's move of the passive joints `moves` taken
+    /// within half a turn (`(−π, π]`); a move already within it stays bit
+    /// for bit.
+    #[inline]
+    fn within_half_turns<T: RealField + Copy>(moves: &mut SVector<T, NP>) {
+        let pi = T::pi();
+        for (m, &at) in moves.iter_mut().zip(Self::PASSIVE.iter()) {
+            if m.abs() > pi && Self::REVOLUTE.get(at).copied().unwrap_or(false) {
+                *m = wrap_angle(*m);
+            }
+        }
     }
 
     /// `Ok` when every value the legs computed, `values`, is finite; else

@@ -248,13 +248,19 @@ where
             let mut q_p = select(&last, &M::PASSIVE);
             if last_t > before_t {
                 let slope = (t - last_t) / (last_t - before_t);
-                q_p += (q_p - select(&before, &M::PASSIVE)) * slope;
+                let mut moved = q_p - select(&before, &M::PASSIVE);
+                M::within_half_turns(&mut moved);
+                q_p += moved * slope;
             }
             self.start(M::compose_joints(&at, &q_p), params);
             let offset = r_0 * (T::one() - t);
-            let fk = self.run_to(params, options, (t < T::one()).then_some(&offset))?;
+            let mut fk = self.run_to(params, options, (t < T::one()).then_some(&offset))?;
             if fk.status.closed() && !fk.changed_mode_from(mode) {
                 if t >= T::one() {
+                    // Each passive revolute joint on its turn nearest where
+                    // the path started, however the steps turned it.
+                    M::unwind(&mut self.q_c, &from);
+                    fk.q_c = self.q_c;
                     return Ok(Some(fk));
                 }
                 (before, before_t) = (last, last_t);
@@ -289,6 +295,7 @@ where
             Some(o) => closure.residual - o,
             None => closure.residual,
         };
+        let start = self.q_c;
         let mut iterations = 0;
         let mut norm = left(&self.closure).norm();
         let status = loop {
@@ -339,6 +346,10 @@ where
             }
             norm = moved;
         };
+        // However far Newton turned a passive revolute joint, on its turn
+        // nearest the start (the closure and sines and cosines held are
+        // periodic in it; the next move takes fresh ones past a turn).
+        M::unwind(&mut self.q_c, &start);
         // Singular only if σ_min(B_p) < threshold; the QR diagonal bounds
         // σ_min from above, so the SVD is needed only when that bound is small.
         let c = &self.closure;
