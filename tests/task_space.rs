@@ -201,3 +201,58 @@ fn mechanisms_with_a_leg_it_does_not_fit_say_so() {
     );
     assert!(err.to_string().contains("`ThreePrs` has a leg"), "{err}");
 }
+
+#[test]
+fn a_crank_is_taken_with_its_elbow_in_the_declared_mode() {
+    // An R-R-R arm reaches a point with its shoulder at two angles, the
+    // elbow bent either way; the elbow is declared `branch(positive)`.
+    // Whatever the seed, the actuator is the shoulder angle of that mode
+    // (the one the closed-form inverse kinematics takes), not the nearer.
+    use four_rrr::three_rrr::{Rrr, RrrParams};
+    let params = RrrParams {
+        bx: 1.0,
+        by: 0.0,
+        px: 0.2,
+        py: 0.0,
+    };
+    let inverse = Rrr::leg_inverse(&params).expect("a closed form");
+    let free = Rrr::JOINTS.map(|j| kinematics::Joint { branch: None, ..j });
+    let mut rng = Rng::new(94);
+    let mut other = 0;
+    for _ in 0..1_000 {
+        let target = PlanarPose::new(
+            rng.uniform(0.2, 1.4),
+            rng.uniform(-0.6, 0.6),
+            rng.uniform(-1.0, 1.0),
+        );
+        let (p, r) = kinematics::closed_form::planar_frame(&target);
+        let Some(q) =
+            kinematics::closed_form::inverse::<Rrr, f64, 3, 3>(&target, &SVector::zeros(), &params)
+        else {
+            continue;
+        };
+        let wrapped = kinematics::wrap_angle::<f64>;
+        for k in 0..8 {
+            let seed = -3.0 + 0.75 * k as f64;
+            let moded = inverse
+                .actuator(&p, &r, &Rrr::JOINTS, seed)
+                .expect("in reach");
+            assert!(
+                wrapped(moded.value - q[0]).abs() < 1e-9,
+                "{target:?} from {seed}: {} against {}",
+                moded.value,
+                q[0]
+            );
+            // Without the mode, the nearer of the two: sometimes the other.
+            let nearer = inverse.actuator(&p, &r, &free, seed).expect("in reach");
+            assert!(
+                wrapped(nearer.value - seed).abs() <= wrapped(moded.value - seed).abs() + 1e-12
+            );
+            if wrapped(nearer.value - moded.value).abs() > 1e-6 {
+                other += 1;
+            }
+        }
+    }
+    // The seeds do reach the other mode's angle first, often.
+    assert!(other > 1_000, "{other}");
+}

@@ -183,13 +183,15 @@ pub trait Kinematics<
         options: &FkOptions<T>,
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         let guess = Self::predict_passive(q_a, previous_q_c, dqp_dqa);
-        let mut fk = Self::forward_kinematics(q_a, &guess, params, options)?;
-        if fk.status.closed() {
-            // A passive revolute joint on its turn nearest the last answer.
-            Self::unwind(&mut fk.q_c, previous_q_c);
-            return Ok(fk);
-        }
-        Self::in_steps(fk, previous_q_c, q_a, params, options)
+        let fk = Self::forward_kinematics(q_a, &guess, params, options)?;
+        let mut fk = if fk.status.closed() {
+            fk
+        } else {
+            Self::in_steps(fk, previous_q_c, q_a, params, options)?
+        };
+        // A passive revolute joint on its turn nearest the last answer.
+        Self::unwind(&mut fk.q_c, previous_q_c);
+        Ok(fk)
     }
 
     /// A jump too far for Newton from the prediction, taken in steps from
@@ -235,6 +237,7 @@ pub trait Kinematics<
         if fk.status == FkStatus::Converged && fk.changed_mode_from(previous.branch) {
             fk.status = FkStatus::AssemblyModeChanged;
         }
+        Self::unwind(&mut fk.q_c, &previous.q_c);
         Ok(fk)
     }
 

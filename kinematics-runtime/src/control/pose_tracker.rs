@@ -191,7 +191,7 @@ where
         q_a: &SVector<T, NA>,
         params: &M::Params<T>,
         options: &FkOptions<T>,
-    ) -> Stepped<T, M::Pose<T>, K, NA> {
+    ) -> task_space::Maybe<T, M::Pose<T>, K, NA> {
         let from = self.q_a;
         let (mut pose, mut jacobian) = (self.block.state.pose, self.block.differential.jacobian);
         let (mut done, mut step) = (T::zero(), nalgebra::convert::<f64, T>(0.25));
@@ -220,10 +220,6 @@ where
         Ok(None)
     }
 }
-
-/// The answer of [`PoseTracker::in_steps`], if it reached the end.
-type Stepped<T, P, const K: usize, const NA: usize> =
-    Result<Option<TaskSpaceFk<T, P, K, NA>>, KinematicsError<T>>;
 
 /// Whether the sign of `det J_inv` is another than `branch` (`0`, unknown,
 /// is no other).

@@ -159,6 +159,40 @@ where
     Some((g, rows.transpose()))
 }
 
+/// [`evaluate`] with the actuator `left_out`'s row of `g` and `J_inv`
+/// zero.
+#[inline(always)]
+fn evaluate_but<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    pose: &M::Pose<T>,
+    q_a: &SVector<T, NA>,
+    inverses: &M::LegInverses<T>,
+    actuators: &mut [Option<Actuator<T>>; NA],
+    left_out: Option<usize>,
+) -> Option<(SVector<T, NA>, SMatrix<T, NA, K>)>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    let (mut g, mut j) = evaluate::<M, T, K, NC, NA, NP, R>(pose, q_a, inverses, actuators)?;
+    if let Some(i) = left_out {
+        for (r, (g, mut row)) in g.iter_mut().zip(j.row_iter_mut()).enumerate() {
+            if r == i {
+                *g = T::zero();
+                row.fill(T::zero());
+            }
+        }
+    }
+    Some((g, j))
+}
+
 /// Newton on the pose from `guess` (docs/math.md, "Task-space forward
 /// kinematics").
 pub(crate) fn solve<
@@ -183,10 +217,100 @@ where
         return Err(KinematicsError::NotTaskSpace { mechanism: M::NAME });
     }
     let inverses = M::leg_inverses(params);
+    let fk = solve_from::<M, T, K, NC, NA, NP, R>(q_a, guess, params, &inverses, None, options)?;
+    if NA > K && fk.status == FkStatus::Inconsistent {
+        return Ok(
+            without_one::<M, T, K, NC, NA, NP, R>(q_a, guess, params, &inverses, options)?
+                .unwrap_or(fk),
+        );
+    }
+    Ok(fk)
+}
+
+/// An answer on the pose, if one was found.
+pub(crate) type Maybe<T, P, const K: usize, const NA: usize> =
+    Result<Option<TaskSpaceFk<T, P, K, NA>>, KinematicsError<T>>;
+
+/// Redundant actuators that Gauss-Newton leaves `Inconsistent`: each
+/// actuator left out in turn, Newton on the others (square) from `guess`,
+/// then Gauss-Newton on all from there. A least-squares minimum of `‖g‖`
+/// that is not zero may be a local one, where the actuators do agree
+/// elsewhere; the first answer that closes on all of them, or `None`.
+#[cold]
+#[inline(never)]
+fn without_one<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    q_a: &SVector<T, NA>,
+    guess: &M::Pose<T>,
+    params: &M::Params<T>,
+    inverses: &M::LegInverses<T>,
+    options: &FkOptions<T>,
+) -> Maybe<T, M::Pose<T>, K, NA>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    for left_out in 0..NA {
+        let fewer = solve_from::<M, T, K, NC, NA, NP, R>(
+            q_a,
+            guess,
+            params,
+            inverses,
+            Some(left_out),
+            options,
+        )?;
+        if fewer.status != FkStatus::Converged {
+            continue;
+        }
+        let all = solve_from::<M, T, K, NC, NA, NP, R>(
+            q_a,
+            &fewer.pose,
+            params,
+            inverses,
+            None,
+            options,
+        )?;
+        if all.status == FkStatus::Converged {
+            return Ok(Some(all));
+        }
+    }
+    Ok(None)
+}
+
+/// Newton (Gauss-Newton) on the pose from `guess` with the legs' closed
+/// forms `inverses`, on every actuator but `left_out`.
+#[inline(always)]
+fn solve_from<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    q_a: &SVector<T, NA>,
+    guess: &M::Pose<T>,
+    params: &M::Params<T>,
+    inverses: &M::LegInverses<T>,
+    left_out: Option<usize>,
+    options: &FkOptions<T>,
+) -> Result<TaskSpaceFk<T, M::Pose<T>, K, NA>, KinematicsError<T>>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
     let mut actuators = [None; NA];
     let mut pose = *guess;
     let Some((mut g, mut j)) =
-        evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, &inverses, &mut actuators)
+        evaluate_but::<M, T, K, NC, NA, NP, R>(&pose, q_a, inverses, &mut actuators, left_out)
     else {
         M::check_kinematics(q_a.as_slice(), params)?;
         let unreached = T::one() / T::zero();
@@ -234,7 +358,13 @@ where
         let mut halvings = 0;
         let moved = loop {
             let next = M::closure_moved(&pose, &(-step));
-            let at = evaluate::<M, T, K, NC, NA, NP, R>(&next, q_a, &inverses, &mut actuators);
+            let at = evaluate_but::<M, T, K, NC, NA, NP, R>(
+                &next,
+                q_a,
+                inverses,
+                &mut actuators,
+                left_out,
+            );
             match at {
                 Some((g2, j2)) if g2.norm() <= norm || halvings >= 4 => break Some((next, g2, j2)),
                 _ if halvings >= 10 => break None,
@@ -246,7 +376,7 @@ where
         let Some((next, g2, j2)) = moved else {
             // Out of reach every way it was tried: the last pose in reach
             // is the answer, and its actuators are those at it.
-            evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, &inverses, &mut actuators);
+            evaluate_but::<M, T, K, NC, NA, NP, R>(&pose, q_a, inverses, &mut actuators, left_out);
             break FkStatus::DidNotConverge;
         };
         (pose, g, j) = (next, g2, j2);

@@ -22,8 +22,8 @@
 use nalgebra::{Matrix3, RealField, SVector, Vector3};
 
 use super::{
-    Angle, Lead, LegInverse, Placement, Solves, Wrist, in_declared_mode, length, slide_to_distance,
-    turn_to_distance,
+    Angle, Group, Lead, LegInverse, Placement, Solves, Wrist, in_declared_mode, length,
+    slide_to_distance, turn_to_distance,
 };
 use crate::leg::Joint;
 use crate::mechanism::LegSlot;
@@ -78,17 +78,20 @@ impl<T: RealField + Copy> LegInverse<T> {
     }
 
     /// The [`distance_joint`](LegInverse::distance_joint) for the end frame
-    /// at (`position`, `rotation`): of its two values, the one in `joint`'s
-    /// working mode, then the one nearest `seed`. `None` out of reach, or
-    /// where the distance does not fix it (a straight elbow, a Type I
-    /// singularity of the leg).
+    /// at (`position`, `rotation`), `joints` the leg's (as the mechanism has
+    /// them, working modes included): of its two values, the one in its
+    /// working mode and, for a swing, with the group's joints in theirs
+    /// (the elbow of an R-R-R arm, the lift of a Delta's), then the one
+    /// nearest `seed`. `None` out of reach, or where the distance does not
+    /// fix it (a straight elbow, a Type I singularity of the leg).
     pub fn actuator(
         &self,
         position: &Vector3<T>,
         rotation: &Matrix3<T>,
-        joint: &Joint,
+        joints: &[Joint],
         seed: T,
     ) -> Option<Actuator<T>> {
+        let joint = joints.get(self.distance_joint())?;
         let point = match self.wrist {
             Wrist::None => *position,
             _ => position - rotation * (self.end.rotation.transpose() * self.end.translation),
@@ -99,13 +102,30 @@ impl<T: RealField + Copy> LegInverse<T> {
         // v, C(v), C'(v), C''(v), D(v), D'(v) (D'' is zero in all three).
         let (value, c, c1, c2, d, d1) = match &self.placement {
             Placement::Swing {
-                lead, offset, rod, ..
+                lead,
+                offset,
+                group,
+                rod,
             } => {
                 let o = &offset.translation;
-                let rod = Vector3::new(rod.translation.norm(), T::zero(), T::zero());
+                // The group's joint that tells the first joint's two values
+                // apart by its declared mode, if it has one (a group of
+                // one: its joint; of two: the second, the first taking
+                // either sign).
+                let telling = joints.get(group.joints).filter(|j| j.branch.is_some());
+                let reach = &rod.translation;
+                let rod = Vector3::new(reach.norm(), T::zero(), T::zero());
                 match lead {
                     Lead::Revolute(k) => {
-                        let a = pick(turn_to_distance(k, o, &u, rod.x), joint, seed)?;
+                        let mut pair = turn_to_distance(k, o, &u, rod.x);
+                        if let Some(j) = telling {
+                            let place = |a: &Angle<T>| {
+                                let r = a.rotation(k);
+                                (r * offset.rotation, r * o)
+                            };
+                            pair = in_group_mode(group, reach, &u, j, pair, place);
+                        }
+                        let a = pick(pair, joint, seed)?;
                         let c = a.rotation(k) * o;
                         let c1 = k.cross(&c);
                         // On the seed's turn, when there is a seed.
@@ -118,7 +138,12 @@ impl<T: RealField + Copy> LegInverse<T> {
                         (angle, c, c1, k.cross(&c1), rod, zero)
                     }
                     Lead::Prismatic(axis) => {
-                        let s = pick_length(slide_to_distance(axis, &(o - u), rod.x), joint, seed)?;
+                        let mut pair = slide_to_distance(axis, &(o - u), rod.x);
+                        if let Some(j) = telling {
+                            let place = |s: &T| (offset.rotation, axis * *s + o);
+                            pair = in_group_mode(group, reach, &u, j, pair, place);
+                        }
+                        let s = pick_length(pair, joint, seed)?;
                         (s, o + axis * s, *axis, zero, rod, zero)
                     }
                 }
@@ -146,6 +171,40 @@ impl<T: RealField + Copy> LegInverse<T> {
             curvature,
             inverse_scale,
         })
+    }
+}
+
+/// Of a swing's first joint's two values, those with which the group's
+/// joint `telling` is in its declared mode, when one is and the other not;
+/// both otherwise. `place` gives, for a value, the frame the group turns in
+/// and where it puts the group's point; `u` is the placed point, `rod` the
+/// group's reach to it. Out of line: only legs with such a mode pay for it.
+#[inline(never)]
+fn in_group_mode<T: RealField + Copy, X: Copy>(
+    group: &Group<T>,
+    rod: &Vector3<T>,
+    u: &Vector3<T>,
+    telling: &Joint,
+    pair: [Option<X>; 2],
+    place: impl Fn(&X) -> (Matrix3<T>, Vector3<T>),
+) -> [Option<X>; 2] {
+    let holds = |x: &X| {
+        let (frame, at) = place(x);
+        let toward = frame.transpose() * (u - at);
+        group.turns(rod, &toward).iter().flatten().any(|angles| {
+            angles
+                .get(group.joints.wrapping_sub(1))
+                .is_some_and(|a| in_declared_mode(telling, a))
+        })
+    };
+    let keep = [
+        pair[0].is_some_and(|x| holds(&x)),
+        pair[1].is_some_and(|x| holds(&x)),
+    ];
+    if keep[0] == keep[1] {
+        pair
+    } else {
+        [pair[0].filter(|_| keep[0]), pair[1].filter(|_| keep[1])]
     }
 }
 
@@ -248,14 +307,14 @@ pub fn leg_actuator<T: RealField + Copy, const NC: usize, const NA: usize>(
     q_a: &SVector<T, NA>,
     out: &mut [Option<Actuator<T>>; NA],
 ) {
-    let (Some(j), Some(inverse)) = (distance, inverse) else {
+    let (Some(_), Some(inverse)) = (distance, inverse) else {
         return;
     };
-    if let (Some(joint), Some(&seed), Some(at)) = (
-        joints.get(slot.joint + j),
+    if let (Some(leg), Some(&seed), Some(at)) = (
+        joints.get(slot.joint..),
         q_a.get(slot.active),
         out.get_mut(slot.active),
     ) {
-        *at = inverse.actuator(position, rotation, joint, seed);
+        *at = inverse.actuator(position, rotation, leg, seed);
     }
 }
