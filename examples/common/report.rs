@@ -65,6 +65,25 @@ pub(crate) fn print_report<
         Err(e) => return println!("  J_c: {e}"),
     };
     print_matrix("J_c", &d.jacobian);
+    if M::TASK_SPACE {
+        // Every actuator a function of the pose alone: forward kinematics
+        // on the pose itself, from the target moved by 0.01 on each row.
+        let guess = M::pose_moved(target, &SVector::<f64, K>::repeat(0.01));
+        let options = FkOptions::default();
+        match M::forward_kinematics_task_space(&ik.q_a, &guess, params, &options).and_then(|on| {
+            let rates = M::task_space_differential(&on, None, &DifferentialOptions::default())?;
+            Ok((on, rates.jacobian))
+        }) {
+            Ok((on, jacobian)) => println!(
+                "  FK on the pose from 0.01 off: {:?} in {} iterations, pose error {:.1e}, J_c as above to {:.1e}",
+                on.status,
+                on.iterations,
+                M::pose_error(target, &on.pose).amax(),
+                (jacobian - d.jacobian).amax()
+            ),
+            Err(e) => println!("  FK on the pose: {e}"),
+        }
+    }
     print_matrix(
         &format!("J̇_c for q̇_a = {:.2?}", q_a_dot.as_slice()),
         &d.jacobian_dot,
