@@ -67,6 +67,10 @@
 //!   [`Mechanism::PASSIVE`](crate::Mechanism::PASSIVE)).
 //! - Revolute joints returned by inverse kinematics are within `π` of their
 //!   seed (or on the turn within their declared travel), never wound up.
+//!   The passive revolute joints forward kinematics returns are within `π`
+//!   of where its Newton solve started, and, warm or tracking (a
+//!   [`Tracker`](crate::Tracker) too), of the last answer's: however far
+//!   the iteration turned them, the same configuration on the nearest turn.
 //!
 //! # Working modes, assembly modes and travel
 //!
