@@ -132,7 +132,16 @@ where
                 fk.status = FkStatus::AssemblyModeChanged;
             }
         }
-        self.block = Self::block_at(fk, state, options)?;
+        let differential = Self::differential_at(&fk, state, options)?;
+        // Field by field, not built and then moved in.
+        self.block.state = operational(
+            fk.pose,
+            &differential.jacobian,
+            &differential.jacobian_dot,
+            state,
+        );
+        self.block.fk = fk;
+        self.block.differential = differential;
         self.q_a = state.q;
         Ok(&self.block)
     }
@@ -154,19 +163,29 @@ where
         M::joints_at_pose(&self.q_a, &self.block.state.pose, params, options)
     }
 
+    /// `J_c`, `J̇_c` and the actuation at the answer `fk`, along `state`.
+    #[inline(always)]
+    fn differential_at(
+        fk: &TaskSpaceFk<T, M::Pose<T>, K, NA>,
+        state: &JointState<T, NA>,
+        options: &FkOptions<T>,
+    ) -> Result<TaskSpaceDifferential<T, K, NA>, KinematicsError<T>> {
+        fk.differential(
+            M::SPACE,
+            &M::CLOSURE,
+            Some(&state.q_dot),
+            Some(&state.q_ddot),
+            options.singular_threshold,
+        )
+    }
+
     /// N1's output from the answer `fk` at `state`.
     fn block_at(
         fk: TaskSpaceFk<T, M::Pose<T>, K, NA>,
         state: &JointState<T, NA>,
         options: &FkOptions<T>,
     ) -> Result<PoseBlock<T, M::Pose<T>, K, NA>, KinematicsError<T>> {
-        let differential = fk.differential(
-            M::SPACE,
-            &M::CLOSURE,
-            Some(&state.q_dot),
-            Some(&state.q_ddot),
-            options.singular_threshold,
-        )?;
+        let differential = Self::differential_at(&fk, state, options)?;
         Ok(PoseBlock {
             state: operational(
                 fk.pose,

@@ -442,7 +442,11 @@ impl<T: RealField + Copy, P, const K: usize, const NA: usize> TaskSpaceFk<T, P, 
         // onto the others. The least-squares answer leaves g in them, and
         // q_a + g agrees. Along q̇_a, P q̈_a = P J̇_inv ẋ is what keeps the
         // loop closed to second order.
-        let forbidden = SMatrix::<T, NA, NA>::identity() - j * jacobian;
+        let forbidden = if NA > K {
+            SMatrix::<T, NA, NA>::identity() - j * jacobian
+        } else {
+            SMatrix::zeros()
+        };
         let redundant = |drift: SVector<T, NA>| Actuation {
             forbidden,
             position_correction: self.gap,
