@@ -471,7 +471,7 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             }
             true
         }
-        "sixrus/gn_step" | "sixrus/fk_warm" | "sixrus/pose_fk" => {
+        "sixrus/gn_step" | "sixrus/fk_warm" | "sixrus/pose_fk" | "sixrus/pose_tracker" => {
             let params = six_rus_params();
             let legs = [params.0, params.1, params.2, params.3, params.4, params.5];
             let pose =
@@ -538,8 +538,25 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                 eprintln!("the Gauss-Newton step is off: {stepped:?} vs {truth:?}");
                 return false;
             }
-            for _ in 0..n {
-                if name == "sixrus/gn_step" {
+            // N1 on the pose, back and forth between the two poses' actuators.
+            let rates = SVector::<f64, 6>::repeat(0.01);
+            let state = JointState {
+                q: q_a,
+                q_dot: rates,
+                q_ddot: rates,
+            };
+            let last = JointState {
+                q: SixRus::active(&q_c),
+                ..state
+            };
+            let Ok(mut pose_tracker) = SixRus::pose_tracker(&last, &here, &params, &opts) else {
+                return false;
+            };
+            for i in 0..n {
+                if name == "sixrus/pose_tracker" {
+                    let s = if i % 2 == 0 { &state } else { &last };
+                    black_box(pose_tracker.step(black_box(s), &params, &opts)).ok();
+                } else if name == "sixrus/gn_step" {
                     black_box(gn_step(black_box(&here), black_box(&q_a)));
                 } else if name == "sixrus/pose_fk" {
                     black_box(SixRus::forward_kinematics_task_space(
