@@ -237,7 +237,6 @@ pub trait Kinematics<
         if fk.status == FkStatus::Converged && fk.changed_mode_from(previous.branch) {
             fk.status = FkStatus::AssemblyModeChanged;
         }
-        Self::unwind(&mut fk.q_c, &previous.q_c);
         Ok(fk)
     }
 

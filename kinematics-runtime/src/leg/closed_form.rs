@@ -661,6 +661,21 @@ fn in_declared_mode<T: RealField + Copy>(joint: &Joint, value: &Angle<T>) -> boo
     })
 }
 
+/// Of two solutions, those that `hold`, when one does and the other not;
+/// both otherwise.
+#[inline(always)]
+fn those_that<X: Copy>(pair: [Option<X>; 2], hold: impl Fn(&X) -> bool) -> [Option<X>; 2] {
+    let keep = [
+        pair[0].is_some_and(|x| hold(&x)),
+        pair[1].is_some_and(|x| hold(&x)),
+    ];
+    if keep[0] == keep[1] {
+        pair
+    } else {
+        [pair[0].filter(|_| keep[0]), pair[1].filter(|_| keep[1])]
+    }
+}
+
 /// The end frame of a planar pose, as a point and rotation in space.
 pub fn planar_frame<T: RealField + Copy>(pose: &PlanarPose<T>) -> (Vector3<T>, Matrix3<T>) {
     let (s, c) = pose.phi.sin_cos();
@@ -738,15 +753,7 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
         pair: [Option<X>; 2],
         value: impl Fn(&X) -> Angle<T>,
     ) -> [Option<X>; 2] {
-        let keep = [
-            pair[0].is_some_and(|x| self.holds(index, &value(&x))),
-            pair[1].is_some_and(|x| self.holds(index, &value(&x))),
-        ];
-        if keep[0] == keep[1] {
-            pair
-        } else {
-            [pair[0].filter(|_| keep[0]), pair[1].filter(|_| keep[1])]
-        }
+        those_that(pair, |x| self.holds(index, &value(x)))
     }
 
     /// The score of `values[from..to]`.

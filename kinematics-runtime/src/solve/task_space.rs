@@ -121,48 +121,10 @@ fn from_rows<T: RealField + Copy, const K: usize>(
 }
 
 /// `g(x) = IK_a(x) − q_a` and `J_inv(x)` at `pose`, the actuators into
-/// `actuators`; `None` when a leg cannot reach it.
+/// `actuators`, with the actuator `left_out`'s row of both zero; `None`
+/// when a leg cannot reach it.
 #[inline(always)]
 fn evaluate<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    pose: &M::Pose<T>,
-    q_a: &SVector<T, NA>,
-    inverses: &M::LegInverses<T>,
-    actuators: &mut [Option<Actuator<T>>; NA],
-) -> Option<(SVector<T, NA>, SMatrix<T, NA, K>)>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    M::actuators_at(pose, q_a, inverses, actuators);
-    let mut g = SVector::<T, NA>::zeros();
-    // J_inv by its columns' transposes, its rows.
-    let mut rows = SMatrix::<T, K, NA>::zeros();
-    let each = actuators.iter().zip(q_a.iter());
-    for (((a, &q), g), mut row) in each.zip(g.iter_mut()).zip(rows.column_iter_mut()) {
-        let a = a.as_ref()?;
-        *g = a.value - q;
-        row.copy_from(&on_rows(
-            M::SPACE,
-            &M::CLOSURE,
-            &a.gradient,
-            &a.lever.cross(&a.gradient),
-        ));
-    }
-    Some((g, rows.transpose()))
-}
-
-/// [`evaluate`] with the actuator `left_out`'s row of `g` and `J_inv`
-/// zero.
-#[inline(always)]
-fn evaluate_but<
     M,
     T,
     const K: usize,
@@ -181,16 +143,26 @@ where
     M: Layout<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
-    let (mut g, mut j) = evaluate::<M, T, K, NC, NA, NP, R>(pose, q_a, inverses, actuators)?;
-    if let Some(i) = left_out {
-        for (r, (g, mut row)) in g.iter_mut().zip(j.row_iter_mut()).enumerate() {
-            if r == i {
-                *g = T::zero();
-                row.fill(T::zero());
-            }
+    M::actuators_at(pose, q_a, inverses, actuators);
+    let mut g = SVector::<T, NA>::zeros();
+    // J_inv by its columns' transposes, its rows.
+    let mut rows = SMatrix::<T, K, NA>::zeros();
+    let each = actuators.iter().zip(q_a.iter());
+    let rows_of = g.iter_mut().zip(rows.column_iter_mut());
+    for (i, ((a, &q), (g, mut row))) in each.zip(rows_of).enumerate() {
+        let a = a.as_ref()?;
+        if left_out == Some(i) {
+            continue;
         }
+        *g = a.value - q;
+        row.copy_from(&on_rows(
+            M::SPACE,
+            &M::CLOSURE,
+            &a.gradient,
+            &a.lever.cross(&a.gradient),
+        ));
     }
-    Some((g, j))
+    Some((g, rows.transpose()))
 }
 
 /// Newton on the pose from `guess` (docs/math.md, "Task-space forward
@@ -310,7 +282,7 @@ where
     let mut actuators = [None; NA];
     let mut pose = *guess;
     let Some((mut g, mut j)) =
-        evaluate_but::<M, T, K, NC, NA, NP, R>(&pose, q_a, inverses, &mut actuators, left_out)
+        evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, inverses, &mut actuators, left_out)
     else {
         M::check_kinematics(q_a.as_slice(), params)?;
         let unreached = T::one() / T::zero();
@@ -358,13 +330,8 @@ where
         let mut halvings = 0;
         let moved = loop {
             let next = M::closure_moved(&pose, &(-step));
-            let at = evaluate_but::<M, T, K, NC, NA, NP, R>(
-                &next,
-                q_a,
-                inverses,
-                &mut actuators,
-                left_out,
-            );
+            let at =
+                evaluate::<M, T, K, NC, NA, NP, R>(&next, q_a, inverses, &mut actuators, left_out);
             match at {
                 Some((g2, j2)) if g2.norm() <= norm || halvings >= 4 => break Some((next, g2, j2)),
                 _ if halvings >= 10 => break None,
@@ -376,7 +343,7 @@ where
         let Some((next, g2, j2)) = moved else {
             // Out of reach every way it was tried: the last pose in reach
             // is the answer, and its actuators are those at it.
-            evaluate_but::<M, T, K, NC, NA, NP, R>(&pose, q_a, inverses, &mut actuators, left_out);
+            evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, inverses, &mut actuators, left_out);
             break FkStatus::DidNotConverge;
         };
         (pose, g, j) = (next, g2, j2);

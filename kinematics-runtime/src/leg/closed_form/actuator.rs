@@ -23,7 +23,7 @@ use nalgebra::{Matrix3, RealField, SVector, Vector3};
 
 use super::{
     Angle, Group, Lead, LegInverse, Placement, Solves, Wrist, in_declared_mode, length,
-    slide_to_distance, turn_to_distance,
+    slide_to_distance, those_that, turn_to_distance,
 };
 use crate::leg::Joint;
 use crate::mechanism::LegSlot;
@@ -175,8 +175,8 @@ impl<T: RealField + Copy> LegInverse<T> {
 }
 
 /// Of a swing's first joint's two values, those with which the group's
-/// joint `telling` is in its declared mode, when one is and the other not;
-/// both otherwise. `place` gives, for a value, the frame the group turns in
+/// joint `telling` is in its declared mode, when one is and the other not
+/// ([`those_that`]). `place` gives, for a value, the frame the group turns in
 /// and where it puts the group's point; `u` is the placed point, `rod` the
 /// group's reach to it. Out of line: only legs with such a mode pay for it.
 #[inline(never)]
@@ -197,15 +197,7 @@ fn in_group_mode<T: RealField + Copy, X: Copy>(
                 .is_some_and(|a| in_declared_mode(telling, a))
         })
     };
-    let keep = [
-        pair[0].is_some_and(|x| holds(&x)),
-        pair[1].is_some_and(|x| holds(&x)),
-    ];
-    if keep[0] == keep[1] {
-        pair
-    } else {
-        [pair[0].filter(|_| keep[0]), pair[1].filter(|_| keep[1])]
-    }
+    those_that(pair, holds)
 }
 
 #[inline(always)]
