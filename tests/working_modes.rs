@@ -321,6 +321,16 @@ fn travel_is_checked_from_both_sides_with_the_numbers() {
         }
         other => panic!("{other:?}"),
     }
+    // The actuators alone say the same, from the pose's closed forms.
+    let alone = TravelThreeRpr::inverse_actuators(
+        &PlanarPose::new(0.9, 1.6, 0.0),
+        &TravelThreeRpr::active(&seed),
+        &params,
+        &IkOptions::default(),
+    )
+    .expect("finite");
+    assert!(alone.at_pose);
+    assert_eq!((alone.status, alone.q_a), (far.status, far.q_a));
     // Close to the first leg's base at the origin: its strut under 0.5.
     let near = TravelThreeRpr::inverse_kinematics(
         &PlanarPose::new(0.3, 0.2, 0.0),

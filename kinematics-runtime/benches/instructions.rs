@@ -325,6 +325,7 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
         | "stewart/legs"
         | "stewart/ik"
         | "stewart/ik_report"
+        | "stewart/ik_actuators"
         | "stewart/pose_fk"
         | "stewart/pose_cycle"
         | "stewart/pose_tracker" => {
@@ -412,6 +413,14 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                         )
                     }))
                     .ok();
+                } else if name == "stewart/ik_actuators" {
+                    black_box(Stewart::inverse_actuators(
+                        black_box(&target),
+                        &Stewart::active(&q_c),
+                        &params,
+                        &IkOptions::default(),
+                    ))
+                    .ok();
                 } else if name == "stewart/ik" || name == "stewart/ik_report" {
                     let options = if name == "stewart/ik" {
                         IkOptions::default()
@@ -471,7 +480,13 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             }
             true
         }
-        "sixrus/gn_step" | "sixrus/fk_warm" | "sixrus/pose_fk" | "sixrus/pose_tracker" => {
+        "sixrus/gn_step"
+        | "sixrus/fk_warm"
+        | "sixrus/pose_fk"
+        | "sixrus/pose_tracker"
+        | "sixrus/ik"
+        | "sixrus/ik_actuators"
+        | "sixrus/cranks_by_hand" => {
             let params = six_rus_params();
             let legs = [params.0, params.1, params.2, params.3, params.4, params.5];
             let pose =
@@ -538,6 +553,51 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                 eprintln!("the Gauss-Newton step is off: {stepped:?} vs {truth:?}");
                 return false;
             }
+            // The cranks by hand, as a product's own IK does it: the platform
+            // joint in the motor frame `u`, the elbow at `(0, r cos θ, r sin θ)`,
+            // so `u_y cos θ + u_z sin θ = (‖u‖² + r² − L²) / 2r`: two roots,
+            // the one nearer the last angle taken.
+            let cranks_by_hand = |x: &SpatialPose<f64>, last: &SVector<f64, 6>| {
+                let mut q = SVector::<f64, 6>::zeros();
+                for j in 0..6 {
+                    let (motor, at) = &frames[j];
+                    let joint =
+                        x.position + x.rotation * Vector3::new(legs[j].px, legs[j].py, legs[j].pz);
+                    let u = motor.inverse() * (joint - at);
+                    let (r, l) = (0.06, 0.30);
+                    let k = (u.norm_squared() + r * r - l * l) / (2.0 * r);
+                    let across = u.y.hypot(u.z);
+                    let (middle, half) = (u.z.atan2(u.y), (k / across).acos());
+                    let near = |a: f64| kinematics::wrap_angle(a - last[j]).abs();
+                    q[j] = if near(middle + half) < near(middle - half) {
+                        middle + half
+                    } else {
+                        middle - half
+                    };
+                }
+                q
+            };
+            let next_pose =
+                SixRus::forward_kinematics(&q_a, &SixRus::passive(&next), &params, &opts)
+                    .map(|fk| fk.pose);
+            let Ok(next_pose) = next_pose else {
+                return false;
+            };
+            let by_hand = cranks_by_hand(&next_pose, &SixRus::active(&q_c));
+            let alone = SixRus::inverse_actuators(
+                &next_pose,
+                &SixRus::active(&q_c),
+                &params,
+                &IkOptions::default(),
+            )
+            .map(|ik| ik.q_a);
+            match alone {
+                Ok(q) if (q - by_hand).amax() < 1e-9 => {}
+                other => {
+                    eprintln!("the cranks by hand are off: {by_hand:?} vs {other:?}");
+                    return false;
+                }
+            }
             // N1 on the pose, back and forth between the two poses' actuators.
             let rates = SVector::<f64, 6>::repeat(0.01);
             let state = JointState {
@@ -556,6 +616,24 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
                 if name == "sixrus/pose_tracker" {
                     let s = if i % 2 == 0 { &state } else { &last };
                     black_box(pose_tracker.step(black_box(s), &params, &opts)).ok();
+                } else if name == "sixrus/ik" {
+                    black_box(SixRus::inverse_kinematics(
+                        black_box(&next_pose),
+                        &q_c,
+                        &params,
+                        &IkOptions::default(),
+                    ))
+                    .ok();
+                } else if name == "sixrus/ik_actuators" {
+                    black_box(SixRus::inverse_actuators(
+                        black_box(&next_pose),
+                        &SixRus::active(&q_c),
+                        &params,
+                        &IkOptions::default(),
+                    ))
+                    .ok();
+                } else if name == "sixrus/cranks_by_hand" {
+                    black_box(cranks_by_hand(black_box(&next_pose), &SixRus::active(&q_c)));
                 } else if name == "sixrus/gn_step" {
                     black_box(gn_step(black_box(&here), black_box(&q_a)));
                 } else if name == "sixrus/pose_fk" {

@@ -4,13 +4,13 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::error::{Input, KinematicsError, all_finite, check_finite};
-use crate::leg::{IkOptions, OutsideLimits, outside_limits, select};
+use crate::leg::{IkOptions, JointKind, OutsideLimits, outside_limits, select, within_turn};
 use crate::linalg::{BlockQr, conditioning};
 use crate::mechanism::{
     Closure, ClosureRates, Differential, DifferentialOptions, Layout, SingularityReport,
 };
 use crate::solve::{
-    FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics, Newton,
+    FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseActuators, InverseKinematics, Newton,
     TaskSpaceDifferential, TaskSpaceFk, task_space,
 };
 
@@ -307,10 +307,71 @@ pub trait Kinematics<
     ) -> Result<InverseKinematics<T, NC, NA>, KinematicsError<T>> {
         Self::check_pose(target, Input::TargetPose)?;
         check_finite(seed.as_slice(), Input::AllJoints)?;
-        let mut q_c = *seed;
-        let legs = Self::solve_each_leg(target, &mut q_c, params, options);
-        Self::check_kinematics(q_c.as_slice(), params)?;
-        let status = match (legs.failed, legs.other_branch, legs.outside) {
+        legs_solved::<Self, T, K, NC, NA, NP, R>(target, *seed, params, options)
+    }
+
+    /// The actuator set points for `target`: the inverse kinematics a
+    /// joint-space controller needs each cycle (docs/math.md, "Inverse
+    /// kinematics for the actuators"). Where the mechanism is
+    /// [`TASK_SPACE`](crate::Mechanism::TASK_SPACE), closed forms are on and
+    /// no singularity report is asked for, each leg's actuator comes from
+    /// its closed form at the pose alone, as forward kinematics on the pose
+    /// evaluates it: in its working mode, else nearest `seed` (a revolute
+    /// one on the seed's turn, or on the turn within its travel), and no
+    /// passive joint is solved for. Otherwise they are the actuators of
+    /// [`inverse_kinematics`](Kinematics::inverse_kinematics), the passive
+    /// joints' seed unknown. The statuses are that method's; where no
+    /// passive joint was solved, `DidNotConverge { leg }` is a target out
+    /// of the leg's reach and only the actuators' modes and travel are
+    /// checked.
+    fn inverse_actuators<T: RealField + Copy>(
+        target: &Self::Pose<T>,
+        seed: &SVector<T, NA>,
+        params: &Self::Params<T>,
+        options: &IkOptions<T>,
+    ) -> Result<InverseActuators<T, NA>, KinematicsError<T>> {
+        Self::check_pose(target, Input::TargetPose)?;
+        check_finite(seed.as_slice(), Input::ActiveJoints)?;
+        if !(Self::TASK_SPACE && options.closed_form && !options.singularity_report) {
+            let unknown = T::zero() / T::zero();
+            let q_c = Self::compose_joints(seed, &SVector::repeat(unknown));
+            let ik = legs_solved::<Self, T, K, NC, NA, NP, R>(target, q_c, params, options)?;
+            return Ok(InverseActuators {
+                status: ik.status,
+                q_a: ik.q_a,
+                at_pose: false,
+            });
+        }
+        let mut actuators = [None; NA];
+        Self::actuators_at(target, seed, &Self::leg_inverses(params), &mut actuators);
+        // One actuator a leg: actuator `i` is leg `i`'s.
+        let mut q_a = *seed;
+        let mut failed = None;
+        for (leg, (a, q)) in actuators.iter().zip(q_a.iter_mut()).enumerate() {
+            match a {
+                Some(a) => *q = a.value,
+                None => failed = failed.or(Some(leg)),
+            }
+        }
+        Self::check_kinematics(q_a.as_slice(), params)?;
+        let mut other_branch = None;
+        let mut outside = None;
+        for (leg, (q, &at)) in q_a.iter_mut().zip(Self::ACTIVE.iter()).enumerate() {
+            let Some(joint) = Self::JOINTS.get(at) else {
+                continue;
+            };
+            if let (Some(limits), JointKind::Revolute) = (joint.limits, joint.kind) {
+                *q = within_turn(*q, limits);
+            }
+            if joint.branch.is_some_and(|b| !b.holds(joint.kind, *q)) {
+                other_branch = other_branch.or(Some((leg, at)));
+            }
+            if let Some(mut o) = outside_limits(core::slice::from_ref(joint), &[*q]) {
+                o.joint = at;
+                outside = outside.or(Some((leg, o)));
+            }
+        }
+        let status = match (failed, other_branch, outside) {
             (Some(leg), _, _) => IkStatus::DidNotConverge { leg },
             (None, Some((leg, joint)), _) => IkStatus::OtherBranch {
                 leg,
@@ -318,19 +379,12 @@ pub trait Kinematics<
                 name: Self::joint_name(joint),
             },
             (None, None, Some((leg, outside))) => IkStatus::OutOfLimits { leg, outside },
-            (None, None, None)
-                if let Some(worst) = legs.worst
-                    && worst.conditioning.sigma_min < options.singular_threshold =>
-            {
-                IkStatus::Singular { leg: worst.leg }
-            }
             (None, None, None) => IkStatus::Converged,
         };
-        Ok(InverseKinematics {
+        Ok(InverseActuators {
             status,
-            q_c,
-            q_a: select(&q_c, &Self::ACTIVE),
-            legs,
+            q_a,
+            at_pose: true,
         })
     }
 
@@ -474,4 +528,50 @@ where
     M::solve_each_leg(pose, &mut q_c, params, &IkOptions::default());
     M::check_kinematics(q_c.as_slice(), params)?;
     Ok(q_c)
+}
+
+/// Each leg solved for `target` from its joints in `q_c`, and the outcome
+/// of the whole.
+fn legs_solved<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    target: &M::Pose<T>,
+    mut q_c: SVector<T, NC>,
+    params: &M::Params<T>,
+    options: &IkOptions<T>,
+) -> Result<InverseKinematics<T, NC, NA>, KinematicsError<T>>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    let legs = M::solve_each_leg(target, &mut q_c, params, options);
+    M::check_kinematics(q_c.as_slice(), params)?;
+    let status = match (legs.failed, legs.other_branch, legs.outside) {
+        (Some(leg), _, _) => IkStatus::DidNotConverge { leg },
+        (None, Some((leg, joint)), _) => IkStatus::OtherBranch {
+            leg,
+            joint,
+            name: M::joint_name(joint),
+        },
+        (None, None, Some((leg, outside))) => IkStatus::OutOfLimits { leg, outside },
+        (None, None, None)
+            if let Some(worst) = legs.worst
+                && worst.conditioning.sigma_min < options.singular_threshold =>
+        {
+            IkStatus::Singular { leg: worst.leg }
+        }
+        (None, None, None) => IkStatus::Converged,
+    };
+    Ok(InverseKinematics {
+        status,
+        q_c,
+        q_a: select(&q_c, &M::ACTIVE),
+        legs,
+    })
 }

@@ -56,8 +56,8 @@ pub use mechanism::{
 };
 pub use pose::{PlanarPose, SpatialPose, TaskPose, log_so3, wrap_angle};
 pub use solve::{
-    FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseKinematics, TaskSpaceDifferential,
-    TaskSpaceFk,
+    FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseActuators, InverseKinematics,
+    TaskSpaceDifferential, TaskSpaceFk,
 };
 
 /// The traits to bring into scope to call everything on legs and

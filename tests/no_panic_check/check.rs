@@ -47,6 +47,13 @@ fn inverse(target: &PlanarPose<f64>, seed: &ThreeRprJoints<f64>, p: &ThreeRprPar
 }
 
 #[no_panic]
+fn actuators(target: &PlanarPose<f64>, seed: &Vector3<f64>, p: &ThreeRprParams<f64>) -> f64 {
+    // Each strut in closed form at the pose, no passive joint solved.
+    ThreeRpr::inverse_actuators(target, seed, p, &IkOptions::default())
+        .map_or(f64::NAN, |ik| ik.q_a.sum())
+}
+
+#[no_panic]
 fn from_pose(q_a: &Vector3<f64>, guess: &PlanarPose<f64>, p: &ThreeRprParams<f64>) -> f64 {
     // The legs' closed forms at the guess, then the closure, and the
     // homotopy where that fails.
@@ -240,13 +247,14 @@ fn main() {
             + redundant_on_pose(&reference, &state, &target, &p, &options)
     };
     println!(
-        "{} {} {} {} {} {} {} {} {} {} {} {} {redundant}",
+        "{} {} {} {} {} {} {} {} {} {} {} {} {} {redundant}",
         from_pose(&q, &target, &p),
         tracking(&q, &q_c, &p),
         leg(&q, &p.0),
         forward(&q, &SVector::repeat(n), &p),
         differential(&q_c, &q, &p),
         inverse(&target, &q_c, &p),
+        actuators(&target, &q, &p),
         margins(&q_c, &p),
         step(&reference, &state, &q_c, &p, &options),
         cycle(&state, &q_c, &p, &options.fk),

@@ -15,10 +15,10 @@ mod ik;
 mod select;
 mod trig;
 
-pub(crate) use ik::outside_limits;
 pub use ik::{
     IkOptions, LegConditioning, LegIk, LegsIk, OutsideLimits, leg_ik, leg_jacobian_conditioning,
 };
+pub(crate) use ik::{outside_limits, within_turn};
 pub use select::{put, slice, slice_trig};
 pub(crate) use select::{select, task_rows};
 pub use trig::JointTrig;

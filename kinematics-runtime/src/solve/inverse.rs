@@ -56,3 +56,21 @@ pub struct InverseKinematics<T, const NC: usize, const NA: usize> {
     /// Per-leg summary.
     pub legs: LegsIk<T>,
 }
+
+/// The answer of inverse kinematics for the actuators alone
+/// ([`Kinematics::inverse_actuators`](crate::Kinematics::inverse_actuators)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InverseActuators<T, const NA: usize> {
+    /// How the solve ended, as for the whole of inverse kinematics; where
+    /// the passive joints were not solved for, only the actuators' working
+    /// modes and travel are checked.
+    pub status: IkStatus<T>,
+    /// The actuator set points.
+    pub q_a: SVector<T, NA>,
+    /// Whether each actuator came from its leg's closed form at the pose
+    /// alone (the mechanism is
+    /// [`TASK_SPACE`](crate::Mechanism::TASK_SPACE), closed forms are on and
+    /// no singularity report is asked for), without the passive joints;
+    /// otherwise from the whole of inverse kinematics.
+    pub at_pose: bool,
+}

@@ -10,5 +10,5 @@ pub(crate) mod task_space;
 
 pub(crate) use forward::Newton;
 pub use forward::{FkOptions, FkStatus, ForwardKinematics};
-pub use inverse::{IkStatus, InverseKinematics};
+pub use inverse::{IkStatus, InverseActuators, InverseKinematics};
 pub use task_space::{TaskSpaceDifferential, TaskSpaceFk};
