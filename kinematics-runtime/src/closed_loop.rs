@@ -343,7 +343,13 @@ pub trait Kinematics<
             });
         }
         let mut actuators = [None; NA];
-        Self::actuators_at(target, seed, &Self::leg_inverses(params), &mut actuators);
+        Self::actuators_at(
+            target,
+            seed,
+            params,
+            &Self::leg_inverses(params),
+            &mut actuators,
+        );
         // One actuator a leg: actuator `i` is leg `i`'s.
         let mut q_a = *seed;
         let mut failed = None;

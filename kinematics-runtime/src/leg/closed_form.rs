@@ -46,7 +46,7 @@ mod actuator;
 
 use nalgebra::{Matrix3, RealField, SVector, Vector3};
 
-pub use actuator::{Actuator, leg_actuator, task_space_leg};
+pub use actuator::{Actuator, leg_actuator, on_seed_turn, pick, pick_length, task_space_leg};
 
 use super::ik::within_turn;
 use super::{Joint, JointKind, Leg, PoseOf};
@@ -223,28 +223,65 @@ pub fn turn_to_distance<T: RealField + Copy>(
     q: &Vector3<T>,
     d: T,
 ) -> [Option<Angle<T>>; 2] {
-    let along = k.dot(&(p - q));
     let (pp, qq) = (p - k * k.dot(p), q - k * k.dot(q));
-    let (np, nq) = (pp.norm(), qq.norm());
-    // What is left of d across the axis, and the cosine of the angle
-    // between Rot p and q that leaves it.
-    let across = d * d - along * along;
-    let eps = T::default_epsilon();
-    if !(np > eps * p.norm() && nq > eps * q.norm()) {
-        return [None, None];
+    let across = Across {
+        along: k.dot(&(p - q)),
+        p_across: pp.norm_squared(),
+        q_across: qq.norm_squared(),
+        p: p.norm_squared(),
+        q: q.norm_squared(),
+        cos: pp.dot(&qq),
+        sin: k.dot(&pp.cross(&qq)),
+    };
+    across.turns_to_distance(d * d)
+}
+
+/// Subproblem 3 ([`turn_to_distance`]) by the dot products it needs, as
+/// `leg!` writes them out for a chain's own axis and offsets: for the axis
+/// `k`, the point `p` and the target `q`, with `p⊥`, `q⊥` their components
+/// across `k`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Across<T> {
+    /// `k·(p − q)`.
+    pub along: T,
+    /// `‖p⊥‖²`.
+    pub p_across: T,
+    /// `‖q⊥‖²`.
+    pub q_across: T,
+    /// `‖p‖²`.
+    pub p: T,
+    /// `‖q‖²`.
+    pub q: T,
+    /// `p⊥·q⊥`.
+    pub cos: T,
+    /// `k·(p⊥ × q⊥)`.
+    pub sin: T,
+}
+
+impl<T: RealField + Copy> Across<T> {
+    /// The rotations that put `p` at distance `√d2` from `q`.
+    pub fn turns_to_distance(&self, d2: T) -> [Option<Angle<T>>; 2] {
+        let (np, nq) = (self.p_across.sqrt(), self.q_across.sqrt());
+        // What is left of d across the axis, and the cosine of the angle
+        // between Rot p and q that leaves it.
+        let across = d2 - self.along * self.along;
+        let eps = T::default_epsilon();
+        if !(np > eps * self.p.sqrt() && nq > eps * self.q.sqrt()) {
+            return [None, None];
+        }
+        let two = nalgebra::convert::<f64, T>(2.0);
+        let c = (np * np + nq * nq - across) / (two * np * nq);
+        let one = T::one();
+        let reached = c.abs() <= one + slack::<T>();
+        if !reached {
+            return [None, None];
+        }
+        let c = c.max(-one).min(one);
+        let s = (one - c * c).sqrt();
+        let base = Angle::of(self.cos, self.sin);
+        let turn = |s: T| Angle::new(base.cos * c - base.sin * s, base.sin * c + base.cos * s);
+        [Some(turn(s)), Some(turn(-s))]
     }
-    let two = nalgebra::convert::<f64, T>(2.0);
-    let c = (np * np + nq * nq - across) / (two * np * nq);
-    let one = T::one();
-    let reached = c.abs() <= one + slack::<T>();
-    if !reached {
-        return [None, None];
-    }
-    let c = c.max(-one).min(one);
-    let s = (one - c * c).sqrt();
-    let base = Angle::of(pp.dot(&qq), k.dot(&pp.cross(&qq)));
-    let turn = |s: T| Angle::new(base.cos * c - base.sin * s, base.sin * c + base.cos * s);
-    [Some(turn(s)), Some(turn(-s))]
 }
 
 /// The rotations `θ₁` about `k1` and `θ₂` about `k2` (unit axes through the
@@ -291,8 +328,13 @@ pub fn slide_to_distance<T: RealField + Copy>(
     d: T,
 ) -> [Option<T>; 2] {
     let along = a.dot(p);
-    let across = p.norm_squared() - along * along;
-    match sqrt_within(d * d - across, d * d + across) {
+    slide_roots(along, p.norm_squared() - along * along, d * d)
+}
+
+/// [`slide_to_distance`] by the products it needs, as `leg!` writes them
+/// out: `along = a·p`, `across = ‖p‖² − along²` and `d2 = d²`.
+pub fn slide_roots<T: RealField + Copy>(along: T, across: T, d2: T) -> [Option<T>; 2] {
+    match sqrt_within(d2 - across, d2 + across) {
         Some(root) => [Some(-along + root), Some(-along - root)],
         None => [None, None],
     }

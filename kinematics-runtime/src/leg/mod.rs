@@ -295,6 +295,27 @@ pub trait Leg<const M: usize, const N: usize> {
         None
     }
 
+    /// The leg's distance joint ([`DISTANCE_JOINT`](Leg::DISTANCE_JOINT))
+    /// for the end frame at (`position`, `rotation`), with its derivatives
+    /// by the placed point: [`LegInverse::actuator`](closed_form::LegInverse::actuator)
+    /// of `inverse`, the leg's [`leg_inverse`](Leg::leg_inverse) at
+    /// `params`. `leg!` writes it out for the chain, its literal constants
+    /// folded (docs/math.md, "Task-space forward kinematics"); it reads
+    /// `inverse` for what takes a sine or cosine of a parameter, and for a
+    /// group's declared mode.
+    #[inline]
+    fn actuator<T: RealField + Copy>(
+        position: &Vector3<T>,
+        rotation: &Matrix3<T>,
+        params: &Self::Params<T>,
+        inverse: &closed_form::LegInverse<T>,
+        joints: &[Joint],
+        seed: T,
+    ) -> Option<closed_form::Actuator<T>> {
+        let _ = params;
+        inverse.actuator(position, rotation, joints, seed)
+    }
+
     /// Offers every solution for `target` in closed form to `choice`
     /// (nothing when the leg has none, or the target is out of reach).
     /// Inverse kinematics takes the best of them before iterating.

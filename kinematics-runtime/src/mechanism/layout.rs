@@ -67,13 +67,16 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
     /// of [`actuators_at`](Layout::actuators_at).
     fn leg_inverses<T: RealField + Copy>(params: &Self::Params<T>) -> Self::LegInverses<T>;
 
-    /// Each leg's actuator at `pose`, the one nearest `q_a` in its working
-    /// mode, with its derivatives ([`Actuator`]), into `out` at its place
+    /// Each leg's actuator at `pose` ([`Leg::actuator`](crate::Leg::actuator),
+    /// with its closed form from `inverses`, built from `params`), the one
+    /// nearest `q_a` in its working mode, with its derivatives
+    /// ([`Actuator`]), into `out` at its place
     /// in `q_a`: `None` there when the pose is out of the leg's reach, or
     /// the leg has no distance joint.
     fn actuators_at<T: RealField + Copy>(
         pose: &Self::Pose<T>,
         q_a: &SVector<T, NA>,
+        params: &Self::Params<T>,
         inverses: &Self::LegInverses<T>,
         out: &mut [Option<Actuator<T>>; NA],
     );

@@ -135,6 +135,7 @@ fn evaluate<
 >(
     pose: &M::Pose<T>,
     q_a: &SVector<T, NA>,
+    params: &M::Params<T>,
     inverses: &M::LegInverses<T>,
     actuators: &mut [Option<Actuator<T>>; NA],
     left_out: Option<usize>,
@@ -143,7 +144,7 @@ where
     M: Layout<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
-    M::actuators_at(pose, q_a, inverses, actuators);
+    M::actuators_at(pose, q_a, params, inverses, actuators);
     let mut g = SVector::<T, NA>::zeros();
     // J_inv by its columns' transposes, its rows.
     let mut rows = SMatrix::<T, K, NA>::zeros();
@@ -282,7 +283,7 @@ where
     let mut actuators = [None; NA];
     let mut pose = *guess;
     let Some((mut g, mut j)) =
-        evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, inverses, &mut actuators, left_out)
+        evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, params, inverses, &mut actuators, left_out)
     else {
         M::check_kinematics(q_a.as_slice(), params)?;
         let unreached = T::one() / T::zero();
@@ -330,8 +331,14 @@ where
         let mut halvings = 0;
         let moved = loop {
             let next = M::closure_moved(&pose, &(-step));
-            let at =
-                evaluate::<M, T, K, NC, NA, NP, R>(&next, q_a, inverses, &mut actuators, left_out);
+            let at = evaluate::<M, T, K, NC, NA, NP, R>(
+                &next,
+                q_a,
+                params,
+                inverses,
+                &mut actuators,
+                left_out,
+            );
             match at {
                 Some((g2, j2)) if g2.norm() <= norm || halvings >= 4 => break Some((next, g2, j2)),
                 _ if halvings >= 10 => break None,
@@ -343,7 +350,14 @@ where
         let Some((next, g2, j2)) = moved else {
             // Out of reach every way it was tried: the last pose in reach
             // is the answer, and its actuators are those at it.
-            evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, inverses, &mut actuators, left_out);
+            evaluate::<M, T, K, NC, NA, NP, R>(
+                &pose,
+                q_a,
+                params,
+                inverses,
+                &mut actuators,
+                left_out,
+            );
             break FkStatus::DidNotConverge;
         };
         (pose, g, j) = (next, g2, j2);

@@ -235,14 +235,14 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
             fn actuators_at<T: #na::RealField + Copy>(
                 pose: &#pose,
                 q_a: &#na::SVector<T, #na_>,
+                params: &#params<T>,
                 inverses: &Self::LegInverses<T>,
                 out: &mut [::core::option::Option<#krate::closed_form::Actuator<T>>; #na_],
             ) {
                 let (position, rotation) = <#krate::#space as #krate::TaskSpace<#m>>::frame(pose);
                 let joints = &<Self as #krate::Mechanism<#sizes>>::JOINTS;
-                #(#krate::closed_form::leg_actuator(
-                    &position, &rotation, #slots, joints, inverses[#idx].as_ref(),
-                    <#legs as #krate::Leg<#m, #leg_n>>::DISTANCE_JOINT, q_a, out,
+                #(#krate::closed_form::leg_actuator::<#legs, T, #m, #leg_n, #nc, #na_>(
+                    &position, &rotation, #slots, joints, &params.#idx, inverses[#idx].as_ref(), q_a, out,
                 );)*
             }
 

@@ -25,7 +25,7 @@ use super::{
     Angle, Group, Lead, LegInverse, Placement, Solves, Wrist, in_declared_mode, length,
     slide_to_distance, those_that, turn_to_distance,
 };
-use crate::leg::Joint;
+use crate::leg::{Joint, Leg};
 use crate::mechanism::LegSlot;
 use crate::pose::wrap_angle;
 
@@ -102,46 +102,28 @@ impl<T: RealField + Copy> LegInverse<T> {
         // v, C(v), C'(v), C''(v), D(v), D'(v) (D'' is zero in all three).
         let (value, c, c1, c2, d, d1) = match &self.placement {
             Placement::Swing {
-                lead,
-                offset,
-                group,
-                rod,
+                lead, offset, rod, ..
             } => {
                 let o = &offset.translation;
                 // The group's joint that tells the first joint's two values
-                // apart by its declared mode, if it has one (a group of
-                // one: its joint; of two: the second, the first taking
-                // either sign).
-                let telling = joints.get(group.joints).filter(|j| j.branch.is_some());
-                let reach = &rod.translation;
-                let rod = Vector3::new(reach.norm(), T::zero(), T::zero());
+                // apart by its declared mode, if it has one.
+                let telling = self.telling(joints);
+                let rod = Vector3::new(rod.translation.norm(), T::zero(), T::zero());
                 match lead {
                     Lead::Revolute(k) => {
                         let mut pair = turn_to_distance(k, o, &u, rod.x);
                         if let Some(j) = telling {
-                            let place = |a: &Angle<T>| {
-                                let r = a.rotation(k);
-                                (r * offset.rotation, r * o)
-                            };
-                            pair = in_group_mode(group, reach, &u, j, pair, place);
+                            pair = self.turns_in_group_mode(&u, j, pair);
                         }
                         let a = pick(pair, joint, seed)?;
                         let c = a.rotation(k) * o;
                         let c1 = k.cross(&c);
-                        // On the seed's turn, when there is a seed.
-                        let exact = a.value();
-                        let angle = if seed.is_finite() {
-                            seed + wrap_angle(exact - seed)
-                        } else {
-                            exact
-                        };
-                        (angle, c, c1, k.cross(&c1), rod, zero)
+                        (on_seed_turn(a, seed), c, c1, k.cross(&c1), rod, zero)
                     }
                     Lead::Prismatic(axis) => {
                         let mut pair = slide_to_distance(axis, &(o - u), rod.x);
                         if let Some(j) = telling {
-                            let place = |s: &T| (offset.rotation, axis * *s + o);
-                            pair = in_group_mode(group, reach, &u, j, pair, place);
+                            pair = self.slides_in_group_mode(&u, j, pair);
                         }
                         let s = pick_length(pair, joint, seed)?;
                         (s, o + axis * s, *axis, zero, rod, zero)
@@ -157,20 +139,117 @@ impl<T: RealField + Copy> LegInverse<T> {
         let to = u - c;
         let m = to.dot(&c1) + d.dot(&d1);
         let inverse_scale = T::one() / m;
-        let gradient = base * (to * inverse_scale);
         // The Hessian is B (I − C' gᵀ − g C'ᵀ + κ m g gᵀ) Bᵀ / m with g in
         // the placement's frame: with g and C' turned to the base frame,
         // B I Bᵀ = I leaves dot products only.
         let curvature = (c1.norm_squared() - to.dot(&c2) - d1.norm_squared()) * inverse_scale;
-        let ok = m != T::zero() && gradient.iter().all(|v| v.is_finite());
-        ok.then(|| Actuator {
+        Actuator::from_parts(
+            value,
+            base * (to * inverse_scale),
+            point - position,
+            base * c1,
+            curvature,
+            inverse_scale,
+        )
+    }
+
+    /// Of a swing's group, the joint that tells its first joint's two
+    /// values apart by its declared mode (in `joints`, the leg's as the
+    /// mechanism has them), if it has one: of a group of one, its joint; of
+    /// two, the second, the first taking either sign with either value.
+    pub fn telling<'j>(&self, joints: &'j [Joint]) -> Option<&'j Joint> {
+        match &self.placement {
+            Placement::Swing { group, .. } => {
+                joints.get(group.joints).filter(|j| j.branch.is_some())
+            }
+            Placement::Slide { .. } => None,
+        }
+    }
+
+    /// Of a swing's first (revolute) joint's two values for the placed
+    /// point `u`, those with the group's joint `telling` in its declared
+    /// mode, when one is and the other not ([`those_that`]).
+    pub fn turns_in_group_mode(
+        &self,
+        u: &Vector3<T>,
+        telling: &Joint,
+        pair: [Option<Angle<T>>; 2],
+    ) -> [Option<Angle<T>>; 2] {
+        match &self.placement {
+            Placement::Swing {
+                lead: Lead::Revolute(k),
+                offset,
+                group,
+                rod,
+            } => {
+                let place = |a: &Angle<T>| {
+                    let r = a.rotation(k);
+                    (r * offset.rotation, r * offset.translation)
+                };
+                in_group_mode(group, &rod.translation, u, telling, pair, place)
+            }
+            _ => pair,
+        }
+    }
+
+    /// [`turns_in_group_mode`](LegInverse::turns_in_group_mode) for a
+    /// swing whose first joint slides.
+    pub fn slides_in_group_mode(
+        &self,
+        u: &Vector3<T>,
+        telling: &Joint,
+        pair: [Option<T>; 2],
+    ) -> [Option<T>; 2] {
+        match &self.placement {
+            Placement::Swing {
+                lead: Lead::Prismatic(axis),
+                offset,
+                group,
+                rod,
+            } => {
+                let place = |s: &T| (offset.rotation, axis * *s + offset.translation);
+                in_group_mode(group, &rod.translation, u, telling, pair, place)
+            }
+            _ => pair,
+        }
+    }
+}
+
+impl<T: RealField + Copy> Actuator<T> {
+    /// The actuator of value `value`, `gradient = ∂v/∂P`, `lever = P − p`,
+    /// `sweep = C'` (both turned to the leg's base frame), `curvature = κ / m`
+    /// and `inverse_scale = 1 / m`; `None` where `m` is zero or the
+    /// gradient is not finite (a straight elbow, a Type I singularity of
+    /// the leg).
+    pub fn from_parts(
+        value: T,
+        gradient: Vector3<T>,
+        lever: Vector3<T>,
+        sweep: Vector3<T>,
+        curvature: T,
+        inverse_scale: T,
+    ) -> Option<Self> {
+        let ok = inverse_scale.is_finite() && gradient.iter().all(|v| v.is_finite());
+        ok.then_some(Actuator {
             value,
             gradient,
-            lever: point - position,
-            sweep: base * c1,
+            lever,
+            sweep,
             curvature,
             inverse_scale,
         })
+    }
+}
+
+/// A revolute joint's value at `angle`, on the turn nearest `seed` when
+/// there is one.
+#[inline(always)]
+pub fn on_seed_turn<T: RealField + Copy>(angle: Angle<T>, seed: T) -> T {
+    let exact = angle.value();
+    if seed.is_finite() {
+        seed + wrap_angle(exact - seed)
+    } else {
+        exact
     }
 }
 
@@ -203,7 +282,7 @@ fn in_group_mode<T: RealField + Copy, X: Copy>(
 #[inline(always)]
 /// Of a revolute joint's two values, the one in `joint`'s working mode,
 /// then the one nearest `seed`.
-fn pick<T: RealField + Copy>(
+pub fn pick<T: RealField + Copy>(
     pair: [Option<Angle<T>>; 2],
     joint: &Joint,
     seed: T,
@@ -218,7 +297,7 @@ fn pick<T: RealField + Copy>(
 #[inline(always)]
 /// Of a prismatic joint's two lengths, the one in `joint`'s working mode,
 /// then the one nearest `seed`.
-fn pick_length<T: RealField + Copy>(pair: [Option<T>; 2], joint: &Joint, seed: T) -> Option<T> {
+pub fn pick_length<T: RealField + Copy>(pair: [Option<T>; 2], joint: &Joint, seed: T) -> Option<T> {
     let distance = |s: &T| {
         let d = (*s - seed).abs();
         if d.is_finite() { d } else { T::zero() }
@@ -282,24 +361,27 @@ pub const fn task_space_leg(
     active == 1
 }
 
-/// The actuator of the leg whose closed form is `inverse` (`None`: it has
-/// none), with `distance` its distance joint, at the end frame
-/// (`position`, `rotation`), into `out` at its place in `q_a` (`slot`),
-/// seeded by `q_a` there; `None` there when it is out of reach. `joints`
-/// are the mechanism's, working modes included.
+/// The actuator of leg `L`, whose closed form at `params` is `inverse`
+/// (`None`: it has none), at the end frame (`position`, `rotation`), into
+/// `out` at its place in `q_a` (`slot`), seeded by `q_a` there; `None`
+/// there when it is out of reach. `joints` are the mechanism's, working
+/// modes included.
 #[allow(clippy::too_many_arguments)]
 #[inline]
-pub fn leg_actuator<T: RealField + Copy, const NC: usize, const NA: usize>(
+pub fn leg_actuator<L, T, const M: usize, const N: usize, const NC: usize, const NA: usize>(
     position: &Vector3<T>,
     rotation: &Matrix3<T>,
     slot: LegSlot,
     joints: &[Joint; NC],
+    params: &L::Params<T>,
     inverse: Option<&LegInverse<T>>,
-    distance: Option<usize>,
     q_a: &SVector<T, NA>,
     out: &mut [Option<Actuator<T>>; NA],
-) {
-    let (Some(_), Some(inverse)) = (distance, inverse) else {
+) where
+    L: Leg<M, N>,
+    T: RealField + Copy,
+{
+    let (Some(_), Some(inverse)) = (L::DISTANCE_JOINT, inverse) else {
         return;
     };
     if let (Some(leg), Some(&seed), Some(at)) = (
@@ -307,6 +389,6 @@ pub fn leg_actuator<T: RealField + Copy, const NC: usize, const NA: usize>(
         q_a.get(slot.active),
         out.get_mut(slot.active),
     ) {
-        *at = inverse.actuator(position, rotation, leg, seed);
+        *at = L::actuator(position, rotation, params, inverse, leg, seed);
     }
 }
