@@ -11,7 +11,7 @@ mod common;
 
 use common::Rng;
 use kinematics::closed_form::{Choice, Solves};
-use kinematics::{Branch, Joint, JointKind, Leg, PoseOf, TaskPose};
+use kinematics::{Branch, Joint, JointKind, Leg, PoseOf, TaskPose, TaskSpace};
 use nalgebra::SVector;
 
 kinematics::leg! {
@@ -229,6 +229,7 @@ fn check<L, const M: usize, const N: usize>(
     let mut rng = Rng::new(seed);
     let mut modes = [0usize; 2];
     let (mut checked, mut skipped) = (0, 0);
+    let (mut actuator_gap, mut found) = (0.0f64, 0);
     while checked < CONFIGS {
         assert!(
             skipped < 2 * CONFIGS,
@@ -278,8 +279,53 @@ fn check<L, const M: usize, const N: usize>(
                 );
             }
         }
+        // The distance joint alone at that pose, as `leg!` writes it out
+        // (`Leg::actuator`) and as the runtime's closed form evaluates it:
+        // the same joint value (q's, seeded near it) and derivatives.
+        let inverse = L::leg_inverse(params).expect("a closed form");
+        let (position, rotation) = <L::Space as TaskSpace<M>>::frame(&pose);
+        let d = L::DISTANCE_JOINT.expect("a distance joint");
+        for seed in [near[d], far[d]] {
+            let written = L::actuator(&position, &rotation, params, &inverse, &joints, seed);
+            let runtime = inverse.actuator(&position, &rotation, &joints, seed);
+            let (Some(w), Some(g)) = (written, runtime) else {
+                assert_eq!(written.is_some(), runtime.is_some(), "{}: at {q}", L::NAME);
+                continue;
+            };
+            let value_gap = (w.value - g.value).abs() / g.value.abs().max(1.0);
+            let relative = |a: nalgebra::Vector3<f64>, b: nalgebra::Vector3<f64>| {
+                (a - b).amax() / b.amax().max(1.0)
+            };
+            let hessian = (w.hessian() - g.hessian()).amax() / g.hessian().amax().max(1.0);
+            let worst = value_gap
+                .max(relative(w.gradient, g.gradient))
+                .max(relative(w.lever, g.lever))
+                .max(hessian);
+            assert!(
+                worst < 1e-10,
+                "{}: {w:?} against {g:?} ({worst:e})",
+                L::NAME
+            );
+            actuator_gap = actuator_gap.max(worst);
+            found += 1;
+            if seed == near[d] {
+                let off = joint_gap(
+                    &[L::JOINTS[d]],
+                    &SVector::from([w.value]),
+                    &SVector::from([q[d]]),
+                );
+                assert!(off < 1e-8, "{}: actuator {} for {q}", L::NAME, w.value);
+            }
+        }
         checked += 1;
     }
+    eprintln!(
+        "{}: {found} actuators of {} written out within {actuator_gap:.1e}",
+        L::NAME,
+        2 * CONFIGS
+    );
+    // Every pose is in the leg's reach: each seed finds the actuator.
+    assert_eq!(found, 2 * CONFIGS, "{}", L::NAME);
     // Both modes drawn, often.
     if L::JOINTS.iter().any(|j| j.branch.is_some()) {
         assert!(
@@ -480,5 +526,11 @@ fn out_of_reach_has_no_solution() {
         let solved =
             kinematics::closed_form::inverse::<FiveBarArm, _, 3, 2>(&pose, &SVector::zeros(), &p);
         assert_eq!(solved.is_some(), found, "{x}");
+        // Its actuator alone, written out, says the same.
+        let inverse = FiveBarArm::leg_inverse(&p).expect("a closed form");
+        let (position, rotation) = kinematics::closed_form::planar_frame(&pose);
+        let actuator =
+            FiveBarArm::actuator(&position, &rotation, &p, &inverse, &FiveBarArm::JOINTS, 0.0);
+        assert_eq!(actuator.is_some(), found, "{x}");
     }
 }

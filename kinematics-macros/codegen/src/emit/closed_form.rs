@@ -26,6 +26,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
+use super::actuator::{Placing, Shape};
 use crate::model::{Const, Element, JointKind, Model, Space};
 
 /// A recognised chain: the `closed_form::LegInverse` that describes it,
@@ -38,6 +39,8 @@ pub(crate) struct ClosedForm {
     pub(crate) solves: &'static str,
     /// The shape recognised, in words, for the leg's documentation.
     pub(crate) shape: String,
+    /// `Leg::actuator`, written out for the chain.
+    pub(crate) actuator: TokenStream,
 }
 
 /// The chain cut at its joints: the constants before the first, and each
@@ -81,7 +84,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
     let n = joints.len();
     let revolute = |i: usize| joints.get(i).is_some_and(|j| j.0 == JointKind::Revolute);
     let after = |i: usize| joints[i].2.as_slice();
-    let (placing, wrist, solves, wrist_words) = match (model.space, n) {
+    let (placing_joints, wrist, solves, wrist_words) = match (model.space, n) {
         (Space::Spatial, 5 | 6)
             if (n - 3..n).all(revolute) && turns_only(after(n - 3)) && turns_only(after(n - 2)) =>
         {
@@ -111,7 +114,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         ),
         _ => return None,
     };
-    let last = placing - 1;
+    let last = placing_joints - 1;
     let group_of = |first: usize, count: usize| -> Option<TokenStream> {
         let a = vector(joints[first].1, na);
         match count {
@@ -126,6 +129,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
     };
     let placement_words;
     let distance_joint;
+    let placing;
     let placement = if joints[last].0 == JointKind::Prismatic
         && (0..last).all(revolute)
         && (0..last).all(|i| turns_only(after(i)))
@@ -142,6 +146,10 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
             if last == 1 { "one" } else { "two" },
             if last == 1 { "" } else { "s" },
         );
+        placing = Placing::Slide {
+            axis: joints[last].1,
+            offset: after(last),
+        };
         quote!(#cf::Placement::Slide { group: #group, between: #between, axis: #axis, offset: #offset })
     } else if (1..=last).all(revolute) && (1..last).all(|i| turns_only(after(i))) && last >= 1 {
         // Swing: the first joint, its offset, the group, the rod.
@@ -156,6 +164,12 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         };
         let offset = rigid(after(0), model, na);
         let group = group_of(1, last)?;
+        placing = Placing::Swing {
+            lead: joints[0].0,
+            axis: joints[0].1,
+            offset: after(0),
+            rod,
+        };
         let rod = rigid(rod, model, na);
         distance_joint = 0;
         placement_words = format!(
@@ -169,7 +183,8 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         return None;
     };
     let base = rigid(&before, model, na);
-    let end = if placing == n {
+    let placing_count = placing_joints;
+    let end = if placing_count == n {
         quote!(#cf::Rigid::identity())
     } else {
         rigid(after(n - 1), model, na)
@@ -183,11 +198,22 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         }
     };
     let shape = format!("{placement_words}, {wrist_words}");
+    let actuator = super::actuator::emit(
+        model,
+        &Shape {
+            base: &before,
+            end: (placing_count != n).then(|| after(n - 1)),
+            placement: placing,
+            distance_joint,
+        },
+        na,
+    );
     Some(ClosedForm {
         inverse,
         distance_joint,
         solves,
         shape,
+        actuator,
     })
 }
 

@@ -5,6 +5,7 @@
 //! functions, and the `Leg` trait impl that forwards to them. Every path is
 //! absolute through the facade crate, so the user needs nothing in scope.
 
+mod actuator;
 mod body;
 mod closed_form;
 mod docs;
@@ -172,7 +173,8 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     });
     let shape_doc = shape_doc.iter().flat_map(|d| [String::new(), d.clone()]);
     let closed_form = recognised.map(|c| {
-        let (inverse, solves) = (c.inverse, syn::Ident::new(c.solves, proc_macro2::Span::call_site()));
+        let (inverse, actuator) = (c.inverse, c.actuator);
+        let solves = syn::Ident::new(c.solves, proc_macro2::Span::call_site());
         let distance = Literal::usize_unsuffixed(c.distance_joint);
         quote! {
             const CLOSED_FORM: ::core::option::Option<#krate::closed_form::Solves> =
@@ -186,6 +188,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
                 let _ = params;
                 ::core::option::Option::Some(#inverse)
             }
+            #actuator
         }
     });
     quote! {

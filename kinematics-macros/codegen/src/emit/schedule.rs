@@ -188,6 +188,9 @@ impl Schedule {
                 Node::Add(..) | Node::Sub(..) => s.counts.add += 1,
                 Node::Mul(..) => s.counts.mul += 1,
                 Node::Neg(_) => s.counts.neg += 1,
+                // A leg's own functions are of its joints: no input of
+                // another kind reaches them.
+                Node::Input(_) => {}
             }
             let arithmetic = matches!(
                 g.node(id),

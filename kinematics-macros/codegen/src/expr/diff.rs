@@ -29,7 +29,7 @@ impl Graph {
             let id = ExprId::at(index);
             let dx = |e: ExprId| d[e.index()];
             d[index] = match self.node(id) {
-                Node::Const(_) | Node::Param(_) | Node::Rate(_) => zero,
+                Node::Const(_) | Node::Param(_) | Node::Rate(_) | Node::Input(_) => zero,
                 Node::Joint(i) => match var {
                     Var::Joint(k) if k == i as usize => self.one(),
                     Var::Joint(_) => zero,

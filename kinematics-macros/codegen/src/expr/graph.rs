@@ -28,6 +28,9 @@ pub(crate) enum Node {
     Joint(u16),
     /// Joint rate `q̇_i`.
     Rate(u16),
+    /// Input `i` of a function that is not of the joints (the end frame a
+    /// closed form is solved for, a value it chose): named by its emitter.
+    Input(u16),
     Sin(ExprId),
     Cos(ExprId),
     Add(ExprId, ExprId),
@@ -108,6 +111,10 @@ impl Graph {
 
     pub(crate) fn rate(&mut self, i: usize) -> ExprId {
         self.intern(Node::Rate(i as u16))
+    }
+
+    pub(crate) fn input(&mut self, i: usize) -> ExprId {
+        self.intern(Node::Input(i as u16))
     }
 
     pub(crate) fn sin(&mut self, a: ExprId) -> ExprId {
@@ -287,7 +294,9 @@ impl Graph {
     /// The direct operands of a node.
     pub(crate) fn children(&self, id: ExprId) -> impl Iterator<Item = ExprId> + use<> {
         let (a, b) = match self.node(id) {
-            Node::Const(_) | Node::Param(_) | Node::Joint(_) | Node::Rate(_) => (None, None),
+            Node::Const(_) | Node::Param(_) | Node::Joint(_) | Node::Rate(_) | Node::Input(_) => {
+                (None, None)
+            }
             Node::Sin(x) | Node::Cos(x) | Node::Neg(x) => (Some(x), None),
             Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) => (Some(x), Some(y)),
         };

@@ -132,6 +132,7 @@ fn render(
             Prec::Atom,
         ),
         Node::Rate(i) => (sym.rate(i as usize), Prec::Atom),
+        Node::Input(i) => (format!("x{i}"), Prec::Atom),
         Node::Sin(u) | Node::Cos(u) => {
             let f = if matches!(g.node(id), Node::Sin(_)) {
                 "sin"

@@ -129,7 +129,7 @@ fn slide_pending(g: &mut Graph, pending: &mut [ExprId], axis: &[f64; 3], q: Expr
 }
 
 /// The graph node of a checked constant.
-fn constant(graph: &mut Graph, c: &Const) -> ExprId {
+pub(crate) fn constant(graph: &mut Graph, c: &Const) -> ExprId {
     match c {
         Const::Number(v) => graph.num(*v),
         Const::Param(i) => graph.param(*i),
