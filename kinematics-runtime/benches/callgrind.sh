@@ -20,7 +20,7 @@ for leg in ${LEGS-rpr ups ur5}; do
         printf '%-24s %12d\n' "$leg/$what" $(( (b - a) / 2000 ))
     done
 done
-for workload in ${CLOSED_LOOP:-3rpr/legs 3rpr/fk_warm 3rpr/fk_jc_jdot 3rpr/cycle 3rpr/tracker 3rpr/step 3rpr/pose_fk 3rpr/pose_cycle 3rpr/pose_tracker stewart/legs stewart/fk_warm stewart/fk_jc_jdot stewart/cycle stewart/tracker stewart/pose_fk stewart/pose_cycle stewart/pose_tracker stewart/ik stewart/ik_actuators sixrus/gn_step sixrus/fk_warm sixrus/pose_fk sixrus/pose_tracker sixrus/ik sixrus/ik_actuators sixrus/cranks_by_hand}; do
+for workload in ${CLOSED_LOOP:-3rpr/legs 3rpr/fk_warm 3rpr/fk_jc_jdot 3rpr/cycle 3rpr/tracker 3rpr/step 3rpr/pose_fk 3rpr/pose_cycle 3rpr/pose_tracker stewart/legs stewart/fk_warm stewart/fk_jc_jdot stewart/cycle stewart/tracker stewart/pose_fk stewart/pose_cycle stewart/pose_tracker stewart/ik stewart/ik_actuators stewart/ik_by_hand sixrus/gn_step sixrus/fk_warm sixrus/pose_fk sixrus/pose_tracker sixrus/ik sixrus/ik_actuators sixrus/cranks_by_hand}; do
     a=$(count "$workload" 200)
     b=$(count "$workload" 600)
     printf '%-24s %12d\n' "$workload" $(( (b - a) / 400 ))

@@ -326,6 +326,7 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
         | "stewart/ik"
         | "stewart/ik_report"
         | "stewart/ik_actuators"
+        | "stewart/ik_by_hand"
         | "stewart/pose_fk"
         | "stewart/pose_cycle"
         | "stewart/pose_tracker" => {
@@ -386,8 +387,95 @@ fn run_closed_loop(name: &str, n: usize) -> bool {
             let Ok(mut pose_tracker) = Stewart::pose_tracker(&last, &here, &params, &opts) else {
                 return false;
             };
+            // The floor of the whole inverse kinematics with the closed
+            // form's choice, written for this chain by hand: each strut's
+            // length (declared positive), the universal joint's two
+            // solutions `(u₁, u₂)` and `(u₁ + π, π − u₂)` and the spherical
+            // joint's two `(s₁, s₂, s₃)` and `(s₁ + π, π − s₂, s₃ + π)`,
+            // each the one nearer the seed, the cosines and sines of the
+            // first from the strut's direction (no `sin_cos`), five `atan2`
+            // a leg; every angle on the seed's turn.
+            let ik_by_hand = |x: &SpatialPose<f64>, seed: &SVector<f64, 36>| {
+                use core::f64::consts::PI;
+                use kinematics_runtime::wrap_angle;
+                let r = x.rotation.matrix();
+                let mut q = SVector::<f64, 36>::zeros();
+                for (j, l) in legs.iter().enumerate() {
+                    let s = |i: usize| seed[6 * j + i];
+                    let u = x.position + r * Vector3::new(l.px, l.py, 0.0)
+                        - Vector3::new(l.bx, l.by, 0.0);
+                    let d = u.norm();
+                    let n = u / d;
+                    // Rx(u₁) Ry(u₂) z = n.
+                    let c2 = n.y.hypot(n.z);
+                    let (u1, u2) = ((-n.y).atan2(n.z), n.x.atan2(c2));
+                    let off = |a: f64, b: f64, i: usize| {
+                        let (x, y) = (wrap_angle(a - s(i)), wrap_angle(b - s(i + 1)));
+                        x * x + y * y
+                    };
+                    let flip = off(u1 + PI, PI - u2, 0) < off(u1, u2, 0);
+                    let sign = if flip { -1.0 } else { 1.0 };
+                    let (cos2, sin2) = (sign * c2, n.x);
+                    let (cos1, sin1) = (sign * n.z / c2, -sign * n.y / c2);
+                    let (a1, a2) = if flip { (u1 + PI, PI - u2) } else { (u1, u2) };
+                    let ru = nalgebra::Matrix3::new(
+                        cos2,
+                        0.0,
+                        sin2,
+                        sin1 * sin2,
+                        cos1,
+                        -sin1 * cos2,
+                        -cos1 * sin2,
+                        sin1,
+                        cos1 * cos2,
+                    );
+                    // Rx(s₁) Ry(s₂) Rz(s₃) = Ruᵀ R.
+                    let m = ru.transpose() * r;
+                    let cs2 = m[(0, 0)].hypot(m[(0, 1)]);
+                    let (s1, s2, s3) = (
+                        (-m[(1, 2)]).atan2(m[(2, 2)]),
+                        m[(0, 2)].atan2(cs2),
+                        (-m[(0, 1)]).atan2(m[(0, 0)]),
+                    );
+                    let off3 = |a: f64, b: f64, c: f64| {
+                        let (x, y, z) = (
+                            wrap_angle(a - s(3)),
+                            wrap_angle(b - s(4)),
+                            wrap_angle(c - s(5)),
+                        );
+                        x * x + y * y + z * z
+                    };
+                    let (s1, s2, s3) = if off3(s1 + PI, PI - s2, s3 + PI) < off3(s1, s2, s3) {
+                        (s1 + PI, PI - s2, s3 + PI)
+                    } else {
+                        (s1, s2, s3)
+                    };
+                    for (i, v) in [a1, a2, d, s1, s2, s3].into_iter().enumerate() {
+                        q[6 * j + i] = if i == 2 {
+                            v
+                        } else {
+                            s(i) + wrap_angle(v - s(i))
+                        };
+                    }
+                }
+                q
+            };
+            let whole = Stewart::inverse_kinematics(&target, &q_c, &params, &IkOptions::default())
+                .map(|ik| ik.q_c);
+            match whole {
+                Ok(q) if (q - ik_by_hand(&target, &q_c)).amax() < 1e-9 => {}
+                other => {
+                    eprintln!(
+                        "the IK by hand is off: {:?} vs {other:?}",
+                        ik_by_hand(&target, &q_c)
+                    );
+                    return false;
+                }
+            }
             for i in 0..n {
-                if name == "stewart/pose_tracker" {
+                if name == "stewart/ik_by_hand" {
+                    black_box(ik_by_hand(black_box(&target), &q_c));
+                } else if name == "stewart/pose_tracker" {
                     let s = if i % 2 == 0 { &state } else { &last };
                     black_box(pose_tracker.step(black_box(s), &params, &opts)).ok();
                 } else if name == "stewart/pose_fk" {
