@@ -229,7 +229,7 @@ fn check<L, const M: usize, const N: usize>(
     let mut rng = Rng::new(seed);
     let mut modes = [0usize; 2];
     let (mut checked, mut skipped) = (0, 0);
-    let (mut actuator_gap, mut found) = (0.0f64, 0);
+    let (mut actuator_gap, mut found, mut solve_gap) = (0.0f64, 0, 0.0f64);
     while checked < CONFIGS {
         assert!(
             skipped < 2 * CONFIGS,
@@ -257,6 +257,27 @@ fn check<L, const M: usize, const N: usize>(
             .unwrap_or_else(|| panic!("{}: no solution at {q}", L::NAME));
         let gap = joint_gap(&L::JOINTS, &solved, &q);
         assert!(gap < 1e-8, "{}: {solved} for {q} ({gap:e})", L::NAME);
+        // Where `leg!` writes the inverse out, the runtime's solve of the
+        // same description takes the same solution.
+        let (position, rotation) = <L::Space as TaskSpace<M>>::frame(&pose);
+        let inverse = L::leg_inverse(params).expect("a closed form");
+        for seed in [
+            near,
+            SVector::<f64, N>::from_fn(|_, _| rng.uniform(-3.0, 3.0)),
+        ] {
+            let mut written = Choice::new(&joints, seed);
+            L::closed_form_inverse(&pose, params, &mut written);
+            let mut runtime = Choice::new(&joints, seed);
+            inverse.solve(&position, &rotation, &mut runtime);
+            match (written.best(), runtime.best()) {
+                (Some(w), Some(r)) => {
+                    let gap = joint_gap(&L::JOINTS, &w, &r);
+                    assert!(gap < 1e-9, "{}: {w} against {r} ({gap:e})", L::NAME);
+                    solve_gap = solve_gap.max(gap);
+                }
+                (w, r) => assert_eq!(w.is_some(), r.is_some(), "{}: at {q}", L::NAME),
+            }
+        }
         // From far away: a solution in q's mode.
         let far = SVector::<f64, N>::from_fn(|_, _| rng.uniform(-0.5, 0.5));
         let mut choice = Choice::new(&joints, far);
@@ -320,7 +341,8 @@ fn check<L, const M: usize, const N: usize>(
         checked += 1;
     }
     eprintln!(
-        "{}: {found} actuators of {} written out within {actuator_gap:.1e}",
+        "{}: {found} actuators of {} written out within {actuator_gap:.1e}; \
+         the inverse within {solve_gap:.1e} of the runtime's",
         L::NAME,
         2 * CONFIGS
     );

@@ -119,7 +119,7 @@ impl<T: RealField + Copy> Angle<T> {
     /// The angle whose cosine and sine are proportional to `x` and `y`;
     /// zero when both are (the angle is then free, and zero is as good as
     /// any).
-    fn of(x: T, y: T) -> Self {
+    pub fn of(x: T, y: T) -> Self {
         let r = (x * x + y * y).sqrt();
         if r > T::zero() && r.is_finite() {
             Angle::new(x / r, y / r)
@@ -135,6 +135,7 @@ impl<T: RealField + Copy> Angle<T> {
 
     /// The angle to within `2e-5` rad, without `atan2`: enough to tell
     /// solutions apart by their distance from a seed.
+    #[inline]
     pub fn approximate(&self) -> T {
         let (x, y) = (self.cos, self.sin);
         let (ax, ay) = (x.abs(), y.abs());
@@ -194,8 +195,9 @@ fn slack<T: RealField + Copy>() -> T {
     T::default_epsilon() * nalgebra::convert::<f64, T>(1000.0)
 }
 
-/// `√x` for `x ≥ −slack · scale`, zero between; `None` below.
-fn sqrt_within<T: RealField + Copy>(x: T, scale: T) -> Option<T> {
+/// `√x` for `x ≥ −slack · scale`, zero between; `None` below: a
+/// subproblem's square root, on the edge of reach against rounding.
+pub fn sqrt_within<T: RealField + Copy>(x: T, scale: T) -> Option<T> {
     if x >= T::zero() {
         Some(x.sqrt())
     } else if x >= -slack::<T>() * scale {
@@ -551,7 +553,7 @@ impl Solves {
 pub type Values<T> = [Angle<T>; 6];
 
 /// A prismatic joint's length, held in a [`Values`] slot.
-fn length<T: RealField + Copy>(s: T) -> Angle<T> {
+pub fn length<T: RealField + Copy>(s: T) -> Angle<T> {
     Angle::new(s, T::zero())
 }
 
@@ -744,16 +746,18 @@ pub struct Choice<'a, T, const N: usize> {
     best: Option<(Score<T>, Values<T>)>,
 }
 
-/// Misses of the working mode, misses of the travel, distance².
+/// How a solution ranks ([`Choice`]): misses of the working mode, misses
+/// of the travel, distance² from the seed.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Score<T> {
+pub struct Score<T> {
     branch: usize,
     limits: usize,
     distance: T,
 }
 
 impl<T: RealField + Copy> Score<T> {
-    fn better_than(&self, other: &Score<T>) -> bool {
+    /// Whether this ranks before `other`.
+    pub fn better_than(&self, other: &Score<T>) -> bool {
         (self.branch, self.limits) < (other.branch, other.limits)
             || ((self.branch, self.limits) == (other.branch, other.limits)
                 && self.distance < other.distance)
@@ -789,7 +793,7 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
 
     /// Of two solutions for joint `index` (its value by `value`), the one
     /// in its declared mode when only one is; both otherwise.
-    fn in_mode<X: Copy>(
+    pub fn in_mode<X: Copy>(
         &self,
         index: usize,
         pair: [Option<X>; 2],
@@ -799,20 +803,23 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
     }
 
     /// The score of `values[from..to]`.
-    fn score(&self, values: &Values<T>, from: usize, to: usize) -> Score<T> {
+    pub fn score(&self, values: &Values<T>, from: usize, to: usize) -> Score<T> {
         let mut score = Score {
             branch: 0,
             limits: 0,
             distance: T::zero(),
         };
         let (pi, two_pi) = (T::pi(), T::two_pi());
-        for i in from..to.min(N) {
-            let (Some(joint), Some(value), Some(&s)) =
-                (self.joints.get(i), values.get(i), self.seed.get(i))
-            else {
-                break;
-            };
-            if !self.holds(i, value) {
+        let to = to.min(N).min(self.joints.len()).min(values.len());
+        let (Some(joints), Some(values), Some(seed)) = (
+            self.joints.get(from..to),
+            values.get(from..to),
+            self.seed.as_slice().get(from..to),
+        ) else {
+            return score;
+        };
+        for ((joint, value), &s) in joints.iter().zip(values).zip(seed) {
+            if !in_declared_mode(joint, value) {
                 score.branch += 1;
             }
             let d = match joint.kind {
@@ -848,7 +855,7 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
 
     /// Offers a solution whose first `from` joints scored `before`: kept
     /// if every value is finite and it beats the best so far.
-    fn take_after(&mut self, values: &Values<T>, before: &Score<T>, from: usize) {
+    pub fn take_after(&mut self, values: &Values<T>, before: &Score<T>, from: usize) {
         let finite = values
             .iter()
             .take(N)

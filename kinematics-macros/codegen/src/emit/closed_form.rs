@@ -27,6 +27,7 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::actuator::{Placing, Shape};
+use super::solve::{SlideShape, WristShape};
 use crate::model::{Const, Element, JointKind, Model, Space};
 
 /// A recognised chain: the `closed_form::LegInverse` that describes it,
@@ -41,6 +42,9 @@ pub(crate) struct ClosedForm {
     pub(crate) shape: String,
     /// `Leg::actuator`, written out for the chain.
     pub(crate) actuator: TokenStream,
+    /// `Leg::closed_form_inverse`, written out for a slide leg whose
+    /// placement and wrist turn by literal rotations.
+    pub(crate) solve: Option<TokenStream>,
 }
 
 /// The chain cut at its joints: the constants before the first, and each
@@ -130,6 +134,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
     let placement_words;
     let distance_joint;
     let placing;
+    let mut slide = None;
     let placement = if joints[last].0 == JointKind::Prismatic
         && (0..last).all(revolute)
         && (0..last).all(|i| turns_only(after(i)))
@@ -150,6 +155,23 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
             axis: joints[last].1,
             offset: after(last),
         };
+        slide = Some(SlideShape {
+            base: &before,
+            end: (placing_joints != n).then(|| after(n - 1)),
+            group: (joints[0].1, (last == 2).then(|| (after(0), joints[1].1))),
+            between: after(last - 1),
+            axis: joints[last].1,
+            offset: after(last),
+            wrist: match (model.space, n - placing_joints) {
+                (Space::Spatial, 3) => WristShape::Spherical {
+                    axes: [joints[n - 3].1, joints[n - 2].1, joints[n - 1].1],
+                    after_first: after(n - 3),
+                    after_second: after(n - 2),
+                },
+                (Space::Planar, 1) => WristShape::Planar,
+                _ => WristShape::None,
+            },
+        });
         quote!(#cf::Placement::Slide { group: #group, between: #between, axis: #axis, offset: #offset })
     } else if (1..=last).all(revolute) && (1..last).all(|i| turns_only(after(i))) && last >= 1 {
         // Swing: the first joint, its offset, the group, the rod.
@@ -208,12 +230,15 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         },
         na,
     );
+    let solve =
+        slide.and_then(|slide| super::solve::emit(model, &slide, model.space.task_rows(), n, na));
     Some(ClosedForm {
         inverse,
         distance_joint,
         solves,
         shape,
         actuator,
+        solve,
     })
 }
 

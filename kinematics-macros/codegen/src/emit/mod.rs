@@ -11,7 +11,9 @@ mod closed_form;
 mod docs;
 mod function;
 mod schedule;
+mod solve;
 mod stub;
+mod written;
 
 pub(crate) use function::LegFn;
 pub(crate) use schedule::{OpCounts, Schedule, naive_counts};
@@ -173,7 +175,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
     });
     let shape_doc = shape_doc.iter().flat_map(|d| [String::new(), d.clone()]);
     let closed_form = recognised.map(|c| {
-        let (inverse, actuator) = (c.inverse, c.actuator);
+        let (inverse, actuator, solve) = (c.inverse, c.actuator, c.solve);
         let solves = syn::Ident::new(c.solves, proc_macro2::Span::call_site());
         let distance = Literal::usize_unsuffixed(c.distance_joint);
         quote! {
@@ -189,6 +191,7 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
                 ::core::option::Option::Some(#inverse)
             }
             #actuator
+            #solve
         }
     });
     quote! {

@@ -1,0 +1,398 @@
+//! A slide leg's closed-form inverse, written out (docs/math.md,
+//! "Closed-form leg inverses"): `Leg::closed_form_inverse` for U-P-S,
+//! R-P-S, U-P and planar R-P-R chains, the runtime's `LegInverse::solve`
+//! with the chain's constants folded in, as [`actuator`](super::actuator)
+//! does for the actuator alone.
+//!
+//! The same steps in the same order, so that the same solution is chosen:
+//! the strut's lengths (in the declared mode), for each the group's turns
+//! that point it (subproblem 1 for one joint, 2 for two), each offered to
+//! the choice on the placement's joints; then, for the best placement, the
+//! wrist's solutions (subproblem 2 and 1 again, or the planar wrist's one
+//! angle), each offered on all joints. Square roots on the edge of reach,
+//! the angles' cosines and sines from their two products, and the choice
+//! itself are the runtime's functions.
+//!
+//! Written out where the placement's and the wrist's constant rotations
+//! are literal; the base and the end may take parameters anywhere (read
+//! from the leg's `LegInverse` where they take a sine or a cosine of one).
+
+use proc_macro2::{Literal, TokenStream};
+use quote::quote;
+
+use super::actuator::end_frame;
+use super::written::{Code, M, V};
+use crate::expr::ExprId;
+use crate::model::{Axis, Element, Model};
+
+/// A slide leg's chain, as the recognition cut it.
+pub(crate) struct SlideShape<'a> {
+    /// The constants before the first joint.
+    pub(crate) base: &'a [&'a Element],
+    /// The constants after the wrist's last joint; `None` without a wrist.
+    pub(crate) end: Option<&'a [&'a Element]>,
+    /// The group's first axis, and for a group of two the constants after
+    /// it and the second axis.
+    pub(crate) group: (Axis, Option<(&'a [&'a Element], Axis)>),
+    /// The constants from the group's last joint to the prismatic one.
+    pub(crate) between: &'a [&'a Element],
+    /// The prismatic joint's axis.
+    pub(crate) axis: Axis,
+    /// From the prismatic joint to the placed point.
+    pub(crate) offset: &'a [&'a Element],
+    pub(crate) wrist: WristShape<'a>,
+}
+
+/// The wrist, by its axes and the constants between them.
+pub(crate) enum WristShape<'a> {
+    None,
+    Planar,
+    Spherical {
+        axes: [Axis; 3],
+        after_first: &'a [&'a Element],
+        after_second: &'a [&'a Element],
+    },
+}
+
+/// The `fn closed_form_inverse` of the `Leg` impl for a slide leg, or
+/// `None` where a constant rotation of its placement or wrist takes a
+/// parameter (the runtime's solve serves those).
+pub(crate) fn emit(
+    model: &Model,
+    shape: &SlideShape<'_>,
+    m: usize,
+    n: usize,
+    na: &TokenStream,
+) -> Option<TokenStream> {
+    let krate = &model.krate;
+    let cf = quote!(#krate::closed_form);
+    let mut c = Code::new(model, na);
+    let (p, r) = end_frame(&mut c, model.space);
+    let reads = c.inputs_len();
+    let (b_r, b_t) = c.rigid(shape.base, &quote!(inverse.base));
+    let end = shape.end.map(|e| c.rigid(e, &quote!(inverse.end)));
+    let reads_inverse = c.inputs_len() > reads;
+    // The placement's and the wrist's constants: literal rotations only.
+    let literal = c.inputs_len();
+    let (first, second) = shape.group;
+    let k1 = c.constant3(&first);
+    let group = second.map(|(after, axis)| {
+        let (between, _) = c.rigid(after, &quote!(group));
+        let second = c.constant3(&axis);
+        (between, c.mv(&between, &second))
+    });
+    let (between, _) = c.rigid(shape.between, &quote!(between));
+    let (offset_r, o) = c.rigid(shape.offset, &quote!(offset));
+    let a = c.constant3(&shape.axis);
+    let wrist = match &shape.wrist {
+        WristShape::Spherical {
+            axes,
+            after_first,
+            after_second,
+        } => {
+            let (k_1, _) = c.rigid(after_first, &quote!(wrist));
+            let (k_2, _) = c.rigid(after_second, &quote!(wrist));
+            let [w1, w2, w3] = axes.map(|x| c.constant3(&x));
+            let w2 = c.mv(&k_1, &w2);
+            let k12 = c.mm(&k_1, &k_2);
+            let w3 = c.mv(&k12, &w3);
+            Some(([w1, w2, w3], k12))
+        }
+        _ => None,
+    };
+    if c.inputs_len() > literal {
+        return None;
+    }
+    let count = 1 + second.map_or(1, |_| 2);
+    let joints_of_group = count - 1;
+    if reads_inverse {
+        c.raw(quote! {
+            let ::core::option::Option::Some(inverse) = <Self as #krate::Leg<#m, #n>>::leg_inverse(params) else {
+                return;
+            };
+        });
+    }
+    c.raw(quote! {
+        let _ = params;
+        let (position, rotation) = <<Self as #krate::Leg<#m, #n>>::Space as #krate::TaskSpace<#m>>::frame(target);
+    });
+    // The placed point in the placement's frame.
+    let point = match &end {
+        None => p,
+        Some((e_r, e_t)) => {
+            let e = c.mtv(e_r, e_t);
+            let turned = c.mv(&r, &e);
+            c.sub3(&p, &turned)
+        }
+    };
+    let from_base = c.sub3(&point, &b_t);
+    let u = c.mtv(&b_r, &from_base);
+    let u = c.bind3("u", &u);
+    // The strut's two lengths, those in the declared mode.
+    let along = c.dot(&a, &o);
+    let oo = c.dot(&o, &o);
+    let along2 = c.g.mul(along, along);
+    let across = c.g.sub(oo, along2);
+    let uu = c.dot(&u, &u);
+    let (along, across, uu) = (
+        c.named("along", along),
+        c.named("across", across),
+        c.named("uu", uu),
+    );
+    let strut = Literal::usize_unsuffixed(joints_of_group);
+    let count_lit = Literal::usize_unsuffixed(count);
+    c.raw(quote! {
+        let lengths = #cf::slide_roots(#along, #across, #uu);
+        let lengths = choice.in_mode(#strut, [lengths[0].map(#cf::length), lengths[1].map(#cf::length)], |v| *v);
+        let mut best: ::core::option::Option<(#cf::Score<T>, #cf::Values<T>, [#cf::Angle<T>; 2])> =
+            ::core::option::Option::None;
+    });
+    c.open(quote!(for s in lengths.into_iter().flatten()));
+    let s = c.input(quote!(s.cos));
+    // The point the group turns: `K (between (s a + o))`.
+    let sa = c.scale3(&a, s);
+    let along_strut = c.add3(&sa, &o);
+    let w = c.mv(&between, &along_strut);
+    let offer = |c: &mut Code<'_>, angles: [TokenStream; 2]| {
+        let [first, second] = angles;
+        c.raw(quote! {
+            let mut values = [#cf::length(T::zero()); 6];
+            values[0] = #first;
+            values[1] = #second;
+            values[#strut] = s;
+            let score = choice.score(&values, 0, #count_lit);
+            if best.as_ref().is_none_or(|(b, _, _)| score.better_than(b)) {
+                best = ::core::option::Option::Some((score, values, [#first, #second]));
+            }
+        });
+    };
+    match &group {
+        None => {
+            // Subproblem 1: the turn about k₁ that points w at u.
+            let (x, y) = c.turn_to(&k1, &w, &u);
+            let (x, y) = (c.named("x", x), c.named("y", y));
+            c.raw(quote!(let a = #cf::Angle::of(#x, #y);));
+            offer(&mut c, [quote!(a), quote!(a)]);
+        }
+        Some((k, k2)) => {
+            let pw = c.mv(k, &w);
+            two_turns(&mut c, &cf, &k1, k2, &pw, &u, "group", |c| {
+                offer(c, [quote!(a1), quote!(a2)]);
+            })?;
+        }
+    }
+    c.close();
+    c.raw(quote! {
+        let ::core::option::Option::Some((placement, mut values, angles)) = best else {
+            return;
+        };
+    });
+    // The rotation left to the wrist: (G(angles) tail)ᵀ Bᵀ R Eᵀ.
+    let g1 = {
+        let (cos, sin) = (
+            c.input(quote!(angles[0].cos)),
+            c.input(quote!(angles[0].sin)),
+        );
+        c.rodrigues(&k1, cos, sin)
+    };
+    let g = match &group {
+        None => g1,
+        Some((k, k2)) => {
+            let (cos, sin) = (
+                c.input(quote!(angles[1].cos)),
+                c.input(quote!(angles[1].sin)),
+            );
+            let g2 = c.rodrigues(k2, cos, sin);
+            let g12 = c.mm(&g1, &g2);
+            c.mm(&g12, k)
+        }
+    };
+    let tail = c.mm(&between, &offset_r);
+    let placed = c.mm(&g, &tail);
+    let placed_t = transpose(&placed);
+    let b_t_r = {
+        let bt = transpose(&b_r);
+        c.mm(&bt, &r)
+    };
+    let mut left = c.mm(&placed_t, &b_t_r);
+    if let Some((e_r, _)) = &end {
+        let et = transpose(e_r);
+        left = c.mm(&left, &et);
+    }
+    match (&shape.wrist, wrist) {
+        (WristShape::Spherical { .. }, Some((axes, k12))) => {
+            let k12t = transpose(&k12);
+            let rw = c.mm(&left, &k12t);
+            let rw = bind33(&mut c, "left", &rw);
+            let [w1, w2, w3] = axes;
+            let rk3 = c.mv(&rw, &w3);
+            // A direction across k₃, on which the third rotation is read.
+            let basis = if w3_literal(&c, &w3).0.abs() < 0.5 {
+                [1.0, 0.0, 0.0]
+            } else {
+                [0.0, 1.0, 0.0]
+            };
+            let basis = c.constant3(&basis);
+            let across_k3 = c.cross(&w3, &basis);
+            let r_across = c.mv(&rw, &across_k3);
+            let count = Literal::usize_unsuffixed(count);
+            two_turns(&mut c, &cf, &w1, &w2, &w3, &rk3, "wrist", |c| {
+                let (ca, sa) = (c.input(quote!(a1.cos)), c.input(quote!(a1.sin)));
+                let (cb, sb) = (c.input(quote!(a2.cos)), c.input(quote!(a2.sin)));
+                let r1 = c.rodrigues(&w1, ca, sa);
+                let r2 = c.rodrigues(&w2, cb, sb);
+                let first = c.mm(&r1, &r2);
+                let first_t = transpose(&first);
+                let back = c.mv(&first_t, &r_across);
+                let (x, y) = c.turn_to(&w3, &across_k3, &back);
+                let (x, y) = (c.named("x3", x), c.named("y3", y));
+                c.raw(quote! {
+                    let a3 = #cf::Angle::of(#x, #y);
+                    for (slot, a) in values.iter_mut().skip(#count).zip([a1, a2, a3]) {
+                        *slot = a;
+                    }
+                    choice.take_after(&values, &placement, #count);
+                });
+            })?;
+        }
+        (WristShape::Planar, _) => {
+            let (x, y) = (c.named("x", left[0][0]), c.named("y", left[1][0]));
+            let count = Literal::usize_unsuffixed(count);
+            c.raw(quote! {
+                if let ::core::option::Option::Some(v) = values.get_mut(#count) {
+                    *v = #cf::Angle::of(#x, #y);
+                }
+                choice.take_after(&values, &placement, #count);
+            });
+        }
+        _ => {
+            let count = Literal::usize_unsuffixed(count);
+            c.raw(quote!(choice.take_after(&values, &placement, #count);));
+        }
+    }
+    let body = c.render();
+    Some(quote! {
+        #[inline]
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::let_and_return,
+            unused_variables,
+            unused_mut
+        )]
+        fn closed_form_inverse<T: #na::RealField + Copy>(
+            target: &#krate::PoseOf<Self, T, #m, #n>,
+            params: &Self::Params<T>,
+            choice: &mut #cf::Choice<'_, T, #n>,
+        ) {
+            #body
+        }
+    })
+}
+
+/// Subproblem 2, `Rot(k₁, θ₁) Rot(k₂, θ₂) p = q`, written out, its axes
+/// literal: `γ` from the runtime's square root on the edge of reach, then,
+/// for `±γ`, `a1` and `a2` (the angles) in scope for `each`. `None` when
+/// the axes are parallel.
+#[allow(clippy::too_many_arguments)]
+fn two_turns(
+    c: &mut Code<'_>,
+    cf: &TokenStream,
+    k1: &V,
+    k2: &V,
+    p: &V,
+    q: &V,
+    name: &str,
+    each: impl FnOnce(&mut Code<'_>),
+) -> Option<()> {
+    let literal = |c: &Code<'_>, v: &V| v.map(|e| c.g.constant(e));
+    let (Some(l1), Some(l2)) = (
+        literal(c, k1).into_iter().collect::<Option<Vec<f64>>>(),
+        literal(c, k2).into_iter().collect::<Option<Vec<f64>>>(),
+    ) else {
+        return None;
+    };
+    let c12 = l1[0] * l2[0] + l1[1] * l2[1] + l1[2] * l2[2];
+    let cross = [
+        l1[1] * l2[2] - l1[2] * l2[1],
+        l1[2] * l2[0] - l1[0] * l2[2],
+        l1[0] * l2[1] - l1[1] * l2[0],
+    ];
+    let den = cross.iter().map(|x| x * x).sum::<f64>();
+    // The runtime's `slack`: 1000 ε, here in f64.
+    if den <= 1000.0 * f64::EPSILON {
+        return None;
+    }
+    let (c12n, inverse_den) = (c.g.num(c12), c.g.num(1.0 / den));
+    let cross = c.constant3(&cross);
+    // z = Rot(k₂, θ₂) p = Rot(k₁, −θ₁) q: along k₁ it is q's, along k₂ p's.
+    let (a1, a2) = (c.dot(k1, q), c.dot(k2, p));
+    let t1 = c.g.mul(c12n, a2);
+    let t2 = c.g.mul(c12n, a1);
+    let alpha = c.g.sub(a1, t1);
+    let alpha = c.g.mul(alpha, inverse_den);
+    let beta = c.g.sub(a2, t2);
+    let beta = c.g.mul(beta, inverse_den);
+    let alpha = c.bind(&format!("{name}_alpha"), alpha);
+    let beta = c.bind(&format!("{name}_beta"), beta);
+    let pp = c.dot(p, p);
+    let aa = c.g.mul(alpha, alpha);
+    let bb = c.g.mul(beta, beta);
+    let two = c.g.num(2.0);
+    let ab = c.g.mul(alpha, beta);
+    let ab = c.g.mul(ab, c12n);
+    let ab = c.g.mul(two, ab);
+    let left = c.g.sub(pp, aa);
+    let left = c.g.sub(left, bb);
+    let left = c.g.sub(left, ab);
+    let left = c.g.mul(left, inverse_den);
+    let scale = c.g.mul(pp, inverse_den);
+    let (left, scale) = (
+        c.named(&format!("{name}_left"), left),
+        c.named(&format!("{name}_scale"), scale),
+    );
+    c.open(quote! {
+        if let ::core::option::Option::Some(gamma) = #cf::sqrt_within(#left, #scale)
+    });
+    c.open(quote!(for gamma in [gamma, -gamma]));
+    let gamma = c.input(quote!(gamma));
+    let ka = c.scale3(k1, alpha);
+    let kb = c.scale3(k2, beta);
+    let kg = c.scale3(&cross, gamma);
+    let z = c.add3(&ka, &kb);
+    let z = c.add3(&z, &kg);
+    let z = c.bind3(&format!("{name}_z"), &z);
+    let (x1, y1) = c.turn_to(k1, &z, q);
+    let (x2, y2) = c.turn_to(k2, p, &z);
+    let (x1, y1) = (c.named("x1", x1), c.named("y1", y1));
+    let (x2, y2) = (c.named("x2", x2), c.named("y2", y2));
+    c.raw(quote! {
+        let a1 = #cf::Angle::of(#x1, #y1);
+        let a2 = #cf::Angle::of(#x2, #y2);
+    });
+    each(c);
+    c.close();
+    c.close();
+    Some(())
+}
+
+fn transpose(m: &M) -> M {
+    [0, 1, 2].map(|i| [0, 1, 2].map(|j| m[j][i]))
+}
+
+fn bind33(c: &mut Code<'_>, name: &str, m: &M) -> M {
+    let mut out = *m;
+    for (i, row) in out.iter_mut().enumerate() {
+        for (j, e) in row.iter_mut().enumerate() {
+            *e = c.bind(&format!("{name}_{}{}", i + 1, j + 1), *e);
+        }
+    }
+    out
+}
+
+/// A literal vector's components (zero where a node is not a constant).
+fn w3_literal(c: &Code<'_>, v: &V) -> (f64, f64, f64) {
+    let f = |e: ExprId| c.g.constant(e).unwrap_or(0.0);
+    (f(v[0]), f(v[1]), f(v[2]))
+}

@@ -1,0 +1,461 @@
+//! Straight-line code on the expression graph, for what `leg!` writes out
+//! of a closed form (`actuator`, `solve`): `let`s of graph nodes, with their
+//! shared subexpressions bound once, between the runtime's own statements
+//! (a root chosen, a square root on the edge of reach) and inside the
+//! blocks those open. Nodes are of the leg's parameters and of inputs
+//! ([`Node::Input`]), each an atom of the generated code: a field of the
+//! end frame, a value the runtime chose.
+
+use proc_macro2::{Ident, Literal, TokenStream};
+use quote::{format_ident, quote};
+use std::collections::HashMap;
+
+use crate::expr::{ExprId, Graph, Node};
+use crate::model::{Axis, Element, Model};
+
+/// A vector of nodes.
+pub(crate) type V = [ExprId; 3];
+/// A matrix of nodes, row by row.
+pub(crate) type M = [[ExprId; 3]; 3];
+
+/// One statement of the function, in order.
+enum Stmt {
+    /// `let name = <node>;`
+    Let(Ident, ExprId),
+    /// Tokens as they are: the runtime's decisions.
+    Raw(TokenStream),
+    /// `head { body }`: a loop or a branch the runtime decides.
+    Block(TokenStream, Vec<Stmt>),
+}
+
+/// The function being written: its graph, its inputs and its statements.
+pub(crate) struct Code<'m> {
+    pub(crate) g: Graph,
+    model: &'m Model,
+    /// Input `i`'s tokens, an atom (`position.x`, `s`, `inverse_scale`).
+    inputs: Vec<TokenStream>,
+    /// The statements of each open block, the function's body first.
+    frames: Vec<Vec<Stmt>>,
+    na: &'m TokenStream,
+}
+
+impl<'m> Code<'m> {
+    pub(crate) fn new(model: &'m Model, na: &'m TokenStream) -> Self {
+        Code {
+            g: Graph::default(),
+            model,
+            inputs: Vec::new(),
+            frames: vec![Vec::new()],
+            na,
+        }
+    }
+
+    fn push(&mut self, stmt: Stmt) {
+        if let Some(frame) = self.frames.last_mut() {
+            frame.push(stmt);
+        }
+    }
+
+    /// Opens `head { … }`: what follows is its body, until [`close`](Code::close).
+    pub(crate) fn open(&mut self, head: TokenStream) {
+        self.frames.push(vec![Stmt::Raw(head)]);
+    }
+
+    pub(crate) fn close(&mut self) {
+        if self.frames.len() > 1
+            && let Some(mut body) = self.frames.pop()
+        {
+            let head = match body.first() {
+                Some(Stmt::Raw(head)) => head.clone(),
+                _ => TokenStream::new(),
+            };
+            body.remove(0);
+            self.push(Stmt::Block(head, body));
+        }
+    }
+
+    /// How many inputs there are so far: those after a mark were read.
+    pub(crate) fn inputs_len(&self) -> usize {
+        self.inputs.len()
+    }
+
+    pub(crate) fn input(&mut self, tokens: TokenStream) -> ExprId {
+        let i = self.inputs.len();
+        self.inputs.push(tokens);
+        self.g.input(i)
+    }
+
+    pub(crate) fn raw(&mut self, tokens: TokenStream) {
+        self.push(Stmt::Raw(tokens));
+    }
+
+    /// `let name = id;`, when `id` is not a leaf; the node either way.
+    pub(crate) fn bind(&mut self, name: &str, id: ExprId) -> ExprId {
+        if self.is_interior(id) {
+            self.push(Stmt::Let(format_ident!("{}", name), id));
+        }
+        id
+    }
+
+    pub(crate) fn bind3(&mut self, name: &str, v: &V) -> V {
+        let mut out = *v;
+        for (axis, e) in ["x", "y", "z"].iter().zip(out.iter_mut()) {
+            *e = self.bind(&format!("{name}_{axis}"), *e);
+        }
+        out
+    }
+
+    fn is_interior(&self, id: ExprId) -> bool {
+        matches!(
+            self.g.node(id),
+            Node::Add(..)
+                | Node::Sub(..)
+                | Node::Mul(..)
+                | Node::Neg(_)
+                | Node::Sin(_)
+                | Node::Cos(_)
+        )
+    }
+
+    /// A node's tokens where it is used after its `let`: its name when
+    /// bound, else the leaf itself.
+    pub(crate) fn name(&self, id: ExprId) -> TokenStream {
+        for frame in self.frames.iter().rev() {
+            for stmt in frame.iter().rev() {
+                if let Stmt::Let(name, bound) = stmt
+                    && *bound == id
+                {
+                    return quote!(#name);
+                }
+            }
+        }
+        self.leaf(id)
+    }
+
+    /// `let name = id;` and its tokens where it is used after.
+    pub(crate) fn named(&mut self, name: &str, id: ExprId) -> TokenStream {
+        let id = self.bind(name, id);
+        self.name(id)
+    }
+
+    /// A vector's nodes as a `Vector3`.
+    pub(crate) fn vector(&self, v: &V) -> TokenStream {
+        let na = self.na;
+        let [x, y, z] = v.map(|e| self.name(e));
+        quote!(#na::Vector3::new(#x, #y, #z))
+    }
+
+    fn leaf(&self, id: ExprId) -> TokenStream {
+        let na = self.na;
+        match self.g.node(id) {
+            Node::Const(bits) => {
+                let v = f64::from_bits(bits);
+                if v == 0.0 {
+                    quote!(#na::zero::<T>())
+                } else if v == 1.0 {
+                    quote!(#na::one::<T>())
+                } else {
+                    let lit = Literal::f64_unsuffixed(v);
+                    quote!(#na::convert::<f64, T>(#lit))
+                }
+            }
+            Node::Param(i) => {
+                let p = &self.model.params[i as usize];
+                quote!(params.#p)
+            }
+            Node::Input(i) => self.inputs[i as usize].clone(),
+            // Only leaves are asked for.
+            _ => quote!(::core::compile_error!(
+                "kinematics: internal error, an actuator's node is not a leaf"
+            )),
+        }
+    }
+
+    pub(crate) fn constant3(&mut self, v: &Axis) -> V {
+        v.map(|x| self.g.num(x))
+    }
+
+    pub(crate) fn dot(&mut self, a: &V, b: &V) -> ExprId {
+        let terms: Vec<ExprId> = (0..3).map(|i| self.g.mul(a[i], b[i])).collect();
+        self.g.sum(terms)
+    }
+
+    pub(crate) fn cross(&mut self, a: &V, b: &V) -> V {
+        let mut out = [a[0]; 3];
+        for (i, slot) in out.iter_mut().enumerate() {
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            let l = self.g.mul(a[j], b[k]);
+            let r = self.g.mul(a[k], b[j]);
+            *slot = self.g.sub(l, r);
+        }
+        out
+    }
+
+    pub(crate) fn add3(&mut self, a: &V, b: &V) -> V {
+        [0, 1, 2].map(|i| self.g.add(a[i], b[i]))
+    }
+
+    pub(crate) fn sub3(&mut self, a: &V, b: &V) -> V {
+        [0, 1, 2].map(|i| self.g.sub(a[i], b[i]))
+    }
+
+    pub(crate) fn scale3(&mut self, a: &V, k: ExprId) -> V {
+        [0, 1, 2].map(|i| self.g.mul(a[i], k))
+    }
+
+    /// Subproblem 1's two products for the turn about the unit `k` that
+    /// takes `p` onto the direction of `q`: with `p⊥`, `q⊥` across `k`,
+    /// `(p⊥·q⊥, k·(p⊥ × q⊥))`, the angle's cosine and sine times one
+    /// length.
+    pub(crate) fn turn_to(&mut self, k: &V, p: &V, q: &V) -> (ExprId, ExprId) {
+        let kp = self.dot(k, p);
+        let kq = self.dot(k, q);
+        let along_p = self.scale3(k, kp);
+        let along_q = self.scale3(k, kq);
+        let pp = self.sub3(p, &along_p);
+        let qq = self.sub3(q, &along_q);
+        let x = self.dot(&pp, &qq);
+        let cross = self.cross(&pp, &qq);
+        let y = self.dot(k, &cross);
+        (x, y)
+    }
+
+    /// `m v`.
+    pub(crate) fn mv(&mut self, m: &M, v: &V) -> V {
+        [0, 1, 2].map(|i| self.dot(&m[i], v))
+    }
+
+    /// `mᵀ v`.
+    pub(crate) fn mtv(&mut self, m: &M, v: &V) -> V {
+        [0, 1, 2].map(|j| {
+            let column = [m[0][j], m[1][j], m[2][j]];
+            self.dot(&column, v)
+        })
+    }
+
+    pub(crate) fn mm(&mut self, a: &M, b: &M) -> M {
+        [0, 1, 2].map(|i| {
+            [0, 1, 2].map(|j| {
+                let column = [b[0][j], b[1][j], b[2][j]];
+                self.dot(&a[i], &column)
+            })
+        })
+    }
+
+    /// `cos I + sin [k]× + (1 − cos) k kᵀ` for the unit `k`, each entry as
+    /// `k_i k_j (1 − cos) + …` written so that a principal axis folds to
+    /// exact ones and zeros: `k_i² + (1 − k_i²) cos` on the diagonal,
+    /// `k_i k_j − k_i k_j cos ± k_l sin` off it.
+    pub(crate) fn rodrigues(&mut self, k: &V, cos: ExprId, sin: ExprId) -> M {
+        let one = self.g.one();
+        let skew = [
+            [None, Some((2, -1.0)), Some((1, 1.0))],
+            [Some((2, 1.0)), None, Some((0, -1.0))],
+            [Some((1, -1.0)), Some((0, 1.0)), None],
+        ];
+        [0, 1, 2].map(|i| {
+            [0, 1, 2].map(|j| {
+                let kk = self.g.mul(k[i], k[j]);
+                let mut e = if i == j {
+                    let rest = self.g.sub(one, kk);
+                    let turned = self.g.mul(rest, cos);
+                    self.g.add(kk, turned)
+                } else {
+                    let turned = self.g.mul(kk, cos);
+                    self.g.sub(kk, turned)
+                };
+                if let Some((axis, sign)) = skew[i][j] {
+                    let s = self.g.mul(sin, k[axis]);
+                    e = if sign > 0.0 {
+                        self.g.add(e, s)
+                    } else {
+                        self.g.sub(e, s)
+                    };
+                }
+                e
+            })
+        })
+    }
+
+    /// Constants as a rotation and a translation (`x ↦ R x + t`), each
+    /// entry written out, or read from `field` (a `Rigid` of the
+    /// `LegInverse`) where it takes a sine or cosine of a parameter.
+    pub(crate) fn rigid(&mut self, elements: &[&Element], field: &TokenStream) -> (M, V) {
+        let (zero, one) = (self.g.zero(), self.g.one());
+        let mut r = [[zero; 3]; 3];
+        for (i, row) in r.iter_mut().enumerate() {
+            row[i] = one;
+        }
+        let mut t = [zero; 3];
+        for element in elements {
+            match element {
+                Element::Translate(d) => {
+                    let d = [0, 1, 2].map(|i| crate::kin::constant(&mut self.g, &d[i]));
+                    let turned = self.mv(&r, &d);
+                    t = self.add3(&t, &turned);
+                }
+                Element::Rotate { axis, angle } => {
+                    let a = crate::kin::constant(&mut self.g, angle);
+                    let (cos, sin) = (self.g.cos(a), self.g.sin(a));
+                    let k = self.constant3(axis);
+                    let turn = self.rodrigues(&k, cos, sin);
+                    r = self.mm(&r, &turn);
+                }
+                Element::Joint { .. } => {}
+            }
+        }
+        for (i, row) in r.iter_mut().enumerate() {
+            for (j, e) in row.iter_mut().enumerate() {
+                if self.has_trig(*e) {
+                    let f = format_ident!("m{}{}", i + 1, j + 1);
+                    *e = self.input(quote!(#field.rotation.#f));
+                }
+            }
+        }
+        for (e, f) in t.iter_mut().zip(["x", "y", "z"]) {
+            if self.has_trig(*e) {
+                let f = format_ident!("{}", f);
+                *e = self.input(quote!(#field.translation.#f));
+            }
+        }
+        (r, t)
+    }
+
+    pub(crate) fn has_trig(&self, id: ExprId) -> bool {
+        let live = self.g.reachable(&[id]);
+        self.g
+            .ids()
+            .any(|n| live[n.index()] && matches!(self.g.node(n), Node::Sin(_) | Node::Cos(_)))
+    }
+
+    /// The statements, each `let`'s shared subexpressions bound first as
+    /// temporaries (`t0`, `t1`, …).
+    pub(crate) fn render(&self) -> TokenStream {
+        let mut roots = Vec::new();
+        if let Some(body) = self.frames.first() {
+            lets(body, &mut roots);
+        }
+        let live = self.g.reachable(&roots);
+        let mut uses = vec![0usize; self.g.len()];
+        for id in self.g.ids().filter(|id| live[id.index()]) {
+            for child in self.g.children(id) {
+                uses[child.index()] += 1;
+            }
+        }
+        // A node a `let` binds is used there too.
+        for root in &roots {
+            uses[root.index()] += 1;
+        }
+        let mut temps = 0usize;
+        match self.frames.first() {
+            Some(body) => self.render_block(body, &uses, &mut HashMap::new(), &mut temps),
+            None => TokenStream::new(),
+        }
+    }
+
+    fn render_block(
+        &self,
+        stmts: &[Stmt],
+        uses: &[usize],
+        names: &mut HashMap<ExprId, TokenStream>,
+        temps: &mut usize,
+    ) -> TokenStream {
+        let mut out = TokenStream::new();
+        for stmt in stmts {
+            match stmt {
+                Stmt::Raw(tokens) => out.extend(tokens.clone()),
+                Stmt::Block(head, body) => {
+                    // What the block binds is its own.
+                    let mut inner = names.clone();
+                    let body = self.render_block(body, uses, &mut inner, temps);
+                    out.extend(quote!(#head { #body }));
+                }
+                Stmt::Let(name, id) => {
+                    // The shared nodes under it not yet bound, children first.
+                    let mut shared = Vec::new();
+                    let mut stack: Vec<ExprId> = self.g.children(*id).collect();
+                    let mut seen = vec![false; self.g.len()];
+                    while let Some(n) = stack.pop() {
+                        if seen[n.index()] || names.contains_key(&n) || !self.is_interior(n) {
+                            continue;
+                        }
+                        seen[n.index()] = true;
+                        if uses[n.index()] >= 2 {
+                            shared.push(n);
+                        }
+                        stack.extend(self.g.children(n));
+                    }
+                    shared.sort();
+                    for n in shared {
+                        let temp = format_ident!("t{}", *temps);
+                        *temps += 1;
+                        let e = self.inline(n, names).0;
+                        out.extend(quote!(let #temp = #e;));
+                        names.insert(n, quote!(#temp));
+                    }
+                    let e = match names.get(id) {
+                        Some(bound) => bound.clone(),
+                        None => self.inline(*id, names).0,
+                    };
+                    out.extend(quote!(let #name = #e;));
+                    names.insert(*id, quote!(#name));
+                }
+            }
+        }
+        out
+    }
+
+    /// A node as an expression, with the fewest parentheses that keep the
+    /// graph's order: `(tokens, precedence)`, loosest first.
+    fn inline(&self, id: ExprId, names: &HashMap<ExprId, TokenStream>) -> (TokenStream, u8) {
+        const SUM: u8 = 0;
+        const PRODUCT: u8 = 1;
+        const UNARY: u8 = 2;
+        const ATOM: u8 = 3;
+        if let Some(name) = names.get(&id) {
+            return (name.clone(), ATOM);
+        }
+        let wrap = |id: ExprId, min: u8| {
+            let (t, p) = self.inline(id, names);
+            if p < min { quote!((#t)) } else { t }
+        };
+        match self.g.node(id) {
+            Node::Add(a, b) => {
+                let (a, b) = (wrap(a, SUM), wrap(b, PRODUCT));
+                (quote!(#a + #b), SUM)
+            }
+            Node::Sub(a, b) => {
+                let (a, b) = (wrap(a, SUM), wrap(b, PRODUCT));
+                (quote!(#a - #b), SUM)
+            }
+            Node::Mul(a, b) => {
+                let (a, b) = (wrap(a, PRODUCT), wrap(b, UNARY));
+                (quote!(#a * #b), PRODUCT)
+            }
+            Node::Neg(a) => {
+                let a = wrap(a, ATOM);
+                (quote!(-#a), UNARY)
+            }
+            Node::Sin(a) => {
+                let a = wrap(a, ATOM);
+                (quote!(#a.sin()), ATOM)
+            }
+            Node::Cos(a) => {
+                let a = wrap(a, ATOM);
+                (quote!(#a.cos()), ATOM)
+            }
+            _ => (self.leaf(id), ATOM),
+        }
+    }
+}
+
+/// The nodes the `let`s of `stmts` bind, blocks included.
+fn lets(stmts: &[Stmt], out: &mut Vec<ExprId>) {
+    for stmt in stmts {
+        match stmt {
+            Stmt::Let(_, id) => out.push(*id),
+            Stmt::Block(_, body) => lets(body, out),
+            Stmt::Raw(_) => {}
+        }
+    }
+}
