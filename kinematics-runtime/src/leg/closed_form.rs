@@ -139,13 +139,15 @@ impl<T: RealField + Copy> Angle<T> {
     pub fn approximate(&self) -> T {
         let (x, y) = (self.cos, self.sin);
         let (ax, ay) = (x.abs(), y.abs());
-        let big = ax.max(ay);
+        // (Plain comparisons: a value that is not a number gives one, which
+        // the caller's distance ignores.)
+        let (big, small) = if ay > ax { (ay, ax) } else { (ax, ay) };
         let some = big > T::zero();
         if !some {
             return T::zero();
         }
         // atan on [0, 1] by a minimax polynomial in t², then the octant.
-        let t = ax.min(ay) / big;
+        let t = small / big;
         let t2 = t * t;
         let c = |v: f64| nalgebra::convert::<f64, T>(v);
         let mut a = t
