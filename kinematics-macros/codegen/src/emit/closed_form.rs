@@ -27,7 +27,7 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::actuator::{Placing, Shape};
-use super::solve::{SlideShape, WristShape};
+use super::solve::{ChainShape, PlaceShape, WristShape};
 use crate::model::{Const, Element, JointKind, Model, Space};
 
 /// A recognised chain: the `closed_form::LegInverse` that describes it,
@@ -42,8 +42,8 @@ pub(crate) struct ClosedForm {
     pub(crate) shape: String,
     /// `Leg::actuator`, written out for the chain.
     pub(crate) actuator: TokenStream,
-    /// `Leg::closed_form_inverse`, written out for a slide leg whose
-    /// placement and wrist turn by literal rotations.
+    /// `Leg::closed_form_inverse`, written out for a leg whose placement
+    /// and wrist turn by literal rotations.
     pub(crate) solve: Option<TokenStream>,
 }
 
@@ -134,7 +134,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
     let placement_words;
     let distance_joint;
     let placing;
-    let mut slide = None;
+    let chain;
     let placement = if joints[last].0 == JointKind::Prismatic
         && (0..last).all(revolute)
         && (0..last).all(|i| turns_only(after(i)))
@@ -155,22 +155,11 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
             axis: joints[last].1,
             offset: after(last),
         };
-        slide = Some(SlideShape {
-            base: &before,
-            end: (placing_joints != n).then(|| after(n - 1)),
+        chain = Some(PlaceShape::Slide {
             group: (joints[0].1, (last == 2).then(|| (after(0), joints[1].1))),
             between: after(last - 1),
             axis: joints[last].1,
             offset: after(last),
-            wrist: match (model.space, n - placing_joints) {
-                (Space::Spatial, 3) => WristShape::Spherical {
-                    axes: [joints[n - 3].1, joints[n - 2].1, joints[n - 1].1],
-                    after_first: after(n - 3),
-                    after_second: after(n - 2),
-                },
-                (Space::Planar, 1) => WristShape::Planar,
-                _ => WristShape::None,
-            },
         });
         quote!(#cf::Placement::Slide { group: #group, between: #between, axis: #axis, offset: #offset })
     } else if (1..=last).all(revolute) && (1..last).all(|i| turns_only(after(i))) && last >= 1 {
@@ -192,6 +181,13 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
             offset: after(0),
             rod,
         };
+        chain = Some(PlaceShape::Swing {
+            lead: joints[0].0,
+            axis: joints[0].1,
+            offset: after(0),
+            group: (joints[1].1, (last == 2).then(|| (after(1), joints[2].1))),
+            rod,
+        });
         let rod = rigid(rod, model, na);
         distance_joint = 0;
         placement_words = format!(
@@ -230,8 +226,24 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         },
         na,
     );
-    let solve =
-        slide.and_then(|slide| super::solve::emit(model, &slide, model.space.task_rows(), n, na));
+    let wrist_shape = match (model.space, n - placing_joints) {
+        (Space::Spatial, 3) => WristShape::Spherical {
+            axes: [joints[n - 3].1, joints[n - 2].1, joints[n - 1].1],
+            after_first: after(n - 3),
+            after_second: after(n - 2),
+        },
+        (Space::Planar, 1) => WristShape::Planar,
+        _ => WristShape::None,
+    };
+    let solve = chain.and_then(|placement| {
+        let shape = ChainShape {
+            base: &before,
+            end: (placing_joints != n).then(|| after(n - 1)),
+            placement,
+            wrist: wrist_shape,
+        };
+        super::solve::emit(model, &shape, model.space.task_rows(), n, na)
+    });
     Some(ClosedForm {
         inverse,
         distance_joint,

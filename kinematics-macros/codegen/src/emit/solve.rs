@@ -22,25 +22,44 @@ use quote::quote;
 
 use super::actuator::end_frame;
 use super::written::{Code, M, V};
-use crate::expr::ExprId;
-use crate::model::{Axis, Element, Model};
+use crate::model::{Axis, Element, JointKind, Model};
 
-/// A slide leg's chain, as the recognition cut it.
-pub(crate) struct SlideShape<'a> {
+/// A leg's chain, as the recognition cut it.
+pub(crate) struct ChainShape<'a> {
     /// The constants before the first joint.
     pub(crate) base: &'a [&'a Element],
     /// The constants after the wrist's last joint; `None` without a wrist.
     pub(crate) end: Option<&'a [&'a Element]>,
-    /// The group's first axis, and for a group of two the constants after
-    /// it and the second axis.
-    pub(crate) group: (Axis, Option<(&'a [&'a Element], Axis)>),
-    /// The constants from the group's last joint to the prismatic one.
-    pub(crate) between: &'a [&'a Element],
-    /// The prismatic joint's axis.
-    pub(crate) axis: Axis,
-    /// From the prismatic joint to the placed point.
-    pub(crate) offset: &'a [&'a Element],
+    pub(crate) placement: PlaceShape<'a>,
     pub(crate) wrist: WristShape<'a>,
+}
+
+/// A group of one or two revolute joints at one point: the first axis,
+/// and for two the constants after it and the second axis.
+pub(crate) type GroupShape<'a> = (Axis, Option<(&'a [&'a Element], Axis)>);
+
+/// The placement, by its joints and constants.
+pub(crate) enum PlaceShape<'a> {
+    /// The group turns the prismatic joint along `axis`.
+    Slide {
+        group: GroupShape<'a>,
+        /// From the group's last joint to the prismatic one.
+        between: &'a [&'a Element],
+        axis: Axis,
+        /// From the prismatic joint to the placed point.
+        offset: &'a [&'a Element],
+    },
+    /// The first joint (`lead`, about or along `axis`) carries the group,
+    /// which swings the rod to the placed point.
+    Swing {
+        lead: JointKind,
+        axis: Axis,
+        /// From the first joint to the group.
+        offset: &'a [&'a Element],
+        group: GroupShape<'a>,
+        /// From the group's last joint to the placed point.
+        rod: &'a [&'a Element],
+    },
 }
 
 /// The wrist, by its axes and the constants between them.
@@ -54,12 +73,12 @@ pub(crate) enum WristShape<'a> {
     },
 }
 
-/// The `fn closed_form_inverse` of the `Leg` impl for a slide leg, or
-/// `None` where a constant rotation of its placement or wrist takes a
-/// parameter (the runtime's solve serves those).
+/// The `fn closed_form_inverse` of the `Leg` impl, or `None` where a
+/// constant rotation of its placement or wrist takes a parameter (the
+/// runtime's solve serves those).
 pub(crate) fn emit(
     model: &Model,
-    shape: &SlideShape<'_>,
+    shape: &ChainShape<'_>,
     m: usize,
     n: usize,
     na: &TokenStream,
@@ -72,18 +91,10 @@ pub(crate) fn emit(
     let (b_r, b_t) = c.rigid(shape.base, &quote!(inverse.base));
     let end = shape.end.map(|e| c.rigid(e, &quote!(inverse.end)));
     let reads_inverse = c.inputs_len() > reads;
-    // The placement's and the wrist's constants: literal rotations only.
+    // The placement's and the wrist's constants: literal rotations only
+    // (translations may take parameters: they are read as they are).
     let literal = c.inputs_len();
-    let (first, second) = shape.group;
-    let k1 = c.constant3(&first);
-    let group = second.map(|(after, axis)| {
-        let (between, _) = c.rigid(after, &quote!(group));
-        let second = c.constant3(&axis);
-        (between, c.mv(&between, &second))
-    });
-    let (between, _) = c.rigid(shape.between, &quote!(between));
-    let (offset_r, o) = c.rigid(shape.offset, &quote!(offset));
-    let a = c.constant3(&shape.axis);
+    let placement = Placement::new(&mut c, &shape.placement);
     let wrist = match &shape.wrist {
         WristShape::Spherical {
             axes,
@@ -103,8 +114,6 @@ pub(crate) fn emit(
     if c.inputs_len() > literal {
         return None;
     }
-    let count = 1 + second.map_or(1, |_| 2);
-    let joints_of_group = count - 1;
     if reads_inverse {
         c.raw(quote! {
             let ::core::option::Option::Some(inverse) = <Self as #krate::Leg<#m, #n>>::leg_inverse(params) else {
@@ -115,6 +124,8 @@ pub(crate) fn emit(
     c.raw(quote! {
         let _ = params;
         let (position, rotation) = <<Self as #krate::Leg<#m, #n>>::Space as #krate::TaskSpace<#m>>::frame(target);
+        let mut best: ::core::option::Option<(#cf::Score<T>, #cf::Values<T>, [#cf::Angle<T>; 2])> =
+            ::core::option::Option::None;
     });
     // The placed point in the placement's frame.
     let point = match &end {
@@ -128,66 +139,16 @@ pub(crate) fn emit(
     let from_base = c.sub3(&point, &b_t);
     let u = c.mtv(&b_r, &from_base);
     let u = c.bind3("u", &u);
-    // The strut's two lengths, those in the declared mode.
-    let along = c.dot(&a, &o);
-    let oo = c.dot(&o, &o);
-    let along2 = c.g.mul(along, along);
-    let across = c.g.sub(oo, along2);
-    let uu = c.dot(&u, &u);
-    let (along, across, uu) = (
-        c.named("along", along),
-        c.named("across", across),
-        c.named("uu", uu),
-    );
-    let strut = Literal::usize_unsuffixed(joints_of_group);
-    let count_lit = Literal::usize_unsuffixed(count);
-    c.raw(quote! {
-        let lengths = #cf::slide_roots(#along, #across, #uu);
-        let lengths = choice.in_mode(#strut, [lengths[0].map(#cf::length), lengths[1].map(#cf::length)], |v| *v);
-        let mut best: ::core::option::Option<(#cf::Score<T>, #cf::Values<T>, [#cf::Angle<T>; 2])> =
-            ::core::option::Option::None;
-    });
-    c.open(quote!(for s in lengths.into_iter().flatten()));
-    let s = c.input(quote!(s.cos));
-    // The point the group turns: `K (between (s a + o))`.
-    let sa = c.scale3(&a, s);
-    let along_strut = c.add3(&sa, &o);
-    let w = c.mv(&between, &along_strut);
-    let offer = |c: &mut Code<'_>, angles: [TokenStream; 2]| {
-        let [first, second] = angles;
-        c.raw(quote! {
-            let mut values = [#cf::length(T::zero()); 6];
-            values[0] = #first;
-            values[1] = #second;
-            values[#strut] = s;
-            let score = choice.score(&values, 0, #count_lit);
-            if best.as_ref().is_none_or(|(b, _, _)| score.better_than(b)) {
-                best = ::core::option::Option::Some((score, values, [#first, #second]));
-            }
-        });
-    };
-    match &group {
-        None => {
-            // Subproblem 1: the turn about k₁ that points w at u.
-            let (x, y) = c.turn_to(&k1, &w, &u);
-            let (x, y) = (c.named("x", x), c.named("y", y));
-            c.raw(quote!(let a = #cf::Angle::of(#x, #y);));
-            offer(&mut c, [quote!(a), quote!(a)]);
-        }
-        Some((k, k2)) => {
-            let pw = c.mv(k, &w);
-            two_turns(&mut c, &cf, &k1, k2, &pw, &u, "group", |c| {
-                offer(c, [quote!(a1), quote!(a2)]);
-            })?;
-        }
-    }
-    c.close();
+    // Every placement, each offered on its joints; the frame the best's
+    // group turns in, and what follows the group.
+    let (frame, group, tail, count) = placement.offer(&mut c, &cf, &u)?;
     c.raw(quote! {
         let ::core::option::Option::Some((placement, mut values, angles)) = best else {
             return;
         };
     });
-    // The rotation left to the wrist: (G(angles) tail)ᵀ Bᵀ R Eᵀ.
+    // The rotation left to the wrist: (F G(angles) tail)ᵀ Bᵀ R Eᵀ.
+    let (k1, second) = group;
     let g1 = {
         let (cos, sin) = (
             c.input(quote!(angles[0].cos)),
@@ -195,7 +156,7 @@ pub(crate) fn emit(
         );
         c.rodrigues(&k1, cos, sin)
     };
-    let g = match &group {
+    let g = match &second {
         None => g1,
         Some((k, k2)) => {
             let (cos, sin) = (
@@ -207,8 +168,8 @@ pub(crate) fn emit(
             c.mm(&g12, k)
         }
     };
-    let tail = c.mm(&between, &offset_r);
-    let placed = c.mm(&g, &tail);
+    let fg = c.mm(&frame, &g);
+    let placed = c.mm(&fg, &tail);
     let placed_t = transpose(&placed);
     let b_t_r = {
         let bt = transpose(&b_r);
@@ -219,6 +180,7 @@ pub(crate) fn emit(
         let et = transpose(e_r);
         left = c.mm(&left, &et);
     }
+    let count = Literal::usize_unsuffixed(count);
     match (&shape.wrist, wrist) {
         (WristShape::Spherical { .. }, Some((axes, k12))) => {
             let k12t = transpose(&k12);
@@ -227,7 +189,7 @@ pub(crate) fn emit(
             let [w1, w2, w3] = axes;
             let rk3 = c.mv(&rw, &w3);
             // A direction across k₃, on which the third rotation is read.
-            let basis = if w3_literal(&c, &w3).0.abs() < 0.5 {
+            let basis = if literal_x(&c, &w3).abs() < 0.5 {
                 [1.0, 0.0, 0.0]
             } else {
                 [0.0, 1.0, 0.0]
@@ -235,7 +197,6 @@ pub(crate) fn emit(
             let basis = c.constant3(&basis);
             let across_k3 = c.cross(&w3, &basis);
             let r_across = c.mv(&rw, &across_k3);
-            let count = Literal::usize_unsuffixed(count);
             two_turns(&mut c, &cf, &w1, &w2, &w3, &rk3, "wrist", |c| {
                 let (ca, sa) = (c.input(quote!(a1.cos)), c.input(quote!(a1.sin)));
                 let (cb, sb) = (c.input(quote!(a2.cos)), c.input(quote!(a2.sin)));
@@ -257,7 +218,6 @@ pub(crate) fn emit(
         }
         (WristShape::Planar, _) => {
             let (x, y) = (c.named("x", left[0][0]), c.named("y", left[1][0]));
-            let count = Literal::usize_unsuffixed(count);
             c.raw(quote! {
                 if let ::core::option::Option::Some(v) = values.get_mut(#count) {
                     *v = #cf::Angle::of(#x, #y);
@@ -266,7 +226,6 @@ pub(crate) fn emit(
             });
         }
         _ => {
-            let count = Literal::usize_unsuffixed(count);
             c.raw(quote!(choice.take_after(&values, &placement, #count);));
         }
     }
@@ -289,6 +248,255 @@ pub(crate) fn emit(
             #body
         }
     })
+}
+
+/// A group's first axis, and for two joints the constant rotation `K`
+/// after the first and the second axis turned by it (`K k₂`).
+type Group = (V, Option<(M, V)>);
+
+/// A placement's constants on the graph.
+enum Placement {
+    Slide {
+        group: Group,
+        between: M,
+        axis: V,
+        offset: (M, V),
+    },
+    Swing {
+        lead: JointKind,
+        axis: V,
+        offset: (M, V),
+        group: Group,
+        rod: (M, V),
+    },
+}
+
+impl Placement {
+    fn new(c: &mut Code<'_>, shape: &PlaceShape<'_>) -> Placement {
+        let group = |c: &mut Code<'_>, (first, second): &GroupShape<'_>| -> Group {
+            let k1 = c.constant3(first);
+            let second = second.map(|(after, axis)| {
+                let (between, _) = c.rigid(after, &quote!(group));
+                let second = c.constant3(&axis);
+                (between, c.mv(&between, &second))
+            });
+            (k1, second)
+        };
+        match shape {
+            PlaceShape::Slide {
+                group: g,
+                between,
+                axis,
+                offset,
+            } => Placement::Slide {
+                group: group(c, g),
+                between: c.rigid(between, &quote!(between)).0,
+                axis: c.constant3(axis),
+                offset: c.rigid(offset, &quote!(offset)),
+            },
+            PlaceShape::Swing {
+                lead,
+                axis,
+                offset,
+                group: g,
+                rod,
+            } => Placement::Swing {
+                lead: *lead,
+                axis: c.constant3(axis),
+                offset: c.rigid(offset, &quote!(offset)),
+                group: group(c, g),
+                rod: c.rigid(rod, &quote!(rod)),
+            },
+        }
+    }
+
+    /// Writes out every placement for the placed point `u`, each offered
+    /// to `best` on the placement's joints; returns the frame the best's
+    /// group turns in (of `values[0]` for a swing), its group, the
+    /// rotation after the group, and the placement's joints.
+    fn offer(&self, c: &mut Code<'_>, cf: &TokenStream, u: &V) -> Option<(M, Group, M, usize)> {
+        let offer = |c: &mut Code<'_>,
+                     count: usize,
+                     lead: Option<TokenStream>,
+                     angles: [TokenStream; 2]| {
+            let [first, second] = angles;
+            let count_lit = Literal::usize_unsuffixed(count);
+            let set = match lead {
+                // A swing: its first joint, then the group's.
+                Some(lead) => quote! {
+                    values[0] = #lead;
+                    values[1] = #first;
+                    values[2] = #second;
+                },
+                // A slide: the group's, then the strut.
+                None => {
+                    let strut = Literal::usize_unsuffixed(count - 1);
+                    quote! {
+                        values[0] = #first;
+                        values[1] = #second;
+                        values[#strut] = s;
+                    }
+                }
+            };
+            c.raw(quote! {
+                let mut values = [#cf::length(T::zero()); 6];
+                #set
+                let score = choice.score(&values, 0, #count_lit);
+                if best.as_ref().is_none_or(|(b, _, _)| score.better_than(b)) {
+                    best = ::core::option::Option::Some((score, values, [#first, #second]));
+                }
+            });
+        };
+        // The group's turns of `p` (in its last frame) onto `q`, offered.
+        let turns =
+            |c: &mut Code<'_>, group: &Group, p: &V, q: &V, count, lead: Option<TokenStream>| {
+                let (k1, second) = group;
+                match second {
+                    None => {
+                        // Subproblem 1: the turn about k₁ that points p at q.
+                        let (x, y) = c.turn_to(k1, p, q);
+                        let (x, y) = (c.named("x", x), c.named("y", y));
+                        c.raw(quote!(let a = #cf::Angle::of(#x, #y);));
+                        offer(c, count, lead, [quote!(a), quote!(a)]);
+                        Some(())
+                    }
+                    Some((k, k2)) => {
+                        let pk = c.mv(k, p);
+                        two_turns(c, cf, k1, k2, &pk, q, "group", |c| {
+                            offer(c, count, lead, [quote!(a1), quote!(a2)]);
+                        })
+                    }
+                }
+            };
+        match self {
+            Placement::Slide {
+                group,
+                between,
+                axis,
+                offset: (offset_r, o),
+            } => {
+                let count = 1 + group.1.as_ref().map_or(1, |_| 2);
+                // The strut's two lengths, those in the declared mode.
+                let along = c.dot(axis, o);
+                let oo = c.dot(o, o);
+                let along2 = c.g.mul(along, along);
+                let across = c.g.sub(oo, along2);
+                let uu = c.dot(u, u);
+                let (along, across, uu) = (
+                    c.named("along", along),
+                    c.named("across", across),
+                    c.named("uu", uu),
+                );
+                let strut = Literal::usize_unsuffixed(count - 1);
+                c.raw(quote! {
+                    let lengths = #cf::slide_roots(#along, #across, #uu);
+                    let lengths = choice.in_mode(#strut, [lengths[0].map(#cf::length), lengths[1].map(#cf::length)], |v| *v);
+                });
+                c.open(quote!(for s in lengths.into_iter().flatten()));
+                let s = c.input(quote!(s.cos));
+                // The point the group turns: between (s a + o).
+                let sa = c.scale3(axis, s);
+                let along_strut = c.add3(&sa, o);
+                let w = c.mv(between, &along_strut);
+                turns(c, group, &w, u, count, None)?;
+                c.close();
+                let identity = identity(c);
+                let tail = c.mm(between, offset_r);
+                Some((identity, *group, tail, count))
+            }
+            Placement::Swing {
+                lead,
+                axis: k,
+                offset: (offset_r, o),
+                group,
+                rod: (rod_r, rod_t),
+            } => {
+                let count = 1 + group.1.as_ref().map_or(1, |_| 2);
+                let rod2 = c.dot(rod_t, rod_t);
+                let rod2 = c.named("rod2", rod2);
+                match lead {
+                    JointKind::Revolute => {
+                        // Subproblem 3 by its dot products.
+                        let o_minus_u = c.sub3(o, u);
+                        let along = c.dot(k, &o_minus_u);
+                        let ko = c.dot(k, o);
+                        let k_ko = c.scale3(k, ko);
+                        let pp = c.sub3(o, &k_ko);
+                        let ku = c.dot(k, u);
+                        let k_ku = c.scale3(k, ku);
+                        let qq = c.sub3(u, &k_ku);
+                        let cross = c.cross(&pp, &qq);
+                        let parts = [
+                            ("along", along),
+                            ("p_across", c.dot(&pp, &pp)),
+                            ("q_across", c.dot(&qq, &qq)),
+                            ("p", c.dot(o, o)),
+                            ("q", c.dot(u, u)),
+                            ("cos", c.dot(&pp, &qq)),
+                            ("sin", c.dot(k, &cross)),
+                        ];
+                        let fields: Vec<TokenStream> = parts
+                            .iter()
+                            .map(|(field, id)| {
+                                let name = c.named(&format!("sp3_{field}"), *id);
+                                let field = quote::format_ident!("{}", field);
+                                quote!(#field: #name)
+                            })
+                            .collect();
+                        c.raw(quote! {
+                            let leads = #cf::Across { #(#fields),* }.turns_to_distance(#rod2);
+                            let leads = choice.in_mode(0, leads, |a| *a);
+                        });
+                        c.open(quote!(for lead in leads.into_iter().flatten()));
+                        let (ca, sa) = (c.input(quote!(lead.cos)), c.input(quote!(lead.sin)));
+                        let turn = c.rodrigues(k, ca, sa);
+                        let frame = c.mm(&turn, offset_r);
+                        let at = c.mv(&turn, o);
+                        let to = c.sub3(u, &at);
+                        let frame_t = transpose(&frame);
+                        let toward = c.mv(&frame_t, &to);
+                        turns(c, group, rod_t, &toward, count, Some(quote!(lead)))?;
+                        c.close();
+                        // The best's frame, of its first joint.
+                        let (ca, sa) = (
+                            c.input(quote!(values[0].cos)),
+                            c.input(quote!(values[0].sin)),
+                        );
+                        let turn = c.rodrigues(k, ca, sa);
+                        let frame = c.mm(&turn, offset_r);
+                        Some((frame, *group, *rod_r, count))
+                    }
+                    JointKind::Prismatic => {
+                        let w = c.sub3(o, u);
+                        let along = c.dot(k, &w);
+                        let ww = c.dot(&w, &w);
+                        let along2 = c.g.mul(along, along);
+                        let across = c.g.sub(ww, along2);
+                        let (along, across) = (c.named("along", along), c.named("across", across));
+                        c.raw(quote! {
+                            let leads = #cf::slide_roots(#along, #across, #rod2);
+                            let leads = choice.in_mode(0, [leads[0].map(#cf::length), leads[1].map(#cf::length)], |v| *v);
+                        });
+                        c.open(quote!(for lead in leads.into_iter().flatten()));
+                        let s = c.input(quote!(lead.cos));
+                        let ks = c.scale3(k, s);
+                        let at = c.add3(&ks, o);
+                        let to = c.sub3(u, &at);
+                        let frame_t = transpose(offset_r);
+                        let toward = c.mv(&frame_t, &to);
+                        turns(c, group, rod_t, &toward, count, Some(quote!(lead)))?;
+                        c.close();
+                        Some((*offset_r, *group, *rod_r, count))
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn identity(c: &mut Code<'_>) -> M {
+    let (zero, one) = (c.g.zero(), c.g.one());
+    [0, 1, 2].map(|i| [0, 1, 2].map(|j| if i == j { one } else { zero }))
 }
 
 /// Subproblem 2, `Rot(k₁, θ₁) Rot(k₂, θ₂) p = q`, written out, its axes
@@ -391,8 +599,7 @@ fn bind33(c: &mut Code<'_>, name: &str, m: &M) -> M {
     out
 }
 
-/// A literal vector's components (zero where a node is not a constant).
-fn w3_literal(c: &Code<'_>, v: &V) -> (f64, f64, f64) {
-    let f = |e: ExprId| c.g.constant(e).unwrap_or(0.0);
-    (f(v[0]), f(v[1]), f(v[2]))
+/// A literal vector's `x` (zero where it is not a constant).
+fn literal_x(c: &Code<'_>, v: &V) -> f64 {
+    c.g.constant(v[0]).unwrap_or(0.0)
 }
