@@ -4,7 +4,9 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::error::{Input, KinematicsError, all_finite, check_finite};
-use crate::leg::{IkOptions, JointKind, OutsideLimits, outside_limits, select, within_turn};
+use crate::leg::{
+    IkOptions, JointKind, LegsIk, OutsideLimits, outside_limits, select, within_turn,
+};
 use crate::linalg::{BlockQr, conditioning};
 use crate::mechanism::{
     Closure, ClosureRates, Differential, DifferentialOptions, Layout, SingularityReport,
@@ -377,18 +379,14 @@ pub trait Kinematics<
                 outside = outside.or(Some((leg, o)));
             }
         }
-        let status = match (failed, other_branch, outside) {
-            (Some(leg), _, _) => IkStatus::DidNotConverge { leg },
-            (None, Some((leg, joint)), _) => IkStatus::OtherBranch {
-                leg,
-                joint,
-                name: Self::joint_name(joint),
-            },
-            (None, None, Some((leg, outside))) => IkStatus::OutOfLimits { leg, outside },
-            (None, None, None) => IkStatus::Converged,
+        let legs = LegsIk {
+            failed,
+            other_branch,
+            outside,
+            ..LegsIk::new()
         };
         Ok(InverseActuators {
-            status,
+            status: status_of::<Self, T, K, NC, NA, NP, R>(&legs, options.singular_threshold),
             q_a,
             at_pose: true,
         })
@@ -558,7 +556,35 @@ where
 {
     let legs = M::solve_each_leg(target, &mut q_c, params, options);
     M::check_kinematics(q_c.as_slice(), params)?;
-    let status = match (legs.failed, legs.other_branch, legs.outside) {
+    Ok(InverseKinematics {
+        status: status_of::<M, T, K, NC, NA, NP, R>(&legs, options.singular_threshold),
+        q_c,
+        q_a: select(&q_c, &M::ACTIVE),
+        legs,
+    })
+}
+
+/// The outcome of every leg's inverse kinematics: the first leg that did
+/// not converge, else the first in another working mode, else the first
+/// outside its travel, else the worst-conditioned leg when it is under
+/// `singular_threshold` (with the singularity report).
+fn status_of<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    legs: &LegsIk<T>,
+    singular_threshold: T,
+) -> IkStatus<T>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    match (legs.failed, legs.other_branch, legs.outside) {
         (Some(leg), _, _) => IkStatus::DidNotConverge { leg },
         (None, Some((leg, joint)), _) => IkStatus::OtherBranch {
             leg,
@@ -568,16 +594,10 @@ where
         (None, None, Some((leg, outside))) => IkStatus::OutOfLimits { leg, outside },
         (None, None, None)
             if let Some(worst) = legs.worst
-                && worst.conditioning.sigma_min < options.singular_threshold =>
+                && worst.conditioning.sigma_min < singular_threshold =>
         {
             IkStatus::Singular { leg: worst.leg }
         }
         (None, None, None) => IkStatus::Converged,
-    };
-    Ok(InverseKinematics {
-        status,
-        q_c,
-        q_a: select(&q_c, &M::ACTIVE),
-        legs,
-    })
+    }
 }

@@ -15,50 +15,24 @@
 //! evaluation; so are, through the runtime, a swing's group and its
 //! declared mode, which only the rarer legs with such a mode need. What
 //! the closed form decides (which of two roots, out of reach) stays in the
-//! runtime's functions: [`slide_roots`], [`Across::turns_to_distance`],
-//! [`pick`], [`pick_length`].
-//!
-//! [`slide_roots`]: ../../../kinematics_runtime/closed_form/fn.slide_roots.html
-//! [`Across::turns_to_distance`]: ../../../kinematics_runtime/closed_form/struct.Across.html
-//! [`pick`]: ../../../kinematics_runtime/closed_form/fn.pick.html
-//! [`pick_length`]: ../../../kinematics_runtime/closed_form/fn.pick_length.html
+//! runtime's functions (`closed_form::slide_roots`,
+//! `Across::turns_to_distance`, `pick`, `pick_length`).
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
+use super::closed_form::{ChainShape, PlaceShape};
 use super::written::{Code, M, V};
-use crate::model::{Axis, Element, JointKind, Model, Space};
+use crate::model::{JointKind, Model, Space};
 
-/// What the closed form's recognition found, as the actuator needs it.
-pub(crate) struct Shape<'a> {
-    /// The constants before the first joint.
-    pub(crate) base: &'a [&'a Element],
-    /// The constants after the wrist's last joint; `None` without a wrist.
-    pub(crate) end: Option<&'a [&'a Element]>,
-    pub(crate) placement: Placing<'a>,
-    /// The joint that sets the distance the placement reaches.
-    pub(crate) distance_joint: usize,
-}
-
-/// The placement, by its constants.
-pub(crate) enum Placing<'a> {
-    /// The prismatic joint along `axis`, then `offset` to the placed point.
-    Slide {
-        axis: Axis,
-        offset: &'a [&'a Element],
-    },
-    /// The first joint (`lead`, about or along `axis`), `offset` to the
-    /// group, then the `rod` from it to the placed point.
-    Swing {
-        lead: JointKind,
-        axis: Axis,
-        offset: &'a [&'a Element],
-        rod: &'a [&'a Element],
-    },
-}
-
-/// The `fn actuator` of the `Leg` impl for a leg of `shape`.
-pub(crate) fn emit(model: &Model, shape: &Shape<'_>, na: &TokenStream) -> TokenStream {
+/// The `fn actuator` of the `Leg` impl for the chain `shape`, whose
+/// distance joint is `distance_joint`.
+pub(crate) fn emit(
+    model: &Model,
+    shape: &ChainShape<'_>,
+    distance_joint: usize,
+    na: &TokenStream,
+) -> TokenStream {
     let krate = &model.krate;
     let cf = quote!(#krate::closed_form);
     let mut c = Code::new(model, na);
@@ -69,28 +43,28 @@ pub(crate) fn emit(model: &Model, shape: &Shape<'_>, na: &TokenStream) -> TokenS
     // The offset to the placed point (slide) or to the group (swing), and
     // the swing's rod; whether either is read from the placement.
     let (variant, o, rod, reads_placement) = match &shape.placement {
-        Placing::Slide { offset, .. } => {
+        PlaceShape::Slide { offset, .. } => {
             let before = c.inputs_len();
             let (_, o) = c.rigid(offset, &quote!(offset));
             let zero = c.g.zero();
             (quote!(Slide), o, [zero; 3], c.inputs_len() > before)
         }
-        Placing::Swing { offset, rod, .. } => {
+        PlaceShape::Swing { offset, rod, .. } => {
             let before = c.inputs_len();
             let (_, o) = c.rigid(offset, &quote!(offset));
             let (_, t) = c.rigid(rod, &quote!(rod));
             (quote!(Swing), o, t, c.inputs_len() > before)
         }
     };
-    let distance = Literal::usize_unsuffixed(shape.distance_joint);
+    let distance = Literal::usize_unsuffixed(distance_joint);
     c.raw(quote! {
         let _ = (params, inverse, rotation);
         let joint = joints.get(#distance)?;
     });
     if reads_placement {
         let fields = match &shape.placement {
-            Placing::Slide { .. } => quote!(offset),
-            Placing::Swing { .. } => quote!(offset, rod),
+            PlaceShape::Slide { .. } => quote!(offset),
+            PlaceShape::Swing { .. } => quote!(offset, rod),
         };
         c.raw(quote! {
             let #cf::Placement::#variant { #fields, .. } = &inverse.placement else {
@@ -114,7 +88,7 @@ pub(crate) fn emit(model: &Model, shape: &Shape<'_>, na: &TokenStream) -> TokenS
     let u = c.bind3("u", &u);
     // v, then C, C', C'' and the Hessian's `κ m` from it.
     let (value, to, c1, curvature_m, m) = match &shape.placement {
-        Placing::Slide { axis, .. } => {
+        PlaceShape::Slide { axis, .. } => {
             let a = c.constant3(axis);
             let along = c.dot(&a, &o);
             let oo = c.dot(&o, &o);
@@ -140,7 +114,7 @@ pub(crate) fn emit(model: &Model, shape: &Shape<'_>, na: &TokenStream) -> TokenS
             let curvature_m = c.g.neg(aa);
             (quote!(s), u, [zero; 3], curvature_m, m)
         }
-        Placing::Swing { lead, axis, .. } => {
+        PlaceShape::Swing { lead, axis, .. } => {
             let rod2 = c.dot(&rod, &rod);
             let rod2 = c.bind("rod2", rod2);
             let rod2_name = c.name(rod2);

@@ -26,9 +26,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::actuator::{Placing, Shape};
-use super::solve::{ChainShape, PlaceShape, WristShape};
-use crate::model::{Const, Element, JointKind, Model, Space};
+use crate::model::{Axis, Const, Element, JointKind, Model, Space};
 
 /// A recognised chain: the `closed_form::LegInverse` that describes it,
 /// and what it solves (the name of a `closed_form::Solves` variant).
@@ -45,6 +43,55 @@ pub(crate) struct ClosedForm {
     /// `Leg::closed_form_inverse`, written out for a leg whose placement
     /// and wrist turn by literal rotations.
     pub(crate) solve: Option<TokenStream>,
+}
+
+/// A leg's chain, as the recognition cut it.
+pub(crate) struct ChainShape<'a> {
+    /// The constants before the first joint.
+    pub(crate) base: &'a [&'a Element],
+    /// The constants after the wrist's last joint; `None` without a wrist.
+    pub(crate) end: Option<&'a [&'a Element]>,
+    pub(crate) placement: PlaceShape<'a>,
+    pub(crate) wrist: WristShape<'a>,
+}
+
+/// A group of one or two revolute joints at one point: the first axis,
+/// and for two the constants after it and the second axis.
+pub(crate) type GroupShape<'a> = (Axis, Option<(&'a [&'a Element], Axis)>);
+
+/// The placement, by its joints and constants.
+pub(crate) enum PlaceShape<'a> {
+    /// The group turns the prismatic joint along `axis`.
+    Slide {
+        group: GroupShape<'a>,
+        /// From the group's last joint to the prismatic one.
+        between: &'a [&'a Element],
+        axis: Axis,
+        /// From the prismatic joint to the placed point.
+        offset: &'a [&'a Element],
+    },
+    /// The first joint (`lead`, about or along `axis`) carries the group,
+    /// which swings the rod to the placed point.
+    Swing {
+        lead: JointKind,
+        axis: Axis,
+        /// From the first joint to the group.
+        offset: &'a [&'a Element],
+        group: GroupShape<'a>,
+        /// From the group's last joint to the placed point.
+        rod: &'a [&'a Element],
+    },
+}
+
+/// The wrist, by its axes and the constants between them.
+pub(crate) enum WristShape<'a> {
+    None,
+    Planar,
+    Spherical {
+        axes: [Axis; 3],
+        after_first: &'a [&'a Element],
+        after_second: &'a [&'a Element],
+    },
 }
 
 /// The chain cut at its joints: the constants before the first, and each
@@ -133,8 +180,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
     };
     let placement_words;
     let distance_joint;
-    let placing;
-    let chain;
+    let place;
     let placement = if joints[last].0 == JointKind::Prismatic
         && (0..last).all(revolute)
         && (0..last).all(|i| turns_only(after(i)))
@@ -151,16 +197,12 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
             if last == 1 { "one" } else { "two" },
             if last == 1 { "" } else { "s" },
         );
-        placing = Placing::Slide {
-            axis: joints[last].1,
-            offset: after(last),
-        };
-        chain = Some(PlaceShape::Slide {
+        place = PlaceShape::Slide {
             group: (joints[0].1, (last == 2).then(|| (after(0), joints[1].1))),
             between: after(last - 1),
             axis: joints[last].1,
             offset: after(last),
-        });
+        };
         quote!(#cf::Placement::Slide { group: #group, between: #between, axis: #axis, offset: #offset })
     } else if (1..=last).all(revolute) && (1..last).all(|i| turns_only(after(i))) && last >= 1 {
         // Swing: the first joint, its offset, the group, the rod.
@@ -175,19 +217,13 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         };
         let offset = rigid(after(0), model, na);
         let group = group_of(1, last)?;
-        placing = Placing::Swing {
-            lead: joints[0].0,
-            axis: joints[0].1,
-            offset: after(0),
-            rod,
-        };
-        chain = Some(PlaceShape::Swing {
+        place = PlaceShape::Swing {
             lead: joints[0].0,
             axis: joints[0].1,
             offset: after(0),
             group: (joints[1].1, (last == 2).then(|| (after(1), joints[2].1))),
             rod,
-        });
+        };
         let rod = rigid(rod, model, na);
         distance_joint = 0;
         placement_words = format!(
@@ -201,8 +237,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         return None;
     };
     let base = rigid(&before, model, na);
-    let placing_count = placing_joints;
-    let end = if placing_count == n {
+    let end = if placing_joints == n {
         quote!(#cf::Rigid::identity())
     } else {
         rigid(after(n - 1), model, na)
@@ -216,17 +251,7 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         }
     };
     let shape = format!("{placement_words}, {wrist_words}");
-    let actuator = super::actuator::emit(
-        model,
-        &Shape {
-            base: &before,
-            end: (placing_count != n).then(|| after(n - 1)),
-            placement: placing,
-            distance_joint,
-        },
-        na,
-    );
-    let wrist_shape = match (model.space, n - placing_joints) {
+    let wrist = match (model.space, n - placing_joints) {
         (Space::Spatial, 3) => WristShape::Spherical {
             axes: [joints[n - 3].1, joints[n - 2].1, joints[n - 1].1],
             after_first: after(n - 3),
@@ -235,15 +260,14 @@ pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
         (Space::Planar, 1) => WristShape::Planar,
         _ => WristShape::None,
     };
-    let solve = chain.and_then(|placement| {
-        let shape = ChainShape {
-            base: &before,
-            end: (placing_joints != n).then(|| after(n - 1)),
-            placement,
-            wrist: wrist_shape,
-        };
-        super::solve::emit(model, &shape, model.space.task_rows(), n, na)
-    });
+    let chain = ChainShape {
+        base: &before,
+        end: (placing_joints != n).then(|| after(n - 1)),
+        placement: place,
+        wrist,
+    };
+    let actuator = super::actuator::emit(model, &chain, distance_joint, na);
+    let solve = super::solve::emit(model, &chain, model.space.task_rows(), n, na);
     Some(ClosedForm {
         inverse,
         distance_joint,

@@ -21,57 +21,10 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use super::actuator::end_frame;
+use super::closed_form::{ChainShape, GroupShape, PlaceShape, WristShape};
 use super::written::{Code, M, V};
-use crate::model::{Axis, Element, JointKind, Model};
-
-/// A leg's chain, as the recognition cut it.
-pub(crate) struct ChainShape<'a> {
-    /// The constants before the first joint.
-    pub(crate) base: &'a [&'a Element],
-    /// The constants after the wrist's last joint; `None` without a wrist.
-    pub(crate) end: Option<&'a [&'a Element]>,
-    pub(crate) placement: PlaceShape<'a>,
-    pub(crate) wrist: WristShape<'a>,
-}
-
-/// A group of one or two revolute joints at one point: the first axis,
-/// and for two the constants after it and the second axis.
-pub(crate) type GroupShape<'a> = (Axis, Option<(&'a [&'a Element], Axis)>);
-
-/// The placement, by its joints and constants.
-pub(crate) enum PlaceShape<'a> {
-    /// The group turns the prismatic joint along `axis`.
-    Slide {
-        group: GroupShape<'a>,
-        /// From the group's last joint to the prismatic one.
-        between: &'a [&'a Element],
-        axis: Axis,
-        /// From the prismatic joint to the placed point.
-        offset: &'a [&'a Element],
-    },
-    /// The first joint (`lead`, about or along `axis`) carries the group,
-    /// which swings the rod to the placed point.
-    Swing {
-        lead: JointKind,
-        axis: Axis,
-        /// From the first joint to the group.
-        offset: &'a [&'a Element],
-        group: GroupShape<'a>,
-        /// From the group's last joint to the placed point.
-        rod: &'a [&'a Element],
-    },
-}
-
-/// The wrist, by its axes and the constants between them.
-pub(crate) enum WristShape<'a> {
-    None,
-    Planar,
-    Spherical {
-        axes: [Axis; 3],
-        after_first: &'a [&'a Element],
-        after_second: &'a [&'a Element],
-    },
-}
+use crate::expr::ExprId;
+use crate::model::{JointKind, Model};
 
 /// The `fn closed_form_inverse` of the `Leg` impl, or `None` where a
 /// constant rotation of its placement or wrist takes a parameter (the
@@ -536,14 +489,15 @@ fn two_turns(
     let cross = c.constant3(&cross);
     // z = Rot(k₂, θ₂) p = Rot(k₁, −θ₁) q: along k₁ it is q's, along k₂ p's.
     let (a1, a2) = (c.dot(k1, q), c.dot(k2, p));
-    let t1 = c.g.mul(c12n, a2);
-    let t2 = c.g.mul(c12n, a1);
-    let alpha = c.g.sub(a1, t1);
-    let alpha = c.g.mul(alpha, inverse_den);
-    let beta = c.g.sub(a2, t2);
-    let beta = c.g.mul(beta, inverse_den);
-    let alpha = c.bind(&format!("{name}_alpha"), alpha);
-    let beta = c.bind(&format!("{name}_beta"), beta);
+    // α = (a₁ − c a₂) / (1 − c²), β = (a₂ − c a₁) / (1 − c²).
+    let mut coefficient = |x: ExprId, y: ExprId, which: &str| {
+        let cy = c.g.mul(c12n, y);
+        let d = c.g.sub(x, cy);
+        let e = c.g.mul(d, inverse_den);
+        c.bind(&format!("{name}_{which}"), e)
+    };
+    let alpha = coefficient(a1, a2, "alpha");
+    let beta = coefficient(a2, a1, "beta");
     let pp = c.dot(p, p);
     let aa = c.g.mul(alpha, alpha);
     let bb = c.g.mul(beta, beta);

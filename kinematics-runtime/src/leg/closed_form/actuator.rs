@@ -168,7 +168,7 @@ impl<T: RealField + Copy> LegInverse<T> {
 
     /// Of a swing's first (revolute) joint's two values for the placed
     /// point `u`, those with the group's joint `telling` in its declared
-    /// mode, when one is and the other not ([`those_that`]).
+    /// mode, when one is and the other not (`those_that`).
     pub fn turns_in_group_mode(
         &self,
         u: &Vector3<T>,
