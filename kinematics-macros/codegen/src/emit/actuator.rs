@@ -22,7 +22,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::closed_form::{ChainShape, PlaceShape};
-use super::written::{Code, M, V};
+use super::written::{self, Code, M, V};
 use crate::model::{JointKind, Model, Space};
 
 /// The `fn actuator` of the `Leg` impl for the chain `shape`, whose
@@ -123,37 +123,9 @@ pub(crate) fn emit(
             match lead {
                 JointKind::Revolute => {
                     // Subproblem 3 by its dot products.
-                    let o_minus_u = c.sub3(&o, &u);
-                    let along = c.dot(&k, &o_minus_u);
-                    let ko = c.dot(&k, &o);
-                    let k_ko = c.scale3(&k, ko);
-                    let pp = c.sub3(&o, &k_ko);
-                    let ku = c.dot(&k, &u);
-                    let k_ku = c.scale3(&k, ku);
-                    let qq = c.sub3(&u, &k_ku);
-                    let parts = [
-                        ("along", along),
-                        ("p_across", c.dot(&pp, &pp)),
-                        ("q_across", c.dot(&qq, &qq)),
-                        ("p", c.dot(&o, &o)),
-                        ("q", c.dot(&u, &u)),
-                        ("cos", c.dot(&pp, &qq)),
-                        ("sin", {
-                            let x = c.cross(&pp, &qq);
-                            c.dot(&k, &x)
-                        }),
-                    ];
-                    let fields: Vec<TokenStream> = parts
-                        .iter()
-                        .map(|(field, id)| {
-                            let id = c.bind(&format!("sp3_{field}"), *id);
-                            let name = c.name(id);
-                            let field = format_ident!("{}", field);
-                            quote!(#field: #name)
-                        })
-                        .collect();
+                    let across = c.across(&cf, &k, &o, &u);
                     c.raw(quote! {
-                        let mut pair = #cf::Across { #(#fields),* }.turns_to_distance(#rod2_name);
+                        let mut pair = #across.turns_to_distance(#rod2_name);
                         if let ::core::option::Option::Some(telling) = inverse.telling(joints) {
                             pair = inverse.turns_in_group_mode(&#u_vector, telling, pair);
                         }
@@ -226,16 +198,10 @@ pub(crate) fn emit(
         #cf::Actuator::from_parts(#value, #gradient, #lever, #sweep, #curvature, inverse_scale)
     });
     let body = c.render();
+    let allow = written::allow();
     quote! {
         #[inline]
-        #[allow(
-            clippy::approx_constant,
-            clippy::excessive_precision,
-            clippy::unreadable_literal,
-            clippy::let_and_return,
-            clippy::needless_borrow,
-            unused_variables
-        )]
+        #allow
         fn actuator<T: #na::RealField + Copy>(
             position: &#na::Vector3<T>,
             rotation: &#na::Matrix3<T>,

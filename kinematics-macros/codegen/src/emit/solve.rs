@@ -22,7 +22,7 @@ use quote::quote;
 
 use super::actuator::end_frame;
 use super::closed_form::{ChainShape, GroupShape, PlaceShape, WristShape};
-use super::written::{Code, M, V};
+use super::written::{self, Code, M, V};
 use crate::expr::ExprId;
 use crate::model::{JointKind, Model};
 
@@ -183,16 +183,10 @@ pub(crate) fn emit(
         }
     }
     let body = c.render();
+    let allow = written::allow();
     Some(quote! {
         #[inline]
-        #[allow(
-            clippy::approx_constant,
-            clippy::excessive_precision,
-            clippy::unreadable_literal,
-            clippy::let_and_return,
-            unused_variables,
-            unused_mut
-        )]
+        #allow
         fn closed_form_inverse<T: #na::RealField + Copy>(
             target: &#krate::PoseOf<Self, T, #m, #n>,
             params: &Self::Params<T>,
@@ -370,34 +364,9 @@ impl Placement {
                 match lead {
                     JointKind::Revolute => {
                         // Subproblem 3 by its dot products.
-                        let o_minus_u = c.sub3(o, u);
-                        let along = c.dot(k, &o_minus_u);
-                        let ko = c.dot(k, o);
-                        let k_ko = c.scale3(k, ko);
-                        let pp = c.sub3(o, &k_ko);
-                        let ku = c.dot(k, u);
-                        let k_ku = c.scale3(k, ku);
-                        let qq = c.sub3(u, &k_ku);
-                        let cross = c.cross(&pp, &qq);
-                        let parts = [
-                            ("along", along),
-                            ("p_across", c.dot(&pp, &pp)),
-                            ("q_across", c.dot(&qq, &qq)),
-                            ("p", c.dot(o, o)),
-                            ("q", c.dot(u, u)),
-                            ("cos", c.dot(&pp, &qq)),
-                            ("sin", c.dot(k, &cross)),
-                        ];
-                        let fields: Vec<TokenStream> = parts
-                            .iter()
-                            .map(|(field, id)| {
-                                let name = c.named(&format!("sp3_{field}"), *id);
-                                let field = quote::format_ident!("{}", field);
-                                quote!(#field: #name)
-                            })
-                            .collect();
+                        let across = c.across(cf, k, o, u);
                         c.raw(quote! {
-                            let leads = #cf::Across { #(#fields),* }.turns_to_distance(#rod2);
+                            let leads = #across.turns_to_distance(#rod2);
                             let leads = choice.in_mode(0, leads, |a| *a);
                         });
                         c.open(quote!(for lead in leads.into_iter().flatten()));

@@ -220,6 +220,39 @@ impl<'m> Code<'m> {
         (x, y)
     }
 
+    /// Subproblem 3 for the turn about the unit `k` that puts `p` at a
+    /// distance from `q`: the runtime's `closed_form::Across` of its dot
+    /// products, each bound.
+    pub(crate) fn across(&mut self, cf: &TokenStream, k: &V, p: &V, q: &V) -> TokenStream {
+        let p_minus_q = self.sub3(p, q);
+        let along = self.dot(k, &p_minus_q);
+        let kp = self.dot(k, p);
+        let k_kp = self.scale3(k, kp);
+        let pp = self.sub3(p, &k_kp);
+        let kq = self.dot(k, q);
+        let k_kq = self.scale3(k, kq);
+        let qq = self.sub3(q, &k_kq);
+        let cross = self.cross(&pp, &qq);
+        let parts = [
+            ("along", along),
+            ("p_across", self.dot(&pp, &pp)),
+            ("q_across", self.dot(&qq, &qq)),
+            ("p", self.dot(p, p)),
+            ("q", self.dot(q, q)),
+            ("cos", self.dot(&pp, &qq)),
+            ("sin", self.dot(k, &cross)),
+        ];
+        let fields: Vec<TokenStream> = parts
+            .iter()
+            .map(|(field, id)| {
+                let name = self.named(&format!("sp3_{field}"), *id);
+                let field = format_ident!("{}", field);
+                quote!(#field: #name)
+            })
+            .collect();
+        quote!(#cf::Across { #(#fields),* })
+    }
+
     /// `m v`.
     pub(crate) fn mv(&mut self, m: &M, v: &V) -> V {
         [0, 1, 2].map(|i| self.dot(&m[i], v))
@@ -457,5 +490,22 @@ fn lets(stmts: &[Stmt], out: &mut Vec<ExprId>) {
             Stmt::Block(_, body) => lets(body, out),
             Stmt::Raw(_) => {}
         }
+    }
+}
+
+/// The lints a written-out function allows: its literals are the chain's
+/// constants as the user wrote them or as they multiply out, and its
+/// `let`s name each step.
+pub(crate) fn allow() -> TokenStream {
+    quote! {
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::unreadable_literal,
+            clippy::let_and_return,
+            clippy::needless_borrow,
+            unused_variables,
+            unused_mut
+        )]
     }
 }
