@@ -20,8 +20,11 @@
 //!
 //! The expansion writes the leg as a `closed_form::LegInverse` of constant
 //! transforms (literal ones multiplied out here; those of parameters
-//! evaluated from `params` at run time) and the runtime's subproblems solve
-//! it.
+//! evaluated from `params` at run time), which the runtime's subproblems
+//! solve, and writes the same steps out for the chain with its constants
+//! folded: the actuator at a pose ([`actuator`](super::actuator)) and the
+//! whole inverse ([`solve`](super::solve)), both from the [`ChainShape`]
+//! found here.
 
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -40,8 +43,8 @@ pub(crate) struct ClosedForm {
     pub(crate) shape: String,
     /// `Leg::actuator`, written out for the chain.
     pub(crate) actuator: TokenStream,
-    /// `Leg::closed_form_inverse`, written out for a leg whose placement
-    /// and wrist turn by literal rotations.
+    /// `Leg::closed_form_inverse`, written out where no constant of the
+    /// placement or the wrist takes a sine or cosine of a parameter.
     pub(crate) solve: Option<TokenStream>,
 }
 

@@ -39,7 +39,7 @@ pub(crate) enum Output {
     JointVector,
     /// The pose and `J`.
     PoseAndJacobian,
-    /// Pose, `J` and `J̇` ([`LegKinematics`]).
+    /// Pose, `J` and `J̇` (the runtime's `LegKinematics`).
     Kinematics,
 }
 

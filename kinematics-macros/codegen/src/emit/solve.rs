@@ -1,21 +1,23 @@
-//! A slide leg's closed-form inverse, written out (docs/math.md,
-//! "Closed-form leg inverses"): `Leg::closed_form_inverse` for U-P-S,
-//! R-P-S, U-P and planar R-P-R chains, the runtime's `LegInverse::solve`
-//! with the chain's constants folded in, as [`actuator`](super::actuator)
-//! does for the actuator alone.
+//! A leg's closed-form inverse, written out (docs/math.md, "Closed-form
+//! leg inverses"): `Leg::closed_form_inverse` for every shape the
+//! recognition knows (slides: U-P-S, R-P-S, U-P, planar R-P-R; swings:
+//! R-U-S, P-U-S, P-R-S, the Delta's arm, planar R-R-R, P-R-R, two-joint
+//! arms), the runtime's `LegInverse::solve` with the chain's constants
+//! folded in, as [`actuator`](super::actuator) does for the actuator alone.
 //!
 //! The same steps in the same order, so that the same solution is chosen:
-//! the strut's lengths (in the declared mode), for each the group's turns
-//! that point it (subproblem 1 for one joint, 2 for two), each offered to
-//! the choice on the placement's joints; then, for the best placement, the
-//! wrist's solutions (subproblem 2 and 1 again, or the planar wrist's one
-//! angle), each offered on all joints. Square roots on the edge of reach,
-//! the angles' cosines and sines from their two products, and the choice
-//! itself are the runtime's functions.
+//! the first joint's or the strut's two values (in the declared mode), for
+//! each the group's turns (subproblem 1 for one joint, 2 for two), each
+//! offered to the choice on the placement's joints; then, for the best
+//! placement, the wrist's solutions (subproblem 2 and 1 again, or the
+//! planar wrist's one angle), each offered on all joints. Square roots on
+//! the edge of reach, the angles' cosines and sines from their two
+//! products, and the choice itself are the runtime's functions.
 //!
-//! Written out where the placement's and the wrist's constant rotations
-//! are literal; the base and the end may take parameters anywhere (read
-//! from the leg's `LegInverse` where they take a sine or a cosine of one).
+//! Written out where no constant of the placement or the wrist takes a
+//! sine or cosine of a parameter (the runtime's solve serves those); the
+//! base and the end may (those entries are read from the leg's
+//! `LegInverse`).
 
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
@@ -27,8 +29,8 @@ use crate::expr::ExprId;
 use crate::model::{JointKind, Model};
 
 /// The `fn closed_form_inverse` of the `Leg` impl, or `None` where a
-/// constant rotation of its placement or wrist takes a parameter (the
-/// runtime's solve serves those).
+/// constant of its placement or wrist takes a sine or cosine of a
+/// parameter (the runtime's solve serves those).
 pub(crate) fn emit(
     model: &Model,
     shape: &ChainShape<'_>,
@@ -44,8 +46,8 @@ pub(crate) fn emit(
     let (b_r, b_t) = c.rigid(shape.base, &quote!(inverse.base));
     let end = shape.end.map(|e| c.rigid(e, &quote!(inverse.end)));
     let reads_inverse = c.inputs_len() > reads;
-    // The placement's and the wrist's constants: literal rotations only
-    // (translations may take parameters: they are read as they are).
+    // The placement's and the wrist's constants: none read from the
+    // `LegInverse` (none takes a sine or cosine of a parameter).
     let literal = c.inputs_len();
     let placement = Placement::new(&mut c, &shape.placement);
     let wrist = match &shape.wrist {

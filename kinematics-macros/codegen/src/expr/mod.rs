@@ -6,7 +6,7 @@
 //! shared as they are built, across every function of a leg. Construction
 //! folds constants and applies the simplifications that matter (`0·x`, `1·x`,
 //! `x + 0`, `x − x`, `−(−x)`). [`diff`] differentiates symbolically;
-//! [`print`] renders math for the generated docs. This layer knows nothing
+//! [`print`](mod@print) renders math for the generated docs. This layer knows nothing
 //! of kinematics or of Rust syntax.
 
 pub(crate) mod diff;

@@ -1,6 +1,6 @@
 //! The validated model of a leg: its space, parameters, joints and the chain
 //! of elementary transforms, with every axis a unit vector and every constant
-//! checked. Built from the AST by [`check`]; it holds no tokens but names.
+//! checked. Built from the AST by [`check`](mod@check); it holds no tokens but names.
 //!
 //! This layer knows what is meaningful, not how kinematics is computed.
 
