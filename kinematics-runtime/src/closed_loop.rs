@@ -335,8 +335,7 @@ pub trait Kinematics<
         Self::check_pose(target, Input::TargetPose)?;
         check_finite(seed.as_slice(), Input::ActiveJoints)?;
         if !(Self::TASK_SPACE && options.closed_form && !options.singularity_report) {
-            let unknown = T::zero() / T::zero();
-            let q_c = Self::compose_joints(seed, &SVector::repeat(unknown));
+            let q_c = passive_unknown::<Self, T, K, NC, NA, NP, R>(seed);
             let ik = legs_solved::<Self, T, K, NC, NA, NP, R>(target, q_c, params, options)?;
             return Ok(InverseActuators {
                 status: ik.status,
@@ -527,11 +526,29 @@ where
     M: Layout<K, NC, NA, NP, R>,
     T: RealField + Copy,
 {
+    let q_c = passive_unknown::<M, T, K, NC, NA, NP, R>(q_a);
+    legs_solved::<M, T, K, NC, NA, NP, R>(pose, q_c, params, &IkOptions::default()).map(|ik| ik.q_c)
+}
+
+/// All the joints, the actuators `q_a` and the passive joints unknown (not
+/// a number: a seed that tells no solution from another).
+fn passive_unknown<
+    M,
+    T,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    q_a: &SVector<T, NA>,
+) -> SVector<T, NC>
+where
+    M: Layout<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
     let unknown = T::zero() / T::zero();
-    let mut q_c = M::compose_joints(q_a, &SVector::repeat(unknown));
-    M::solve_each_leg(pose, &mut q_c, params, &IkOptions::default());
-    M::check_kinematics(q_c.as_slice(), params)?;
-    Ok(q_c)
+    M::compose_joints(q_a, &SVector::repeat(unknown))
 }
 
 /// Each leg solved for `target` from its joints in `q_c`, and the outcome

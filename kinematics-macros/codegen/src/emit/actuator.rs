@@ -72,35 +72,14 @@ pub(crate) fn emit(
             };
         });
     }
-    // The placed point, in the end frame's base and in the placement's.
-    // The lever `P − p = −R Eᵀ t_E`.
-    let lever = match end {
-        None => [c.g.zero(); 3],
-        Some((e_r, e_t)) => {
-            let e = c.mtv(&e_r, &e_t);
-            let turned = c.mv(&r, &e);
-            turned.map(|x| c.g.neg(x))
-        }
-    };
-    let point = c.add3(&p, &lever);
-    let from_base = c.sub3(&point, &b_t);
-    let u = c.mtv(&b_r, &from_base);
-    let u = c.bind3("u", &u);
+    let (u, lever) = placed_point(&mut c, (&p, &r), (&b_r, &b_t), end.as_ref());
     // v, then C, C', C'' and the Hessian's `κ m` from it.
     let (value, to, c1, curvature_m, m) = match &shape.placement {
         PlaceShape::Slide { axis, .. } => {
             let a = c.constant3(axis);
-            let along = c.dot(&a, &o);
-            let oo = c.dot(&o, &o);
-            let along2 = c.g.mul(along, along);
-            let across = c.g.sub(oo, along2);
+            let (along, across) = c.slide(&a, &o);
             let uu = c.dot(&u, &u);
-            let (along, across, uu) = (
-                c.bind("along", along),
-                c.bind("across", across),
-                c.bind("uu", uu),
-            );
-            let (along, across, uu) = (c.name(along), c.name(across), c.name(uu));
+            let uu = c.named("uu", uu);
             c.raw(quote! {
                 let s = #cf::pick_length(#cf::slide_roots(#along, #across, #uu), joint, seed)?;
             });
@@ -147,12 +126,7 @@ pub(crate) fn emit(
                 }
                 JointKind::Prismatic => {
                     let w = c.sub3(&o, &u);
-                    let along = c.dot(&k, &w);
-                    let ww = c.dot(&w, &w);
-                    let along2 = c.g.mul(along, along);
-                    let across = c.g.sub(ww, along2);
-                    let (along, across) = (c.bind("along", along), c.bind("across", across));
-                    let (along, across) = (c.name(along), c.name(across));
+                    let (along, across) = c.slide(&k, &w);
                     c.raw(quote! {
                         let mut pair = #cf::slide_roots(#along, #across, #rod2_name);
                         if let ::core::option::Option::Some(telling) = inverse.telling(joints) {
@@ -245,4 +219,28 @@ pub(crate) fn end_frame(c: &mut Code<'_>, space: Space) -> (V, M) {
             )
         }
     }
+}
+
+/// The placed point `u` in the placement's frame, bound, and the lever
+/// `P − p = −R Eᵀ t_E` from the end frame's origin to it (zero without a
+/// wrist), for the end frame `(p, R)`, the base `(B, b)` and the end
+/// `(E, t_E)`: `u = Bᵀ (p + lever − b)`.
+pub(crate) fn placed_point(
+    c: &mut Code<'_>,
+    (p, r): (&V, &M),
+    (b_r, b_t): (&M, &V),
+    end: Option<&(M, V)>,
+) -> (V, V) {
+    let lever = match end {
+        None => [c.g.zero(); 3],
+        Some((e_r, e_t)) => {
+            let e = c.mtv(e_r, e_t);
+            let turned = c.mv(r, &e);
+            turned.map(|x| c.g.neg(x))
+        }
+    };
+    let point = c.add3(p, &lever);
+    let from_base = c.sub3(&point, b_t);
+    let u = c.mtv(b_r, &from_base);
+    (c.bind3("u", &u), lever)
 }

@@ -22,7 +22,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
-use super::actuator::end_frame;
+use super::actuator::{end_frame, placed_point};
 use super::closed_form::{ChainShape, GroupShape, PlaceShape, WristShape};
 use super::written::{self, Code, M, V};
 use crate::expr::ExprId;
@@ -82,18 +82,7 @@ pub(crate) fn emit(
         let mut best: ::core::option::Option<(#cf::Score<T>, #cf::Values<T>, [#cf::Angle<T>; 2])> =
             ::core::option::Option::None;
     });
-    // The placed point in the placement's frame.
-    let point = match &end {
-        None => p,
-        Some((e_r, e_t)) => {
-            let e = c.mtv(e_r, e_t);
-            let turned = c.mv(&r, &e);
-            c.sub3(&p, &turned)
-        }
-    };
-    let from_base = c.sub3(&point, &b_t);
-    let u = c.mtv(&b_r, &from_base);
-    let u = c.bind3("u", &u);
+    let (u, _) = placed_point(&mut c, (&p, &r), (&b_r, &b_t), end.as_ref());
     // Every placement, each offered on its joints; the frame the best's
     // group turns in, and what follows the group.
     let (frame, group, tail, count) = placement.offer(&mut c, &cf, &u)?;
@@ -326,16 +315,9 @@ impl Placement {
             } => {
                 let count = 1 + group.1.as_ref().map_or(1, |_| 2);
                 // The strut's two lengths, those in the declared mode.
-                let along = c.dot(axis, o);
-                let oo = c.dot(o, o);
-                let along2 = c.g.mul(along, along);
-                let across = c.g.sub(oo, along2);
+                let (along, across) = c.slide(axis, o);
                 let uu = c.dot(u, u);
-                let (along, across, uu) = (
-                    c.named("along", along),
-                    c.named("across", across),
-                    c.named("uu", uu),
-                );
+                let uu = c.named("uu", uu);
                 let strut = Literal::usize_unsuffixed(count - 1);
                 c.raw(quote! {
                     let lengths = #cf::slide_roots(#along, #across, #uu);
@@ -392,11 +374,7 @@ impl Placement {
                     }
                     JointKind::Prismatic => {
                         let w = c.sub3(o, u);
-                        let along = c.dot(k, &w);
-                        let ww = c.dot(&w, &w);
-                        let along2 = c.g.mul(along, along);
-                        let across = c.g.sub(ww, along2);
-                        let (along, across) = (c.named("along", along), c.named("across", across));
+                        let (along, across) = c.slide(k, &w);
                         c.raw(quote! {
                             let leads = #cf::slide_roots(#along, #across, #rod2);
                             let leads = choice.in_mode(0, [leads[0].map(#cf::length), leads[1].map(#cf::length)], |v| *v);

@@ -253,6 +253,17 @@ impl<'m> Code<'m> {
         quote!(#cf::Across { #(#fields),* })
     }
 
+    /// The prismatic counterpart of subproblem 3, `‖s a + p‖ = d`: the
+    /// runtime's `closed_form::slide_roots` arguments `along = a·p` and
+    /// `across = ‖p‖² − along²`, bound, as tokens.
+    pub(crate) fn slide(&mut self, a: &V, p: &V) -> (TokenStream, TokenStream) {
+        let along = self.dot(a, p);
+        let pp = self.dot(p, p);
+        let along2 = self.g.mul(along, along);
+        let across = self.g.sub(pp, along2);
+        (self.named("along", along), self.named("across", across))
+    }
+
     /// `m v`.
     pub(crate) fn mv(&mut self, m: &M, v: &V) -> V {
         [0, 1, 2].map(|i| self.dot(&m[i], v))
