@@ -347,10 +347,15 @@ pub(crate) fn check_constants(g: &Graph, model: &Model) -> syn::Result<()> {
     if g.ids()
         .any(|id| g.constant(id).is_some_and(|v| !v.is_finite()))
     {
-        return Err(syn::Error::new_spanned(
-            &model.name,
-            "the constants of this leg overflow `f64` once multiplied out; use smaller numbers",
-        ));
+        return Err(overflow_error(model));
     }
     Ok(())
+}
+
+/// The error of a leg whose constants overflow `f64` once multiplied out.
+pub(crate) fn overflow_error(model: &Model) -> syn::Error {
+    syn::Error::new_spanned(
+        &model.name,
+        "the constants of this leg overflow `f64` once multiplied out; use smaller numbers",
+    )
 }

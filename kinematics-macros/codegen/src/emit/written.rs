@@ -150,7 +150,10 @@ impl<'m> Code<'m> {
         match self.g.node(id) {
             Node::Const(bits) => {
                 let v = f64::from_bits(bits);
-                if v == 0.0 {
+                if !v.is_finite() {
+                    // `render` refuses the whole function; no literal for it.
+                    overflow(self.model)
+                } else if v == 0.0 {
                     quote!(#na::zero::<T>())
                 } else if v == 1.0 {
                     quote!(#na::one::<T>())
@@ -375,6 +378,15 @@ impl<'m> Code<'m> {
     /// The statements, each `let`'s shared subexpressions bound first as
     /// temporaries (`t0`, `t1`, …).
     pub(crate) fn render(&self) -> TokenStream {
+        // Constants folded past `f64` (a leg's offsets near `1e308`, squared)
+        // have no literal: the leg is refused at its name.
+        if self
+            .g
+            .ids()
+            .any(|id| self.g.constant(id).is_some_and(|v| !v.is_finite()))
+        {
+            return overflow(self.model);
+        }
         let mut roots = Vec::new();
         if let Some(body) = self.frames.first() {
             lets(body, &mut roots);
@@ -502,6 +514,11 @@ fn lets(stmts: &[Stmt], out: &mut Vec<ExprId>) {
             Stmt::Raw(_) => {}
         }
     }
+}
+
+/// The refusal of a leg whose constants overflow `f64` once multiplied out.
+fn overflow(model: &Model) -> TokenStream {
+    super::overflow_error(model).to_compile_error()
 }
 
 /// The lints a written-out function allows: its literals are the chain's
