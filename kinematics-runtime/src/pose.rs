@@ -212,7 +212,13 @@ pub fn wrap_angle<T: RealField + Copy>(a: T) -> T {
     if a > -pi && a <= pi {
         return a;
     }
+    // One turn off (the difference of two wrapped angles): as below, by
+    // one turn, without `floor` (a library call on many targets).
     let two_pi = T::two_pi();
+    let one = if a > pi { a - two_pi } else { a + two_pi };
+    if one > -pi && one <= pi {
+        return one;
+    }
     let w = a - two_pi * ((a + pi) / two_pi).floor();
     if w <= -pi { w + two_pi } else { w }
 }

@@ -37,10 +37,14 @@
 //! ```
 //!
 //! No trigonometric function of a joint is taken but the `atan2` that
-//! returns its value, and that only for the solution taken: the
+//! gives each solution's angle (the closed forms' own, within two units in
+//! the last place of the platform's, in about half its instructions): the
 //! subproblems find cosines and sines, which build the rotations the next
-//! one needs, and the solutions are told apart by a polynomial
-//! approximation of their angles.
+//! one needs, and the solutions are told apart by their angles. Where
+//! `leg!` writes a chain's inverse out and the second solution of a pair
+//! is the first turned (`θ + π`, `π − θ`, `−θ`: a universal joint, a
+//! spherical wrist of orthogonal axes), it has no `atan2` of its own
+//! ([`turned`]).
 
 mod actuator;
 
@@ -101,8 +105,9 @@ impl<T: RealField + Copy> Rigid<T> {
     }
 }
 
-/// A joint angle, held as its cosine and sine; its value is taken (one
-/// `atan2`) only for the solution that is returned.
+/// A joint angle, held as its cosine and sine, from which the rotations
+/// the next subproblem needs are built; its value is one `atan2`
+/// ([`value`](Angle::value)).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Angle<T> {
     /// Its cosine.
@@ -128,9 +133,17 @@ impl<T: RealField + Copy> Angle<T> {
         }
     }
 
+    /// This angle with its cosine negated where `cos_flips` and its sine
+    /// where `sin_flips` (see [`turned`]).
+    #[inline(always)]
+    pub fn turned(&self, cos_flips: bool, sin_flips: bool) -> Self {
+        let flip = |x: T, flips: bool| if flips { -x } else { x };
+        Angle::new(flip(self.cos, cos_flips), flip(self.sin, sin_flips))
+    }
+
     /// The angle, in `(−π, π]`.
     pub fn value(&self) -> T {
-        self.sin.atan2(self.cos)
+        super::arctan::atan2(self.sin, self.cos)
     }
 
     /// The angle to within `2e-5` rad, without `atan2`: enough to tell
@@ -550,11 +563,43 @@ impl Solves {
 }
 
 /// A solution's joint values, the placement's first (six at most): a
-/// revolute joint's angle as its cosine and sine, a prismatic joint's
-/// length as `cos` (and `sin` zero).
-pub type Values<T> = [Angle<T>; 6];
+/// revolute joint's angle (on any turn), a prismatic joint's length.
+pub type Values<T> = [T; 6];
 
-/// A prismatic joint's length, held in a [`Values`] slot.
+/// The angle `value` (in `(−π, π]`) with its cosine negated where
+/// `cos_flips` and its sine where `sin_flips`: `θ + π`, `π − θ` or `−θ`,
+/// in `(−π, π]`. The second solution of a pair whose products are even or
+/// odd in the sign that tells them apart (the written-out inverses), with
+/// no `atan2` of its own; [`Angle::turned`] its cosine and sine.
+#[inline(always)]
+pub fn turned<T: RealField + Copy>(value: T, cos_flips: bool, sin_flips: bool) -> T {
+    let pi = T::pi();
+    match (cos_flips, sin_flips) {
+        (false, false) => value,
+        (true, true) => {
+            if value > T::zero() {
+                value - pi
+            } else {
+                value + pi
+            }
+        }
+        (true, false) => {
+            let v = pi - value;
+            if v > pi { v - T::two_pi() } else { v }
+        }
+        // (−π is π.)
+        (false, true) => {
+            if value < pi {
+                -value
+            } else {
+                value
+            }
+        }
+    }
+}
+
+/// A prismatic joint's length, held as an [`Angle`]'s `cos` (and `sin`
+/// zero) where a pair of values is told apart by its working mode.
 pub fn length<T: RealField + Copy>(s: T) -> Angle<T> {
     Angle::new(s, T::zero())
 }
@@ -612,11 +657,15 @@ impl<T: RealField + Copy> LegInverse<T> {
                 let mut slot = placed.iter_mut();
                 for (value, frame, at) in choice.in_mode(0, leads, |l| l.0).into_iter().flatten() {
                     let toward = frame.transpose() * (u - at);
+                    let value = match lead {
+                        Lead::Revolute(_) => value.value(),
+                        Lead::Prismatic(_) => value.cos,
+                    };
                     for angles in group.turns(&rod.translation, &toward).into_iter().flatten() {
-                        let mut values = [length(T::zero()); 6];
+                        let mut values = [T::zero(); 6];
                         values[0] = value;
-                        values[1] = angles[0];
-                        values[2] = angles[1];
+                        values[1] = angles[0].value();
+                        values[2] = angles[1].value();
                         if let Some(slot) = slot.next() {
                             *slot = Some((values, frame, angles));
                         }
@@ -642,10 +691,10 @@ impl<T: RealField + Copy> LegInverse<T> {
                 {
                     let along = between * (axis * s.cos + offset.translation);
                     for angles in group.turns(&along, &u).into_iter().flatten() {
-                        let mut values = [length(T::zero()); 6];
-                        values[0] = angles[0];
-                        values[1] = angles[1];
-                        values[group.joints] = s;
+                        let mut values = [T::zero(); 6];
+                        values[0] = angles[0].value();
+                        values[1] = angles[1].value();
+                        values[group.joints] = s.cos;
                         if let Some(slot) = slot.next() {
                             *slot = Some((values, Matrix3::identity(), angles));
                         }
@@ -675,7 +724,7 @@ impl<T: RealField + Copy> LegInverse<T> {
             Wrist::None => choice.take_after(&values, &placement, count),
             Wrist::Planar => {
                 if let Some(v) = values.get_mut(count) {
-                    *v = Angle::of(left[(0, 0)], left[(1, 0)]);
+                    *v = Angle::of(left[(0, 0)], left[(1, 0)]).value();
                 }
                 choice.take_after(&values, &placement, count);
             }
@@ -685,7 +734,7 @@ impl<T: RealField + Copy> LegInverse<T> {
                     .flatten()
                 {
                     for (slot, a) in values.iter_mut().skip(count).zip(angles) {
-                        *slot = a;
+                        *slot = a.value();
                     }
                     choice.take_after(&values, &placement, count);
                 }
@@ -742,8 +791,8 @@ pub fn spatial_frame<T: RealField + Copy>(pose: &SpatialPose<T>) -> (Vector3<T>,
 /// shorter way round).
 #[derive(Clone, Copy, Debug)]
 pub struct Choice<'a, T, const N: usize> {
-    joints: &'a [Joint],
-    /// The seed, revolute joints wrapped to `(−π, π]`.
+    joints: &'a [Joint; N],
+    /// The seed, revolute joints on any turn.
     seed: SVector<T, N>,
     best: Option<(Score<T>, Values<T>)>,
 }
@@ -770,13 +819,7 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
     /// A choice for the leg whose `joints` (as the mechanism has them,
     /// working modes included) start at `seed`; a seed value that is not
     /// finite is unknown, and counts for no solution over another.
-    pub fn new(joints: &'a [Joint], seed: SVector<T, N>) -> Self {
-        let mut seed = seed;
-        for (v, joint) in seed.iter_mut().zip(joints) {
-            if joint.kind == JointKind::Revolute {
-                *v = wrap_angle(*v);
-            }
-        }
+    pub fn new(joints: &'a [Joint; N], seed: SVector<T, N>) -> Self {
         Choice {
             joints,
             seed,
@@ -805,38 +848,28 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
     }
 
     /// The score of `values[from..to]`.
+    #[inline]
     pub fn score(&self, values: &Values<T>, from: usize, to: usize) -> Score<T> {
         let mut score = Score {
             branch: 0,
             limits: 0,
             distance: T::zero(),
         };
-        let (pi, two_pi) = (T::pi(), T::two_pi());
-        let to = to.min(N).min(self.joints.len()).min(values.len());
-        let (Some(joints), Some(values), Some(seed)) = (
-            self.joints.get(from..to),
-            values.get(from..to),
-            self.seed.as_slice().get(from..to),
-        ) else {
-            return score;
-        };
-        for ((joint, value), &s) in joints.iter().zip(values).zip(seed) {
-            if !in_declared_mode(joint, value) {
+        // (Indices under `N` and six: for the constant bounds the written-out
+        // inverses pass, the compiler unrolls the loop.)
+        for i in from..to.min(N) {
+            let (Some(joint), Some(&value), Some(&s)) =
+                (self.joints.get(i), values.get(i), self.seed.get(i))
+            else {
+                break;
+            };
+            if joint.branch.is_some_and(|b| !b.holds(joint.kind, value)) {
                 score.branch += 1;
             }
             let d = match joint.kind {
-                JointKind::Revolute => {
-                    // Both in (−π, π]: their difference, the shorter way.
-                    let d = value.approximate() - s;
-                    if d > pi {
-                        d - two_pi
-                    } else if d < -pi {
-                        d + two_pi
-                    } else {
-                        d
-                    }
-                }
-                JointKind::Prismatic => value.cos - s,
+                // The shorter way round.
+                JointKind::Revolute => wrap_angle(value - s),
+                JointKind::Prismatic => value - s,
             };
             // (A seed that is not finite is unknown, and tells nothing.)
             if d.is_finite() {
@@ -844,8 +877,8 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
             }
             if let Some(limits) = joint.limits {
                 let v = match joint.kind {
-                    JointKind::Revolute => within_turn(value.value(), limits),
-                    JointKind::Prismatic => value.cos,
+                    JointKind::Revolute => within_turn(value, limits),
+                    JointKind::Prismatic => value,
                 };
                 if v < nalgebra::convert(limits.lower) || v > nalgebra::convert(limits.upper) {
                     score.limits += 1;
@@ -857,12 +890,14 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
 
     /// Offers a solution whose first `from` joints scored `before`: kept
     /// if every value is finite and it beats the best so far.
+    #[inline]
     pub fn take_after(&mut self, values: &Values<T>, before: &Score<T>, from: usize) {
-        let finite = values
+        // `0 v` is zero for every finite `v` and not a number otherwise.
+        let zeros = values
             .iter()
             .take(N)
-            .all(|a| a.cos.is_finite() && a.sin.is_finite());
-        if !finite {
+            .fold(T::zero(), |sum, &v| sum + T::zero() * v);
+        if zeros != T::zero() {
             return;
         }
         let rest = self.score(values, from, N);
@@ -876,17 +911,20 @@ impl<'a, T: RealField + Copy, const N: usize> Choice<'a, T, N> {
         }
     }
 
-    /// The best solution offered, if any, its angles taken exactly.
+    /// Whether the best solution offered is in every joint's declared
+    /// working mode and within every joint's travel.
+    pub fn best_is_clean(&self) -> bool {
+        self.best
+            .as_ref()
+            .is_some_and(|(score, _)| score.branch == 0 && score.limits == 0)
+    }
+
+    /// The best solution offered, if any.
     pub fn best(&self) -> Option<SVector<T, N>> {
         let (_, values) = self.best?;
-        let mut q = SVector::<T, N>::zeros();
-        for ((v, a), joint) in q.iter_mut().zip(values.iter()).zip(self.joints) {
-            *v = match joint.kind {
-                JointKind::Revolute => a.value(),
-                JointKind::Prismatic => a.cos,
-            };
-        }
-        Some(q)
+        Some(SVector::from_fn(|i, _| {
+            values.get(i).copied().unwrap_or_else(T::zero)
+        }))
     }
 }
 

@@ -179,7 +179,10 @@ where
 {
     // The leg's joints as the mechanism has them: its declaration's, with
     // the working modes the mechanism sets.
-    let leg: &[Joint] = joints.get(offset..).unwrap_or(&L::JOINTS);
+    let leg: &[Joint; N] = joints
+        .get(offset..offset + N)
+        .and_then(|j| j.try_into().ok())
+        .unwrap_or(&L::JOINTS);
     // A seed that is not finite is unknown (forward kinematics from a pose
     // knows the actuators, not the passive joints): a closed form's
     // solutions are not told apart by it, and an iteration starts it well
@@ -206,6 +209,7 @@ where
             iterations: 0,
             residual: T::zero(),
             jacobian: None,
+            clean: choice.best_is_clean(),
         },
         (Some(q), _) => iterate::<L, T, M, N, K>(target, q, params, task, options),
         (None, _) => iterate_in_mode::<L, T, M, N, K>(target, start, leg, params, task, options),
@@ -238,11 +242,19 @@ where
                 .unwrap_or_else(|| task_rows(&L::jacobian(&q, params), task));
             conditioning(&jacobian)
         }),
-        other_branch: other_branch(leg, &q).map(|i| offset + i),
-        outside: outside_limits(leg, q.as_slice()).map(|mut o| {
-            o.joint += offset;
-            o
-        }),
+        other_branch: if answer.clean {
+            None
+        } else {
+            other_branch(leg, &q).map(|i| offset + i)
+        },
+        outside: if answer.clean {
+            None
+        } else {
+            outside_limits(leg, q.as_slice()).map(|mut o| {
+                o.joint += offset;
+                o
+            })
+        },
     }
 }
 
@@ -303,6 +315,9 @@ struct Iterated<T, const N: usize, const K: usize> {
     residual: T,
     /// The Jacobian's task rows at `q`, where the iteration took it.
     jacobian: Option<SMatrix<T, K, N>>,
+    /// Known to be in every declared working mode and within every
+    /// travel (the closed form's choice scored it so).
+    clean: bool,
 }
 
 /// Damped least squares from `q` on the task rows of leg `L`'s Jacobian,
@@ -361,6 +376,7 @@ where
         iterations,
         residual,
         jacobian: Some(jacobian),
+        clean: false,
     }
 }
 

@@ -10,6 +10,7 @@ use nalgebra::{Matrix3, RealField, SMatrix, SVector, Vector3};
 
 use crate::pose::{PlanarPose, SpatialPose};
 
+mod arctan;
 pub mod closed_form;
 mod ik;
 mod select;
@@ -114,13 +115,21 @@ impl Branch {
     /// boundary between the two (a straight elbow, a strut of no length:
     /// a Type I singularity), is on both.
     pub fn holds<T: RealField + Copy>(self, kind: JointKind, value: T) -> bool {
-        let s = match kind {
-            JointKind::Revolute => value.sin(),
-            JointKind::Prismatic => value,
-        };
-        match self {
-            Branch::Positive => s >= T::zero(),
-            Branch::Negative => s <= T::zero(),
+        match kind {
+            // The sign of the sine by the angle's turn, `[0, π]` or
+            // `[−π, 0]` and `π` (no `sin`, which the compiler would
+            // compute for prismatic joints too).
+            JointKind::Revolute => {
+                let a = crate::pose::wrap_angle(value);
+                match self {
+                    Branch::Positive => a >= T::zero(),
+                    Branch::Negative => a <= T::zero() || a >= T::pi(),
+                }
+            }
+            JointKind::Prismatic => match self {
+                Branch::Positive => value >= T::zero(),
+                Branch::Negative => value <= T::zero(),
+            },
         }
     }
 

@@ -19,13 +19,15 @@
 //! base and the end may (those entries are read from the leg's
 //! `LegInverse`).
 
+use std::collections::HashMap;
+
 use proc_macro2::{Literal, TokenStream};
-use quote::quote;
+use quote::{format_ident, quote};
 
 use super::actuator::{end_frame, placed_point};
 use super::closed_form::{ChainShape, GroupShape, PlaceShape, WristShape};
 use super::written::{self, Code, M, V};
-use crate::expr::ExprId;
+use crate::expr::{ExprId, Graph, Node};
 use crate::model::{JointKind, Model};
 
 /// The `fn closed_form_inverse` of the `Leg` impl, or `None` where a
@@ -79,7 +81,7 @@ pub(crate) fn emit(
     c.raw(quote! {
         let _ = params;
         let (position, rotation) = <<Self as #krate::Leg<#m, #n>>::Space as #krate::TaskSpace<#m>>::frame(target);
-        let mut best: ::core::option::Option<(#cf::Score<T>, #cf::Values<T>, [#cf::Angle<T>; 2])> =
+        let mut best: ::core::option::Option<(#cf::Score<T>, #cf::Values<T>, [#cf::Angle<T>; 3])> =
             ::core::option::Option::None;
     });
     let (u, _) = placed_point(&mut c, (&p, &r), (&b_r, &b_t), end.as_ref());
@@ -124,6 +126,7 @@ pub(crate) fn emit(
         let et = transpose(e_r);
         left = c.mm(&left, &et);
     }
+    let slots = [0, 1, 2].map(|k| Literal::usize_unsuffixed(count + k));
     let count = Literal::usize_unsuffixed(count);
     match (&shape.wrist, wrist) {
         (WristShape::Spherical { .. }, Some((axes, k12))) => {
@@ -141,30 +144,36 @@ pub(crate) fn emit(
             let basis = c.constant3(&basis);
             let across_k3 = c.cross(&w3, &basis);
             let r_across = c.mv(&rw, &across_k3);
-            two_turns(&mut c, &cf, &w1, &w2, &w3, &rk3, "wrist", |c| {
-                let (ca, sa) = (c.input(quote!(a1.cos)), c.input(quote!(a1.sin)));
-                let (cb, sb) = (c.input(quote!(a2.cos)), c.input(quote!(a2.sin)));
-                let r1 = c.rodrigues(&w1, ca, sa);
-                let r2 = c.rodrigues(&w2, cb, sb);
-                let first = c.mm(&r1, &r2);
-                let first_t = transpose(&first);
-                let back = c.mv(&first_t, &r_across);
-                let (x, y) = c.turn_to(&w3, &across_k3, &back);
-                let (x, y) = (c.named("x3", x), c.named("y3", y));
+            let (gamma, [first, second]) = two_turns(&mut c, &cf, &w1, &w2, &w3, &rk3, "wrist")?;
+            let (ca, sa) = (c.input(quote!(a1.cos)), c.input(quote!(a1.sin)));
+            let (cb, sb) = (c.input(quote!(a2.cos)), c.input(quote!(a2.sin)));
+            let r1 = c.rodrigues(&w1, ca, sa);
+            let r2 = c.rodrigues(&w2, cb, sb);
+            let first_turns = c.mm(&r1, &r2);
+            let first_t = transpose(&first_turns);
+            let back = c.mv(&first_t, &r_across);
+            let third = c.turn_to(&w3, &across_k3, &back);
+            let turns = [
+                Turn::new(first, Some((ca, sa))),
+                Turn::new(second, Some((cb, sb))),
+                Turn::new(third, None),
+            ];
+            both_signs(&mut c, &cf, gamma, &turns, false, |c| {
+                let [first, second, third] = &slots;
                 c.raw(quote! {
-                    let a3 = #cf::Angle::of(#x, #y);
-                    for (slot, a) in values.iter_mut().skip(#count).zip([a1, a2, a3]) {
-                        *slot = a;
-                    }
+                    values[#first] = v1;
+                    values[#second] = v2;
+                    values[#third] = v3;
                     choice.take_after(&values, &placement, #count);
                 });
-            })?;
+            });
+            c.close();
         }
         (WristShape::Planar, _) => {
             let (x, y) = (c.named("x", left[0][0]), c.named("y", left[1][0]));
             c.raw(quote! {
                 if let ::core::option::Option::Some(v) = values.get_mut(#count) {
-                    *v = #cf::Angle::of(#x, #y);
+                    *v = #cf::Angle::of(#x, #y).value();
                 }
                 choice.take_after(&values, &placement, #count);
             });
@@ -253,59 +262,79 @@ impl Placement {
     /// group turns in (of `values[0]` for a swing), its group, the
     /// rotation after the group, and the placement's joints.
     fn offer(&self, c: &mut Code<'_>, cf: &TokenStream, u: &V) -> Option<(M, Group, M, usize)> {
+        // `lead` and `angles`: each value's tokens and its angle's.
         let offer = |c: &mut Code<'_>,
                      count: usize,
-                     lead: Option<TokenStream>,
-                     angles: [TokenStream; 2]| {
-            let [first, second] = angles;
+                     lead: Option<(TokenStream, TokenStream)>,
+                     angles: [(TokenStream, TokenStream); 2]| {
+            let [(first, first_angle), (second, second_angle)] = angles;
             let count_lit = Literal::usize_unsuffixed(count);
-            let set = match lead {
+            let (set, third_angle) = match lead {
                 // A swing: its first joint, then the group's.
-                Some(lead) => quote! {
-                    values[0] = #lead;
-                    values[1] = #first;
-                    values[2] = #second;
-                },
+                Some((lead, lead_angle)) => (
+                    quote! {
+                        values[0] = #lead;
+                        values[1] = #first;
+                        values[2] = #second;
+                    },
+                    lead_angle,
+                ),
                 // A slide: the group's, then the strut.
                 None => {
                     let strut = Literal::usize_unsuffixed(count - 1);
-                    quote! {
-                        values[0] = #first;
-                        values[1] = #second;
-                        values[#strut] = s;
-                    }
+                    (
+                        quote! {
+                            values[0] = #first;
+                            values[1] = #second;
+                            values[#strut] = s.cos;
+                        },
+                        quote!(s),
+                    )
                 }
             };
             c.raw(quote! {
-                let mut values = [#cf::length(T::zero()); 6];
+                let mut values = [T::zero(); 6];
                 #set
                 let score = choice.score(&values, 0, #count_lit);
                 if best.as_ref().is_none_or(|(b, _, _)| score.better_than(b)) {
-                    best = ::core::option::Option::Some((score, values, [#first, #second]));
+                    best = ::core::option::Option::Some((score, values, [#first_angle, #second_angle, #third_angle]));
                 }
             });
         };
         // The group's turns of `p` (in its last frame) onto `q`, offered.
-        let turns =
-            |c: &mut Code<'_>, group: &Group, p: &V, q: &V, count, lead: Option<TokenStream>| {
-                let (k1, second) = group;
-                match second {
-                    None => {
-                        // Subproblem 1: the turn about k₁ that points p at q.
-                        let (x, y) = c.turn_to(k1, p, q);
-                        let (x, y) = (c.named("x", x), c.named("y", y));
-                        c.raw(quote!(let a = #cf::Angle::of(#x, #y);));
-                        offer(c, count, lead, [quote!(a), quote!(a)]);
-                        Some(())
-                    }
-                    Some((k, k2)) => {
-                        let pk = c.mv(k, p);
-                        two_turns(c, cf, k1, k2, &pk, q, "group", |c| {
-                            offer(c, count, lead, [quote!(a1), quote!(a2)]);
-                        })
-                    }
+        let turns = |c: &mut Code<'_>,
+                     group: &Group,
+                     p: &V,
+                     q: &V,
+                     count,
+                     lead: Option<(TokenStream, TokenStream)>| {
+            let (k1, second) = group;
+            match second {
+                None => {
+                    // Subproblem 1: the turn about k₁ that points p at q.
+                    let (x, y) = c.turn_to(k1, p, q);
+                    let (x, y) = (c.named("x", x), c.named("y", y));
+                    c.raw(quote! {
+                        let a = #cf::Angle::of(#x, #y);
+                        let v = a.value();
+                    });
+                    let a = (quote!(v), quote!(a));
+                    offer(c, count, lead, [a.clone(), a]);
+                    Some(())
                 }
-            };
+                Some((k, k2)) => {
+                    let pk = c.mv(k, p);
+                    let (gamma, [first, second]) = two_turns(c, cf, k1, k2, &pk, q, "group")?;
+                    let turns = [Turn::new(first, None), Turn::new(second, None)];
+                    both_signs(c, cf, gamma, &turns, true, |c| {
+                        let (v1, a1, v2, a2) = (quote!(v1), quote!(a1), quote!(v2), quote!(a2));
+                        offer(c, count, lead.clone(), [(v1, a1), (v2, a2)]);
+                    });
+                    c.close();
+                    Some(())
+                }
+            }
+        };
         match self {
             Placement::Slide {
                 group,
@@ -354,6 +383,7 @@ impl Placement {
                             let leads = choice.in_mode(0, leads, |a| *a);
                         });
                         c.open(quote!(for lead in leads.into_iter().flatten()));
+                        c.raw(quote!(let lead_value = lead.value();));
                         let (ca, sa) = (c.input(quote!(lead.cos)), c.input(quote!(lead.sin)));
                         let turn = c.rodrigues(k, ca, sa);
                         let frame = c.mm(&turn, offset_r);
@@ -361,12 +391,13 @@ impl Placement {
                         let to = c.sub3(u, &at);
                         let frame_t = transpose(&frame);
                         let toward = c.mv(&frame_t, &to);
-                        turns(c, group, rod_t, &toward, count, Some(quote!(lead)))?;
+                        let lead = (quote!(lead_value), quote!(lead));
+                        turns(c, group, rod_t, &toward, count, Some(lead))?;
                         c.close();
                         // The best's frame, of its first joint.
                         let (ca, sa) = (
-                            c.input(quote!(values[0].cos)),
-                            c.input(quote!(values[0].sin)),
+                            c.input(quote!(angles[2].cos)),
+                            c.input(quote!(angles[2].sin)),
                         );
                         let turn = c.rodrigues(k, ca, sa);
                         let frame = c.mm(&turn, offset_r);
@@ -386,7 +417,8 @@ impl Placement {
                         let to = c.sub3(u, &at);
                         let frame_t = transpose(offset_r);
                         let toward = c.mv(&frame_t, &to);
-                        turns(c, group, rod_t, &toward, count, Some(quote!(lead)))?;
+                        let lead = (quote!(lead.cos), quote!(lead));
+                        turns(c, group, rod_t, &toward, count, Some(lead))?;
                         c.close();
                         Some((*offset_r, *group, *rod_r, count))
                     }
@@ -402,10 +434,10 @@ fn identity(c: &mut Code<'_>) -> M {
 }
 
 /// Subproblem 2, `Rot(k₁, θ₁) Rot(k₂, θ₂) p = q`, written out, its axes
-/// literal: `γ` from the runtime's square root on the edge of reach, then,
-/// for `±γ`, `a1` and `a2` (the angles) in scope for `each`. `None` when
-/// the axes are parallel.
-#[allow(clippy::too_many_arguments)]
+/// literal: opens the block where `γ`, from the runtime's square root on
+/// the edge of reach, is in scope (the caller closes it), and gives `γ`
+/// and each angle's two products, for `+γ`. `None` when the axes are
+/// parallel.
 fn two_turns(
     c: &mut Code<'_>,
     cf: &TokenStream,
@@ -414,8 +446,7 @@ fn two_turns(
     p: &V,
     q: &V,
     name: &str,
-    each: impl FnOnce(&mut Code<'_>),
-) -> Option<()> {
+) -> Option<(ExprId, [(ExprId, ExprId); 2])> {
     let literal = |c: &Code<'_>, v: &V| v.map(|e| c.g.constant(e));
     let (Some(l1), Some(l2)) = (
         literal(c, k1).into_iter().collect::<Option<Vec<f64>>>(),
@@ -466,26 +497,149 @@ fn two_turns(
     c.open(quote! {
         if let ::core::option::Option::Some(gamma) = #cf::sqrt_within(#left, #scale)
     });
-    c.open(quote!(for gamma in [gamma, -gamma]));
     let gamma = c.input(quote!(gamma));
     let ka = c.scale3(k1, alpha);
     let kb = c.scale3(k2, beta);
     let kg = c.scale3(&cross, gamma);
     let z = c.add3(&ka, &kb);
     let z = c.add3(&z, &kg);
-    let z = c.bind3(&format!("{name}_z"), &z);
-    let (x1, y1) = c.turn_to(k1, &z, q);
-    let (x2, y2) = c.turn_to(k2, p, &z);
-    let (x1, y1) = (c.named("x1", x1), c.named("y1", y1));
-    let (x2, y2) = (c.named("x2", x2), c.named("y2", y2));
-    c.raw(quote! {
-        let a1 = #cf::Angle::of(#x1, #y1);
-        let a2 = #cf::Angle::of(#x2, #y2);
-    });
-    each(c);
-    c.close();
-    c.close();
-    Some(())
+    let first = c.turn_to(k1, &z, q);
+    let second = c.turn_to(k2, p, &z);
+    Some((gamma, [first, second]))
+}
+
+/// One angle of a pair of solutions that differ in the sign of `γ`: its
+/// two products `(x, y)` (`Angle::of(x, y)`), and the inputs that stand
+/// for its cosine and sine in the angles after it.
+struct Turn {
+    x: ExprId,
+    y: ExprId,
+    stands_for: Option<(ExprId, ExprId)>,
+}
+
+impl Turn {
+    fn new((x, y): (ExprId, ExprId), stands_for: Option<(ExprId, ExprId)>) -> Turn {
+        Turn { x, y, stands_for }
+    }
+}
+
+/// How an expression changes with the sign of `γ`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Parity {
+    /// Zero whatever `γ`.
+    Zero,
+    /// The same for `−γ`.
+    Even,
+    /// Negated for `−γ`.
+    Odd,
+    /// Neither.
+    Mixed,
+}
+
+/// The parity of `id` in the inputs whose parities `known` gives (every
+/// other input, and every leaf, is even).
+fn parity(
+    g: &Graph,
+    id: ExprId,
+    known: &HashMap<ExprId, Parity>,
+    memo: &mut HashMap<ExprId, Parity>,
+) -> Parity {
+    if let Some(&p) = known.get(&id).or_else(|| memo.get(&id)) {
+        return p;
+    }
+    use Parity::{Even, Mixed, Odd, Zero};
+    let mut of = |child: ExprId| parity(g, child, known, memo);
+    let p = match g.node(id) {
+        Node::Const(_) if g.is_const(id, 0.0) => Zero,
+        Node::Const(_) | Node::Param(_) | Node::Joint(_) | Node::Rate(_) | Node::Input(_) => Even,
+        Node::Neg(a) | Node::Sin(a) => of(a),
+        Node::Cos(a) => match of(a) {
+            Mixed => Mixed,
+            _ => Even,
+        },
+        Node::Add(a, b) | Node::Sub(a, b) => match (of(a), of(b)) {
+            (Zero, p) | (p, Zero) => p,
+            (p, q) if p == q => p,
+            _ => Mixed,
+        },
+        Node::Mul(a, b) => match (of(a), of(b)) {
+            (Zero, _) | (_, Zero) => Zero,
+            (Mixed, _) | (_, Mixed) => Mixed,
+            (p, q) if p == q => Even,
+            _ => Odd,
+        },
+    };
+    memo.insert(id, p);
+    p
+}
+
+/// Offers the two solutions of `±γ`; `offer` reads angle `k` (counted
+/// from one) as its value `vk` and, where `reads_angles`, as `ak`.
+///
+/// Where each angle's products are even or odd in `γ` (a universal joint,
+/// a spherical wrist of orthogonal axes), the second solution's angles are
+/// the first's turned, `θ + π`, `π − θ` or `−θ`, with no `atan2` of their
+/// own; otherwise the same steps are taken for each sign.
+fn both_signs(
+    c: &mut Code<'_>,
+    cf: &TokenStream,
+    gamma: ExprId,
+    turns: &[Turn],
+    reads_angles: bool,
+    offer: impl Fn(&mut Code<'_>),
+) {
+    let mut known = HashMap::from([(gamma, Parity::Odd)]);
+    let mut memo = HashMap::new();
+    let mut flips = Vec::new();
+    for turn in turns {
+        let (px, py) = (
+            parity(&c.g, turn.x, &known, &mut memo),
+            parity(&c.g, turn.y, &known, &mut memo),
+        );
+        flips.push(
+            (px != Parity::Mixed && py != Parity::Mixed)
+                .then_some((px == Parity::Odd, py == Parity::Odd)),
+        );
+        if let Some((cos, sin)) = turn.stands_for {
+            // `Angle::of` divides by the length, which is even.
+            known.insert(cos, px);
+            known.insert(sin, py);
+        }
+    }
+    let angles = |c: &mut Code<'_>| {
+        for (k, turn) in turns.iter().enumerate() {
+            let (x, y) = (
+                c.named(&format!("x{}", k + 1), turn.x),
+                c.named(&format!("y{}", k + 1), turn.y),
+            );
+            let (a, v) = (format_ident!("a{}", k + 1), format_ident!("v{}", k + 1));
+            c.raw(quote! {
+                let #a = #cf::Angle::of(#x, #y);
+                let #v = #a.value();
+            });
+        }
+    };
+    let related: Option<Vec<(bool, bool)>> = flips.into_iter().collect();
+    match related {
+        Some(flips) => {
+            angles(c);
+            offer(c);
+            for (k, (cos, sin)) in flips.into_iter().enumerate() {
+                let (a, v) = (format_ident!("a{}", k + 1), format_ident!("v{}", k + 1));
+                c.raw(quote!(let #v = #cf::turned(#v, #cos, #sin);));
+                if reads_angles {
+                    c.raw(quote!(let #a = #a.turned(#cos, #sin);));
+                }
+            }
+            offer(c);
+        }
+        None => {
+            c.open(quote!(for gamma in [gamma, -gamma]));
+            angles(c);
+            offer(c);
+            c.close();
+        }
+    }
 }
 
 fn transpose(m: &M) -> M {
