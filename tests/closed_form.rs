@@ -556,3 +556,34 @@ fn out_of_reach_has_no_solution() {
         assert_eq!(actuator.is_some(), found, "{x}");
     }
 }
+
+/// Of a leg's written-out inverse (in its `SOURCE`), how many pairs of
+/// solutions take their second from the first turned, and how many are
+/// solved for each sign of `γ`.
+fn pairs_turned_and_solved(source: &str) -> (usize, usize) {
+    let inverse = source
+        .split("fn closed_form_inverse")
+        .nth(1)
+        .unwrap_or_default();
+    // One `turned` value per pair and angle; a pair's first angle is
+    // turned by `θ + π` whenever it is turned at all.
+    let turned = inverse.matches("::turned(v1,").count();
+    (
+        turned,
+        inverse.matches("for gamma in [gamma, -gamma]").count(),
+    )
+}
+
+#[test]
+fn a_second_solution_is_turned_from_the_first_where_the_algebra_says_so() {
+    // P-U-S: a universal joint about y then x with the rod along their
+    // common normal, and a wrist about z, x, y: both pairs are turned.
+    assert_eq!(pairs_turned_and_solved(Pus::SOURCE), (2, 0));
+    // U-P-S with a wrist about z, x and a tilted y: the strut is along the
+    // universal joint's common normal, but the wrist's third axis is not
+    // along the first two's, so its pair is solved for each sign.
+    assert_eq!(pairs_turned_and_solved(Ups::SOURCE), (1, 1));
+    // R-U-S with a constant turn between the universal joint's axes: the
+    // rod is no longer along their common normal; the wrist is turned.
+    assert_eq!(pairs_turned_and_solved(Rus::SOURCE), (1, 1));
+}

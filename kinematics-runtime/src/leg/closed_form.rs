@@ -945,3 +945,33 @@ where
     L::closed_form_inverse(target, params, &mut choice);
     choice.best()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{Angle, turned};
+
+    #[test]
+    fn a_turned_angle_is_the_angle_of_its_flipped_cosine_and_sine() {
+        let mut worst: f64 = 0.0;
+        for i in 0..=20_000 {
+            // Every angle of (−π, π], its ends included.
+            let v = core::f64::consts::PI * (f64::from(i) / 10_000.0 - 1.0);
+            let v = if i == 0 { core::f64::consts::PI } else { v };
+            let angle = Angle::of(v.cos(), v.sin());
+            let v = angle.value();
+            for (cos, sin) in [(false, false), (true, true), (true, false), (false, true)] {
+                let t = turned(v, cos, sin);
+                let flipped = angle.turned(cos, sin);
+                assert!(
+                    t > -core::f64::consts::PI && t <= core::f64::consts::PI,
+                    "{v} {t}"
+                );
+                // The same angle as the flipped cosine and sine, to rounding.
+                let gap = (t - flipped.value()).abs();
+                let gap = gap.min(core::f64::consts::TAU - gap);
+                worst = worst.max(gap);
+            }
+        }
+        assert!(worst < 1e-15, "{worst:e}");
+    }
+}
