@@ -477,10 +477,10 @@ pub fn worst_of<T: RealField + Copy, const NL: usize>(
 /// A compile-time error message with numbers in it, for the checks
 /// `mechanism!` writes as constants (`const _: () = …`), whose `panic!`
 /// the compiler reports at the declaration: `Message::new().text("…")
-/// .number(n)…` then `as_str()`. Text past its 240 bytes is dropped.
+/// .number(n)…` then `as_str()`. Text past its 512 bytes is dropped.
 #[derive(Clone, Copy, Debug)]
 pub struct Message {
-    bytes: [u8; 240],
+    bytes: [u8; 512],
     len: usize,
 }
 
@@ -488,7 +488,7 @@ impl Message {
     /// The empty message.
     pub const fn new() -> Self {
         Message {
-            bytes: [0; 240],
+            bytes: [0; 512],
             len: 0,
         }
     }

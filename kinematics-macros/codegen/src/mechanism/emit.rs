@@ -324,7 +324,10 @@ fn checks(decl: &MechanismDecl, name: &str, pv: &TokenStream) -> TokenStream {
         quote! {
             .text(#name).text(": ").number(equations).text(" closure equations for ").number(passive)
             .text(" passive joints (each leg after the first closes on the ").number(rows)
-            .text(" closure rows), so the passive joints are not determined")
+            .text(" closure rows), so the passive joints are not determined: each spare one is a")
+            .text(" motion that moves nothing, such as a rod between two spherical joints spinning")
+            .text(" about its own axis; declare one end of such a rod a universal joint (two")
+            .text(" revolute joints across the rod)")
         },
     );
     let too_few = fail(
