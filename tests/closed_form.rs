@@ -5,7 +5,7 @@
 //! The legs are written with tilted frames, parameterised rotations and
 //! axes that are not the textbook ones, so that the shapes, not one
 //! spelling of them, are what is recognised. The mechanisms' inverse
-//! kinematics with and without the closed forms: `mechanism_closed_forms`.
+//! kinematics with and without the closed forms: `mechanism_examples`.
 
 mod common;
 
