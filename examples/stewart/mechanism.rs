@@ -2,7 +2,7 @@
 // closing on the full spatial pose.
 
 use kinematics::SpatialPose;
-use nalgebra::{Rotation3, SVector, Vector3};
+use nalgebra::{ComplexField, Rotation3, SVector, Vector3};
 
 kinematics::leg! {
     /// A U-P-S leg: base point, universal joint, actuated prismatic joint,
@@ -36,11 +36,13 @@ pub(crate) fn params() -> StewartParams<f64> {
         let sign = if j.is_multiple_of(2) { -1.0 } else { 1.0 };
         let b = (120.0 * pair + 15.0 * sign).to_radians();
         let p = (120.0 * pair + 60.0 * sign).to_radians();
+        // (`ComplexField`'s, so that this file builds without `std` too.)
+        let ((by, bx), (py, px)) = (ComplexField::sin_cos(b), ComplexField::sin_cos(p));
         UpsParams {
-            bx: b.cos(),
-            by: b.sin(),
-            px: 0.5 * p.cos(),
-            py: 0.5 * p.sin(),
+            bx,
+            by,
+            px: 0.5 * px,
+            py: 0.5 * py,
         }
     };
     StewartParams(leg(0), leg(1), leg(2), leg(3), leg(4), leg(5))
