@@ -26,8 +26,25 @@ use three_rpr::{RprParams, ThreeRpr, ThreeRprParams};
 pub trait Report {
     fn values(&mut self, name: &str, values: &[f32]);
 
-    /// A run that could not go on: its name and why, in words.
-    fn failed(&mut self, name: &str, why: &dyn core::fmt::Debug);
+    /// A run that could not go on (the host's run says why: the board
+    /// prints no error's text, which would take the formatting machinery
+    /// into its flash).
+    fn failed(&mut self, name: &str);
+
+    /// A measured region starts: one call (a solve, a control step) that
+    /// the board counts the instructions and stack of, up to [`end`](Report::end).
+    fn begin(&mut self, _name: &str) {}
+
+    /// The region begun last ends.
+    fn end(&mut self) {}
+}
+
+/// `f()` as the region `name`.
+fn region<R>(report: &mut impl Report, name: &str, f: impl FnOnce() -> R) -> R {
+    report.begin(name);
+    let r = core::hint::black_box(f());
+    report.end();
+    r
 }
 
 /// Control cycles per mechanism.
@@ -36,7 +53,9 @@ pub const CYCLES: usize = 1_000;
 /// Every result of both mechanisms.
 pub fn run(report: &mut impl Report) {
     three_rpr(report);
-    stewart(report);
+    if cfg!(not(feature = "three-rpr-only")) {
+        stewart(report);
+    }
 }
 
 fn three_rpr_params() -> ThreeRprParams<f32> {
@@ -67,36 +86,39 @@ fn three_rpr(report: &mut impl Report) {
     let params = three_rpr_params();
     let seed = three_rpr::general_seed().map(|v| v as f32);
     let target = PlanarPose::new(1.5f32, 1.2, 0.3);
-    let ik = match ThreeRpr::inverse_kinematics(&target, &seed, &params, &IkOptions::default()) {
+    let ik = match region(report, "3rpr IK", || {
+        ThreeRpr::inverse_kinematics(&target, &seed, &params, &IkOptions::default())
+    }) {
         Ok(ik) => ik,
-        Err(e) => return report.failed("3rpr ik", &e),
+        Err(_) => return report.failed("3rpr ik"),
     };
     report.values("3rpr ik q_c", ik.q_c.as_slice());
     let guess = PlanarPose::new(1.52f32, 1.19, 0.31);
-    let fk = match ThreeRpr::forward_kinematics_from_pose(
-        &ik.q_a,
-        &guess,
-        &params,
-        &FkOptions::default(),
-    ) {
+    let fk = match region(report, "3rpr FK from a pose guess", || {
+        ThreeRpr::forward_kinematics_from_pose(&ik.q_a, &guess, &params, &FkOptions::default())
+    }) {
         Ok(fk) => fk,
-        Err(e) => return report.failed("3rpr fk", &e),
+        Err(_) => return report.failed("3rpr fk"),
     };
     report.values("3rpr fk pose", &[fk.pose.x, fk.pose.y, fk.pose.phi]);
     report.values("3rpr fk q_c", fk.q_c.as_slice());
     let rates = Vector3::new(0.1f32, -0.2, 0.3);
-    let d = match ThreeRpr::differential(
-        &fk.q_c,
-        Some(&rates),
-        &params,
-        &DifferentialOptions::default(),
-    ) {
+    let d = match region(report, "3rpr differential", || {
+        ThreeRpr::differential(
+            &fk.q_c,
+            Some(&rates),
+            &params,
+            &DifferentialOptions::default(),
+        )
+    }) {
         Ok(d) => d,
-        Err(e) => return report.failed("3rpr differential", &e),
+        Err(_) => return report.failed("3rpr differential"),
     };
     report.values("3rpr J_c", d.jacobian.as_slice());
     report.values("3rpr J_c dot", d.jacobian_dot.as_slice());
-    let margins = ThreeRpr::singularities(&fk.q_c, &params);
+    let margins = region(report, "3rpr singularity report", || {
+        ThreeRpr::singularities(&fk.q_c, &params)
+    });
     report.values(
         "3rpr singularities",
         &[
@@ -132,7 +154,7 @@ fn three_rpr(report: &mut impl Report) {
         &IkOptions::default(),
     ) {
         Ok(ik) => ik.q_c,
-        Err(e) => return report.failed("3rpr loop start", &e),
+        Err(_) => return report.failed("3rpr loop start"),
     };
     run_loop::<ThreeRpr, 3, 9, 3, 6, 6, 3>("3rpr", &params, start, &options, reference, report);
 }
@@ -149,37 +171,40 @@ fn stewart(report: &mut impl Report) {
         )
     };
     let target = pose(0.02, -0.01, 1.0, Vector3::new(0.05, -0.03, 0.02));
-    let ik = match Stewart::inverse_kinematics(&target, &seed, &params, &IkOptions::default()) {
+    let ik = match region(report, "stewart IK", || {
+        Stewart::inverse_kinematics(&target, &seed, &params, &IkOptions::default())
+    }) {
         Ok(ik) => ik,
-        Err(e) => return report.failed("stewart ik", &e),
+        Err(_) => return report.failed("stewart ik"),
     };
     report.values("stewart ik q_c", ik.q_c.as_slice());
     let guess = pose(0.03, -0.01, 1.01, Vector3::new(0.04, -0.02, 0.03));
-    let fk = match Stewart::forward_kinematics_from_pose(
-        &ik.q_a,
-        &guess,
-        &params,
-        &FkOptions::default(),
-    ) {
+    let fk = match region(report, "stewart FK from a pose guess", || {
+        Stewart::forward_kinematics_from_pose(&ik.q_a, &guess, &params, &FkOptions::default())
+    }) {
         Ok(fk) => fk,
-        Err(e) => return report.failed("stewart fk", &e),
+        Err(_) => return report.failed("stewart fk"),
     };
     report.values("stewart fk position", fk.pose.position.as_slice());
     report.values("stewart fk rotation", fk.pose.rotation.matrix().as_slice());
     report.values("stewart fk q_c", fk.q_c.as_slice());
     let rates = SVector::<f32, 6>::from_column_slice(&[0.01, -0.02, 0.03, 0.01, 0.0, -0.01]);
-    let d = match Stewart::differential(
-        &fk.q_c,
-        Some(&rates),
-        &params,
-        &DifferentialOptions::default(),
-    ) {
+    let d = match region(report, "stewart differential", || {
+        Stewart::differential(
+            &fk.q_c,
+            Some(&rates),
+            &params,
+            &DifferentialOptions::default(),
+        )
+    }) {
         Ok(d) => d,
-        Err(e) => return report.failed("stewart differential", &e),
+        Err(_) => return report.failed("stewart differential"),
     };
     report.values("stewart J_c", d.jacobian.as_slice());
     report.values("stewart J_c dot", d.jacobian_dot.as_slice());
-    let margins = Stewart::singularities(&fk.q_c, &params);
+    let margins = region(report, "stewart singularity report", || {
+        Stewart::singularities(&fk.q_c, &params)
+    });
     report.values(
         "stewart singularities",
         &[
@@ -230,7 +255,7 @@ fn stewart(report: &mut impl Report) {
         &IkOptions::default(),
     ) {
         Ok(ik) => ik.q_c,
-        Err(e) => return report.failed("stewart loop start", &e),
+        Err(_) => return report.failed("stewart loop start"),
     };
     run_loop::<Stewart, 6, 36, 6, 30, 30, 6>(
         "stewart", &params, start, &options, reference, report,
@@ -267,24 +292,46 @@ fn run_loop<
     };
     let mut tracker = match M::tracker(&state, &q_c, params, &options.fk) {
         Ok(tracker) => tracker,
-        Err(e) => return report.failed(name, &e),
+        Err(_) => return report.failed(name),
     };
     let mut line = [0u8; 32];
     for k in 0..CYCLES {
         let t = k as f32 * dt / (CYCLES as f32 * dt);
         let r = reference(t);
-        let step = match tracker
-            .step(&state, params, &options.fk)
-            .and_then(|forward| M::control_step_after(&r, forward, options))
-        {
+        // One cycle half way round measured, by its halves: N1 (the
+        // tracker's forward kinematics, J_c and J̇_c), then the clamp and N2.
+        let measured = k == CYCLES / 2;
+        let forward = if measured {
+            region(report, label(&mut line, name, Label::N1), || {
+                tracker.step(&state, params, &options.fk)
+            })
+        } else {
+            tracker.step(&state, params, &options.fk)
+        };
+        let step = forward.and_then(|forward| {
+            if measured {
+                region(report, label(&mut line, name, Label::N2), || {
+                    M::control_step_after(&r, forward, options)
+                })
+            } else {
+                M::control_step_after(&r, forward, options)
+            }
+        });
+        let step = match step {
             Ok(step) => step,
-            Err(e) => return report.failed(name, &e),
+            Err(_) => return report.failed(name),
         };
         if (k + 1) % 100 == 0 {
-            report.values(label(&mut line, name, k + 1), state.q.as_slice());
+            report.values(
+                label(&mut line, name, Label::Cycle(k + 1)),
+                state.q.as_slice(),
+            );
         }
         if k + 1 == CYCLES {
-            report.values(label(&mut line, name, 0), &[step.unclamped_norm]);
+            report.values(
+                label(&mut line, name, Label::LastError),
+                &[step.unclamped_norm],
+            );
         }
         let command = state.q_dot + step.correction.dq_dot + step.correction.dq * gain;
         let next = state.q + command * dt;
@@ -297,8 +344,17 @@ fn run_loop<
     }
 }
 
-/// `"{name} cycle {k}"`, or `"{name} last error"` for `k = 0`, in `buffer`.
-fn label<'b>(buffer: &'b mut [u8; 32], name: &'b str, k: usize) -> &'b str {
+/// What a line of the loop is about.
+enum Label {
+    Cycle(usize),
+    LastError,
+    N1,
+    N2,
+}
+
+/// `"{name} cycle {k}"`, `"{name} last error"`, `"{name} N1 step"` or
+/// `"{name} N2 step"`, in `buffer`.
+fn label<'b>(buffer: &'b mut [u8; 32], name: &'b str, what: Label) -> &'b str {
     let mut len = 0;
     let mut put = |bytes: &[u8]| {
         for &b in bytes {
@@ -309,9 +365,21 @@ fn label<'b>(buffer: &'b mut [u8; 32], name: &'b str, k: usize) -> &'b str {
         }
     };
     put(name.as_bytes());
-    if k == 0 {
+    let k = match what {
+        Label::Cycle(k) => k,
+        Label::LastError => 0,
+        Label::N1 => {
+            put(b" N1 step");
+            0
+        }
+        Label::N2 => {
+            put(b" N2 step");
+            0
+        }
+    };
+    if matches!(what, Label::LastError) {
         put(b" last error");
-    } else {
+    } else if k > 0 {
         put(b" cycle ");
         let mut digits = [0u8; 8];
         let (mut n, mut d) = (k, digits.len());

@@ -5,8 +5,6 @@
 //! round each IEEE operation the same way, so nothing may differ. Without
 //! the file, the host's results are checked on their own.
 
-use std::fmt::Debug;
-
 use firmware::Report;
 
 /// The lines the board prints.
@@ -27,8 +25,8 @@ impl Report for Lines {
         self.values.push((name.to_string(), values.to_vec()));
     }
 
-    fn failed(&mut self, name: &str, why: &dyn Debug) {
-        let line = format!("{name}: failed: {why:?}");
+    fn failed(&mut self, name: &str) {
+        let line = format!("{name}: failed");
         self.lines.push(line.clone());
         self.failures.push(line);
     }
@@ -72,10 +70,11 @@ fn the_board_prints_what_the_host_computes() {
         return;
     };
     let board = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    // (The measured regions' names and stack depths are the board's own.)
     let board: Vec<&str> = board
         .lines()
         .map(str::trim_end)
-        .filter(|l| !l.is_empty())
+        .filter(|l| !l.is_empty() && !l.starts_with("region: ") && !l.starts_with("stack: "))
         .collect();
     let host = host();
     for (i, line) in host.lines.iter().enumerate() {
