@@ -18,6 +18,7 @@
 //! | module | what |
 //! |---|---|
 //! | `error`, `pose` | typed errors; planar and spatial poses and their difference |
+//! | [`scalar`] | sines, cosines and square roots at the scalar type's cost (single-precision in `f32`) |
 //! | [`linalg`] | Householder QR, the closure's block QR, Jacobi SVD |
 //! | `leg` | the [`Leg`] trait, joint sines and cosines, a leg's own inverse kinematics |
 //! | `mechanism` | the [`Mechanism`] description, the loop closure, `J_c` and `J̇_c`, the singularity report |
@@ -25,7 +26,9 @@
 //! | `closed_loop` | [`Kinematics`], the solvers on every mechanism |
 //! | [`control`] | N1 and its [`Tracker`] (and [`PoseTracker`], on the pose), N2, the clamp, the control step: [`Control`] |
 #![cfg_attr(not(feature = "std"), no_std)]
-#![forbid(unsafe_code)]
+// Unsafe code nowhere but one FPU instruction (`scalar::vsqrt`), allowed
+// there with its reason.
+#![deny(unsafe_code)]
 #![cfg_attr(
     not(test),
     deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
@@ -39,6 +42,7 @@ mod leg;
 pub mod linalg;
 mod mechanism;
 mod pose;
+pub mod scalar;
 mod solve;
 
 pub use closed_loop::Kinematics;
@@ -49,7 +53,7 @@ pub use leg::{
     Branch, IkOptions, Joint, JointKind, JointTrig, Leg, LegConditioning, LegIk, LegKinematics,
     LegsIk, Limits, OutsideLimits, Planar, PoseOf, SpaceKind, Spatial, TaskSpace,
 };
-pub use linalg::SVD_MARGIN;
+pub use linalg::svd_margin;
 pub use mechanism::{
     Actuation, Closure, ClosureRates, Differential, DifferentialOptions, InverseJacobian,
     Mechanism, SingularityReport, Task,

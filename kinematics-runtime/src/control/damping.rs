@@ -74,7 +74,7 @@ pub(super) fn damped_inverse_of<T: RealField + Copy, const K: usize, const NA: u
         } => {
             let lambda = if sigma_min < epsilon {
                 let r = sigma_min / epsilon;
-                ((T::one() - r * r) * lambda_max * lambda_max).sqrt()
+                crate::scalar::sqrt((T::one() - r * r) * lambda_max * lambda_max)
             } else {
                 T::zero()
             };

@@ -92,7 +92,7 @@ impl<T: RealField + Copy> Rigid<T> {
 
     /// A rotation about the unit `axis` by `angle`.
     pub fn about(axis: [T; 3], angle: T) -> Self {
-        let (sin, cos) = angle.sin_cos();
+        let (sin, cos) = crate::scalar::sin_cos(angle);
         Self::rotate(Angle::new(cos, sin).rotation(&Vector3::from(axis)))
     }
 
@@ -125,7 +125,7 @@ impl<T: RealField + Copy> Angle<T> {
     /// zero when both are (the angle is then free, and zero is as good as
     /// any).
     pub fn of(x: T, y: T) -> Self {
-        let r = (x * x + y * y).sqrt();
+        let r = crate::scalar::sqrt(x * x + y * y);
         if r > T::zero() && r.is_finite() {
             Angle::new(x / r, y / r)
         } else {
@@ -214,7 +214,7 @@ fn slack<T: RealField + Copy>() -> T {
 /// subproblem's square root, on the edge of reach against rounding.
 pub fn sqrt_within<T: RealField + Copy>(x: T, scale: T) -> Option<T> {
     if x >= T::zero() {
-        Some(x.sqrt())
+        Some(crate::scalar::sqrt(x))
     } else if x >= -slack::<T>() * scale {
         Some(T::zero())
     } else {
@@ -278,12 +278,15 @@ pub struct Across<T> {
 impl<T: RealField + Copy> Across<T> {
     /// The rotations that put `p` at distance `√d2` from `q`.
     pub fn turns_to_distance(&self, d2: T) -> [Option<Angle<T>>; 2] {
-        let (np, nq) = (self.p_across.sqrt(), self.q_across.sqrt());
+        let (np, nq) = (
+            crate::scalar::sqrt(self.p_across),
+            crate::scalar::sqrt(self.q_across),
+        );
         // What is left of d across the axis, and the cosine of the angle
         // between Rot p and q that leaves it.
         let across = d2 - self.along * self.along;
         let eps = T::default_epsilon();
-        if !(np > eps * self.p.sqrt() && nq > eps * self.q.sqrt()) {
+        if !(np > eps * crate::scalar::sqrt(self.p) && nq > eps * crate::scalar::sqrt(self.q)) {
             return [None, None];
         }
         let two = nalgebra::convert::<f64, T>(2.0);
@@ -294,7 +297,7 @@ impl<T: RealField + Copy> Across<T> {
             return [None, None];
         }
         let c = c.max(-one).min(one);
-        let s = (one - c * c).sqrt();
+        let s = crate::scalar::sqrt(one - c * c);
         let base = Angle::of(self.cos, self.sin);
         let turn = |s: T| Angle::new(base.cos * c - base.sin * s, base.sin * c + base.cos * s);
         [Some(turn(s)), Some(turn(-s))]
@@ -773,7 +776,7 @@ fn those_that<X: Copy>(pair: [Option<X>; 2], hold: impl Fn(&X) -> bool) -> [Opti
 
 /// The end frame of a planar pose, as a point and rotation in space.
 pub fn planar_frame<T: RealField + Copy>(pose: &PlanarPose<T>) -> (Vector3<T>, Matrix3<T>) {
-    let (s, c) = pose.phi.sin_cos();
+    let (s, c) = crate::scalar::sin_cos(pose.phi);
     let z = T::zero();
     (
         Vector3::new(pose.x, pose.y, z),

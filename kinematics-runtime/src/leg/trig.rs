@@ -54,7 +54,7 @@ impl<T: RealField + Copy, const N: usize> JointTrig<T, N> {
     pub fn set(&mut self, q: &SVector<T, N>, revolute: &[bool; N]) {
         let slots = self.sin.iter_mut().zip(self.cos.iter_mut());
         for ((s, c), (&q, _)) in slots.zip(q.iter().zip(revolute)).filter(|(_, (_, r))| **r) {
-            (*s, *c) = q.sin_cos();
+            (*s, *c) = crate::scalar::sin_cos(q);
         }
     }
 
@@ -106,7 +106,7 @@ fn shifted<T: RealField + Copy>(s: T, c: T, to: T, delta: T) -> (T, T) {
             d2 * (k(0.5) - d2 * (k(1.0 / 24.0) - d2 * k(1.0 / 720.0))),
         )
     } else {
-        return to.sin_cos();
+        return crate::scalar::sin_cos(to);
     };
     (s + (c * sin_d - s * versine), c - (s * sin_d + c * versine))
 }

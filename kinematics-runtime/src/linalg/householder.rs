@@ -164,7 +164,7 @@ impl<T: RealField + Copy> Reflector<T> {
     /// all zero (no reflection is needed) or the pivot is not among them.
     #[inline]
     pub(super) fn form(rows: &impl Rows, x: &mut [T]) -> Option<Self> {
-        let norm = rows.dot(x, x).sqrt();
+        let norm = crate::scalar::sqrt(rows.dot(x, x));
         if norm == T::zero() {
             return None;
         }

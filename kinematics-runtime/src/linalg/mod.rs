@@ -19,7 +19,7 @@ mod svd;
 
 pub use block_qr::{BlockColumns, BlockQr};
 pub use qr::Qr;
-pub use svd::{Conditioning, SVD_MARGIN, Svd, conditioning, gated_sigma_min};
+pub use svd::{Conditioning, Svd, conditioning, gated_sigma_min, svd_margin};
 
 use nalgebra::RealField;
 

@@ -1,6 +1,7 @@
 //! Singular values: a one-sided Jacobi SVD, the extreme singular values of
 //! any matrix, and the gate that pays for an SVD only near a singularity.
 
+use crate::scalar::sqrt;
 use nalgebra::{RealField, SMatrix, SVector};
 
 /// Singular values and vectors of an `R × C` matrix by one-sided Jacobi
@@ -43,7 +44,7 @@ impl<T: RealField + Copy, const R: usize, const C: usize> Svd<T, R, C> {
                         beta += u[(i, q)] * u[(i, q)];
                         gamma += u[(i, p)] * u[(i, q)];
                     }
-                    if gamma.abs() <= eps * (alpha * beta).sqrt() || gamma == T::zero() {
+                    if gamma.abs() <= eps * sqrt(alpha * beta) || gamma == T::zero() {
                         continue;
                     }
                     rotated = true;
@@ -53,8 +54,8 @@ impl<T: RealField + Copy, const R: usize, const C: usize> Svd<T, R, C> {
                     } else {
                         -T::one()
                     };
-                    let t = sign / (zeta.abs() + (T::one() + zeta * zeta).sqrt());
-                    let c = T::one() / (T::one() + t * t).sqrt();
+                    let t = sign / (zeta.abs() + sqrt(T::one() + zeta * zeta));
+                    let c = T::one() / sqrt(T::one() + t * t);
                     let s = c * t;
                     for i in 0..R {
                         let (up, uq) = (u[(i, p)], u[(i, q)]);
@@ -79,7 +80,7 @@ impl<T: RealField + Copy, const R: usize, const C: usize> Svd<T, R, C> {
             for i in 0..R {
                 n2 += u[(i, j)] * u[(i, j)];
             }
-            sigma[j] = n2.sqrt();
+            sigma[j] = sqrt(n2);
             if sigma[j] > T::zero() {
                 for i in 0..R {
                     u[(i, j)] /= sigma[j];
@@ -215,16 +216,22 @@ impl<T: RealField + Copy> Conditioning<T> {
 }
 
 /// The exact `σ_min(a)` is computed (by SVD) only when `bound`, an upper
-/// bound on it, is under this many times the singular threshold. The bound
-/// is the smallest `|R_kk|` of a QR of `a`: `σ_min ≤ min |R_kk|` always,
-/// and for the closure matrices of real mechanisms the two stay within a
-/// small factor, so a singular matrix is never missed in practice while a
-/// regular one costs one QR instead of an SVD.
-pub const SVD_MARGIN: f64 = 1e4;
+/// bound on it, is under this many times the singular threshold: `ε^(−1/4)`
+/// of the scalar type, 8192 in `f64` and 54 in `f32`. The bound is the
+/// smallest `|R_kk|` of a QR of `a`: `σ_min ≤ min |R_kk|` always, and for
+/// the closure matrices of real mechanisms the two stay within a small
+/// factor, so a singular matrix is never missed in practice while a
+/// regular one costs one QR instead of an SVD. With the default threshold
+/// `√ε` the SVD is paid for under `ε^(1/4)`: `1.2·10⁻⁴` in `f64`, `0.019`
+/// in `f32`, whose `√ε` is so much larger that a margin of `10⁴` would put
+/// every closure matrix of a real mechanism under it.
+pub fn svd_margin<T: RealField + Copy>() -> T {
+    T::default_epsilon().sqrt().sqrt().recip()
+}
 
 /// `Some(σ_min(a))`, by SVD, when `bound` (an upper bound on `σ_min(a)`,
 /// such as a QR's [`min_abs_diagonal`](super::Qr::min_abs_diagonal)) is
-/// under [`SVD_MARGIN`] × `threshold`; `None` when `a` is clearly regular
+/// under [`svd_margin`] × `threshold`; `None` when `a` is clearly regular
 /// and the SVD is not paid for.
 #[inline]
 pub fn gated_sigma_min<T: RealField + Copy, const R: usize, const C: usize>(
@@ -232,8 +239,10 @@ pub fn gated_sigma_min<T: RealField + Copy, const R: usize, const C: usize>(
     a: &SMatrix<T, R, C>,
     threshold: T,
 ) -> Option<T> {
-    let margin = threshold * nalgebra::convert::<f64, T>(SVD_MARGIN);
-    (bound < margin).then(|| conditioning(a).sigma_min)
+    // bound < ε^(−1/4) threshold, without the roots: (bound / threshold)⁴ ε < 1.
+    let r = bound / threshold;
+    let r2 = r * r;
+    (r2 * r2 * T::default_epsilon() < T::one()).then(|| conditioning(a).sigma_min)
 }
 
 #[cfg(test)]
@@ -291,5 +300,22 @@ mod tests {
         assert_eq!(gated_sigma_min(1.0, &a, 1e-8), None);
         let sigma = gated_sigma_min(1e-5, &a, 1e-8).unwrap_or(f64::NAN);
         assert!((sigma - 1e-3).abs() < 1e-15, "{sigma}");
+        // At the margin, either side of it.
+        let margin: f64 = svd_margin();
+        assert_eq!(margin, 8192.0);
+        assert!(gated_sigma_min(0.99 * margin * 1e-8, &a, 1e-8).is_some());
+        assert!(gated_sigma_min(1.01 * margin * 1e-8, &a, 1e-8).is_none());
+        assert!(gated_sigma_min(f64::NAN, &a, 1e-8).is_none());
+    }
+
+    #[test]
+    fn in_f32_a_regular_matrix_takes_no_svd_with_the_default_threshold() {
+        let margin: f32 = svd_margin();
+        assert!((margin - 53.8).abs() < 0.1, "{margin}");
+        let threshold = f32::EPSILON.sqrt();
+        let a = Matrix3::<f32>::from_diagonal(&nalgebra::Vector3::new(3.0, 2.0, 0.05));
+        // A closure matrix whose smallest |R_kk| is 0.05 is clearly regular.
+        assert_eq!(gated_sigma_min(0.05, &a, threshold), None);
+        assert!(gated_sigma_min(0.01, &a, threshold).is_some());
     }
 }

@@ -570,10 +570,11 @@ mod tests {
 
     #[test]
     fn a_long_message_is_cut_at_a_whole_character() {
-        let long = "σ".repeat(200); // 400 bytes of two-byte characters
+        let long = "σ".repeat(300); // 600 bytes of two-byte characters
         let m = Message::new().text("x").text(&long);
         let s = m.as_str();
-        assert!(s.len() <= 240 && s.starts_with("xσ"), "{} bytes", s.len());
-        assert_eq!(s.chars().filter(|&c| c == 'σ').count(), 119);
+        assert!(s.len() <= 512 && s.starts_with("xσ"), "{} bytes", s.len());
+        // One byte, then 255 whole characters in the 511 left.
+        assert_eq!(s.chars().filter(|&c| c == 'σ').count(), 255);
     }
 }

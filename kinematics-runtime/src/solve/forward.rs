@@ -107,7 +107,7 @@ pub struct ForwardKinematics<T, P, const NC: usize> {
     pub branch: i8,
     /// `σ_min(B_p)` at the answer, computed by SVD when the QR of `B_p`
     /// puts it near the threshold (its smallest `|R_kk|`, an upper bound on
-    /// `σ_min`, under [`SVD_MARGIN`](crate::SVD_MARGIN) times the threshold). `None`: `B_p` is
+    /// `σ_min`, under [`svd_margin`](crate::svd_margin) times the threshold). `None`: `B_p` is
     /// clearly regular, and the SVD was not paid for.
     pub sigma_min: Option<T>,
 }

@@ -6,8 +6,12 @@
  * Debian ships it, without the plugin header): the few declarations it
  * needs are written out below, as that API defines them.
  *
- * Usage: -plugin ./libregions.so,mark=0x08000abc
+ * Usage: -plugin ./libregions.so,mark=0x08000abc[,profile=FILE]
  * Prints, when the guest exits: "regions: marks N" and one count a line.
+ * With profile=FILE, also writes each translated block's address, its
+ * instructions and how many times it ran inside the regions (between an
+ * odd and the next even mark), one block a line, for a profile by
+ * function (the script maps addresses to symbols).
  */
 #include <inttypes.h>
 #include <stdint.h>
@@ -30,6 +34,8 @@ struct qemu_plugin_insn *qemu_plugin_tb_get_insn(const struct qemu_plugin_tb *tb
 uint64_t qemu_plugin_insn_vaddr(const struct qemu_plugin_insn *insn);
 void qemu_plugin_register_vcpu_tb_exec_inline(struct qemu_plugin_tb *tb, enum qemu_plugin_op op,
                                               void *ptr, uint64_t imm);
+void qemu_plugin_register_vcpu_tb_exec_cb(struct qemu_plugin_tb *tb, qemu_plugin_vcpu_udata_cb_t cb,
+                                          enum qemu_plugin_cb_flags flags, void *userdata);
 void qemu_plugin_register_vcpu_insn_exec_cb(struct qemu_plugin_insn *insn,
                                             qemu_plugin_vcpu_udata_cb_t cb,
                                             enum qemu_plugin_cb_flags flags, void *userdata);
@@ -44,6 +50,25 @@ static uint64_t executed;
 static uint64_t mark_address;
 static uint64_t *marks;
 static size_t n_marks, capacity;
+
+/* Every block translated, for the profile. */
+struct block {
+    uint64_t vaddr;
+    uint64_t insns;
+    uint64_t runs;
+    struct block *next;
+};
+static struct block *blocks;
+static const char *profile_path;
+
+static void on_block(unsigned int vcpu, void *userdata)
+{
+    (void)vcpu;
+    /* Inside a region: after an odd number of marks. */
+    if (n_marks % 2 == 1) {
+        ((struct block *)userdata)->runs++;
+    }
+}
 
 static void on_mark(unsigned int vcpu, void *userdata)
 {
@@ -65,6 +90,17 @@ static void on_translate(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
     size_t n = qemu_plugin_tb_n_insns(tb);
     /* The whole block's count, added as it starts. */
     qemu_plugin_register_vcpu_tb_exec_inline(tb, QEMU_PLUGIN_INLINE_ADD_U64, &executed, n);
+    if (profile_path && n > 0) {
+        struct block *b = calloc(1, sizeof *b);
+        if (!b) {
+            abort();
+        }
+        b->vaddr = qemu_plugin_insn_vaddr(qemu_plugin_tb_get_insn(tb, 0));
+        b->insns = n;
+        b->next = blocks;
+        blocks = b;
+        qemu_plugin_register_vcpu_tb_exec_cb(tb, on_block, QEMU_PLUGIN_CB_NO_REGS, b);
+    }
     for (size_t i = 0; i < n; i++) {
         struct qemu_plugin_insn *insn = qemu_plugin_tb_get_insn(tb, i);
         if (qemu_plugin_insn_vaddr(insn) == mark_address) {
@@ -84,6 +120,18 @@ static void report_at_exit(qemu_plugin_id_t id, void *userdata)
         snprintf(line, sizeof line, "regions: %" PRIu64 "\n", marks[i]);
         qemu_plugin_outs(line);
     }
+    if (profile_path) {
+        FILE *f = fopen(profile_path, "w");
+        if (!f) {
+            return;
+        }
+        for (struct block *b = blocks; b; b = b->next) {
+            if (b->runs) {
+                fprintf(f, "%" PRIx64 " %" PRIu64 " %" PRIu64 "\n", b->vaddr, b->insns, b->runs);
+            }
+        }
+        fclose(f);
+    }
 }
 
 __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t id,
@@ -94,6 +142,8 @@ __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t 
     for (int i = 0; i < argc; i++) {
         if (strncmp(argv[i], "mark=", 5) == 0) {
             mark_address = strtoull(argv[i] + 5, NULL, 0);
+        } else if (strncmp(argv[i], "profile=", 8) == 0) {
+            profile_path = argv[i] + 8;
         }
     }
     if (!mark_address) {

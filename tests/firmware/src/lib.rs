@@ -2,8 +2,10 @@
 //! on the host: for the 3-RPR and the Stewart platform of the examples,
 //! inverse kinematics, forward kinematics from a pose guess, `differential`,
 //! the singularity report and 1,000 cycles of the operational-space loop
-//! (a tracker's N1, the clamp and N2, on a kinematic plant). Each result is
-//! reported by name with its values; the board prints their bits.
+//! (the pose tracker's N1, the clamp and N2, on a kinematic plant). Each
+//! result is reported by name with its values; the board prints their
+//! bits. Some calls are measured regions ([`Report::begin`]), whose
+//! instructions and stack the board's measurement counts.
 #![no_std]
 
 use kinematics::__private::nalgebra::{ComplexField, SVector, Vector3};
@@ -156,7 +158,8 @@ fn three_rpr(report: &mut impl Report) {
         Ok(ik) => ik.q_c,
         Err(_) => return report.failed("3rpr loop start"),
     };
-    run_loop::<ThreeRpr, 3, 9, 3, 6, 6, 3>("3rpr", &params, start, &options, reference, report);
+    let at = reference(0.0).pose;
+    run_loop::<ThreeRpr, 3, 9, 3, 6, 6, 3>("3rpr", &params, start, at, &options, reference, report);
 }
 
 /// The Stewart platform: the same, along a circle in x and y with a small
@@ -257,13 +260,16 @@ fn stewart(report: &mut impl Report) {
         Ok(ik) => ik.q_c,
         Err(_) => return report.failed("stewart loop start"),
     };
+    let at = reference(0.0).pose;
     run_loop::<Stewart, 6, 36, 6, 30, 30, 6>(
-        "stewart", &params, start, &options, reference, report,
+        "stewart", &params, start, at, &options, reference, report,
     );
 }
 
 /// `CYCLES` cycles of 1 ms from `q_c` (closed at the reference's start):
-/// each the tracker's N1 from the last, the clamp and N2, then a
+/// each N1 from the last cycle's by the pose tracker (both mechanisms'
+/// actuators are functions of the platform pose: forward kinematics on the
+/// pose, as a user of them would run it), the clamp and N2, then a
 /// kinematic plant that follows the resolved-rate command. Reports the
 /// actuators every 100 cycles and the last cycle's pose error.
 fn run_loop<
@@ -278,6 +284,7 @@ fn run_loop<
     name: &str,
     params: &M::Params<f32>,
     q_c: SVector<f32, NC>,
+    pose: M::Pose<f32>,
     options: &ControlOptions<f32, NT>,
     reference: impl Fn(f32) -> Reference<f32, M::Pose<f32>, NT>,
     report: &mut impl Report,
@@ -290,7 +297,7 @@ fn run_loop<
         q_dot: SVector::zeros(),
         q_ddot: SVector::zeros(),
     };
-    let mut tracker = match M::tracker(&state, &q_c, params, &options.fk) {
+    let mut tracker = match M::pose_tracker(&state, &pose, params, &options.fk) {
         Ok(tracker) => tracker,
         Err(_) => return report.failed(name),
     };

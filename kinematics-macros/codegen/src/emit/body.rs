@@ -107,7 +107,12 @@ impl Body<'_> {
                     let a = self.refer(*angle);
                     let (sn, cn) = (self.trig(true, *stem), self.trig(false, *stem));
                     match (sin, cos) {
-                        (true, true) => quote!(let (#sn, #cn) = #a.sin_cos();),
+                        // (The runtime's: single-precision polynomials in
+                        // `f32`, the platform's otherwise.)
+                        (true, true) => {
+                            let krate = &self.model.krate;
+                            quote!(let (#sn, #cn) = #krate::scalar::sin_cos(#a);)
+                        }
                         (true, false) => quote!(let #sn = #a.sin();),
                         _ => quote!(let #cn = #a.cos();),
                     }

@@ -53,12 +53,12 @@ fn one_sin_cos_per_joint_angle() {
             .is_some_and(|name| name.ends_with("_with"))
         {
             // The sines and cosines come in `trig`.
-            assert!(!f.contains("sin_cos()"), "{}", &f[..30]);
+            assert!(!f.contains("sin_cos("), "{}", &f[..30]);
             assert!(f.contains("trig.sin.data.0") && f.contains("trig.cos.data.0"));
             continue;
         }
         for q in 1..=6 {
-            let calls = f.matches(&format!("q{q}.sin_cos()")).count();
+            let calls = f.matches(&format!("sin_cos(q{q})")).count();
             assert!(
                 calls <= 1,
                 "q{q} has {calls} sin_cos calls in `{}`",
@@ -69,7 +69,7 @@ fn one_sin_cos_per_joint_angle() {
     }
     // The pose depends on every joint, each through one `sin_cos`.
     for q in 1..=6 {
-        assert_eq!(functions[0].matches(&format!("q{q}.sin_cos()")).count(), 1);
+        assert_eq!(functions[0].matches(&format!("sin_cos(q{q})")).count(), 1);
     }
 }
 
@@ -87,7 +87,7 @@ fn a_literal_frame_costs_no_trigonometry_at_run_time() {
     let code = expand(leg);
     let pose = code.split("pub fn ").nth(1).unwrap_or_default();
     assert!(pose.starts_with("pose"), "{}", &pose[..20]);
-    assert_eq!(pose.matches("sin_cos()").count(), 1);
+    assert_eq!(pose.matches("sin_cos(crank)").count(), 1);
     assert!(!pose.contains(".sin()") && !pose.contains(".cos()"));
 }
 
