@@ -20,13 +20,15 @@ use nalgebra::RealField;
 
 /// `(sin x, cos x)`: in `f32`, within 2 units in the last place of the
 /// exact values for `|x| ≤ 4` and within `f32::EPSILON` of them for
-/// `|x| ≤ 8192` (ten million points each, `tests`), the platform's beyond;
-/// the platform's in other types.
+/// `|x| ≤ 8192` (ten million points each, `tests`); beyond, `x` is first
+/// taken within a turn of zero in single precision (an `f32` that large
+/// is itself only good to a thousandth of a radian), and not a number for
+/// an infinite or not-a-number `x`. So no libm function is linked for
+/// `f32`. The platform's in other types.
 #[inline]
 pub fn sin_cos<T: RealField + Copy>(x: T) -> (T, T) {
-    if let Some(&v) = (&x as &dyn Any).downcast_ref::<f32>()
-        && let Some((s, c)) = sin_cos_f32(v)
-    {
+    if let Some(&v) = (&x as &dyn Any).downcast_ref::<f32>() {
+        let (s, c) = sin_cos_f32(v);
         return (T::from_subset(&s), T::from_subset(&c));
     }
     x.sin_cos()
@@ -83,11 +85,24 @@ const ROUND: f32 = 12_582_912.0;
 const S: [f32; 3] = [-1.666_665_5e-1, 8.332_161e-3, -1.951_529_6e-4];
 const C: [f32; 3] = [4.166_664_6e-2, -1.388_731_6e-3, 2.443_315_7e-5];
 
-/// `(sin x, cos x)` in single precision for `|x| ≤ 8192`; `None` beyond
-/// (and for a value that is not a number).
-fn sin_cos_f32(x: f32) -> Option<(f32, f32)> {
-    if x.is_nan() || x.abs() > 8192.0 {
-        return None;
+/// `(sin x, cos x)` in single precision.
+fn sin_cos_f32(x: f32) -> (f32, f32) {
+    if !x.is_finite() {
+        return (f32::NAN, f32::NAN);
+    }
+    // Far out: within a turn of zero first, by whole turns of 2π in two
+    // parts; each pass leaves at most |x| ε, so a few reach any f32.
+    let mut x = x;
+    let mut passes = 0;
+    while x.abs() > 8192.0 && passes < 8 {
+        let turns = x * (0.5 * core::f32::consts::FRAC_1_PI);
+        let turns = if turns.abs() < 4_194_304.0 {
+            (turns + ROUND) - ROUND
+        } else {
+            turns
+        };
+        x = (x - turns * 6.281_25) - turns * 1.935_307_2e-3;
+        passes += 1;
     }
     // x = k π/2 + r, |r| ≤ π/4.
     let k = (x * core::f32::consts::FRAC_2_PI + ROUND) - ROUND;
@@ -96,12 +111,12 @@ fn sin_cos_f32(x: f32) -> Option<(f32, f32)> {
     let s = r + r * z * (S[0] + z * (S[1] + z * S[2]));
     let c = (1.0 - 0.5 * z) + z * z * (C[0] + z * (C[1] + z * C[2]));
     // The quadrant, k mod 4 (two's complement keeps it for negative k).
-    Some(match (k as i32) & 3 {
+    match (k as i32) & 3 {
         0 => (s, c),
         1 => (c, -s),
         2 => (-s, -c),
         _ => (-c, s),
-    })
+    }
 }
 
 #[cfg(test)]
@@ -150,18 +165,27 @@ mod tests {
     }
 
     #[test]
-    fn beyond_its_range_and_in_f64_the_platforms() {
-        for x in [8192.5f32, -1e6, f32::INFINITY, f32::NAN] {
+    fn beyond_its_range_within_a_turn_and_in_f64_the_platforms() {
+        // Far out, as good as the f32 argument: within its own spacing.
+        for x in [8192.5f32, -1e5, 3.3e6, -7e7] {
             let (s, c) = sin_cos(x);
-            let (ps, pc) = x.sin_cos();
+            let exact = f64::from(x);
+            let spacing = f64::from(x.abs()) * f64::from(f32::EPSILON);
+            assert!((f64::from(s) - exact.sin()).abs() <= spacing, "{x}: {s}");
+            assert!((f64::from(c) - exact.cos()).abs() <= spacing, "{x}: {c}");
+        }
+        // Past any meaning (the f32 spacing is more than a turn): still a
+        // sine and a cosine.
+        for x in [1e9f32, -3e20, f32::MAX] {
+            let (s, c) = sin_cos(x);
             assert!(
-                s.to_bits() == ps.to_bits() || (s.is_nan() && ps.is_nan()),
+                s.abs() <= 1.0 && c.abs() <= 1.0 && (s * s + c * c - 1.0).abs() < 1e-6,
                 "{x}"
             );
-            assert!(
-                c.to_bits() == pc.to_bits() || (c.is_nan() && pc.is_nan()),
-                "{x}"
-            );
+        }
+        for x in [f32::INFINITY, f32::NEG_INFINITY, f32::NAN] {
+            let (s, c) = sin_cos(x);
+            assert!(s.is_nan() && c.is_nan(), "{x}");
         }
         for x in [0.3f64, -2.0, 1e5] {
             assert_eq!(sin_cos(x), x.sin_cos());

@@ -5,8 +5,9 @@
 //! none of the platform's special cases (signed zeros, infinities, the
 //! exception flags) is on its path: the ratio of the smaller to the larger
 //! magnitude, `t ∈ [0, 1]`, its arctangent by one of three reductions and
-//! a polynomial, then the octant. Anything else (`0 / 0`, `∞ / ∞`, a value
-//! that is not a number) is handed to the platform's `atan2`.
+//! a polynomial, then the octant. The rest (`0 / 0`, `∞ / ∞`, a value that
+//! is not a number) is answered as IEEE's `atan2` answers it, so that no
+//! library function is linked.
 //!
 //! The reductions and the coefficients of the odd polynomial are those of
 //! fdlibm's `atan`, whose notice reads: "Copyright (C) 1993 by Sun
@@ -59,9 +60,24 @@ pub(crate) fn atan2<T: RealField + Copy>(y: T, x: T) -> T {
     let steep = ay > ax;
     let (big, small) = if steep { (ay, ax) } else { (ax, ay) };
     let t = small / big;
-    // (`0 / 0`, `∞ / ∞`, NaN.)
+    // `0 / 0`, `∞ / ∞`, NaN: as IEEE's `atan2`, without a library call.
     if !t.is_finite() {
-        return y.atan2(x);
+        if x.partial_cmp(&x).is_none() || y.partial_cmp(&y).is_none() {
+            return x + y;
+        }
+        // The angle of the signs: 0 or π for zeros, ±π/4 or ±3π/4 for
+        // infinities.
+        let a = if big == T::zero() {
+            T::zero()
+        } else {
+            k(FRAC_PI_4)
+        };
+        let a = if T::one().copysign(x) < T::zero() {
+            k(PI.0) - a
+        } else {
+            a
+        };
+        return a.copysign(y);
     }
     // atan t = atan c + atan r, r = (t − c) / (1 + c t), for c = 0, ½, 1.
     let (r, (hi, lo)) = if t < k(7.0 / 16.0) {
@@ -147,11 +163,17 @@ mod tests {
     }
 
     #[test]
-    fn what_is_not_on_its_path_is_the_platforms() {
+    fn what_is_not_on_its_path_is_as_the_platforms() {
+        let (inf, zero) = (f64::INFINITY, 0.0);
         for (y, x) in [
-            (0.0, 0.0),
-            (-0.0, -0.0),
-            (f64::INFINITY, f64::INFINITY),
+            (zero, zero),
+            (-zero, zero),
+            (zero, -zero),
+            (-zero, -zero),
+            (inf, inf),
+            (-inf, inf),
+            (inf, -inf),
+            (-inf, -inf),
             (f64::NAN, 1.0),
             (1.0, f64::NAN),
         ] {

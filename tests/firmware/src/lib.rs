@@ -8,7 +8,7 @@
 //! instructions and stack the board's measurement counts.
 #![no_std]
 
-use kinematics::__private::nalgebra::{ComplexField, SVector, Vector3};
+use kinematics::__private::nalgebra::{SVector, Vector3};
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
 use kinematics::{
     Control, DifferentialOptions, FkOptions, IkOptions, Kinematics, PlanarPose, SpatialPose,
@@ -142,7 +142,7 @@ fn three_rpr(report: &mut impl Report) {
     };
     let reference = |t: f32| {
         let w = core::f32::consts::TAU;
-        let (s, c) = ComplexField::sin_cos(w * t);
+        let (s, c) = kinematics::scalar::sin_cos(w * t);
         Reference {
             pose: PlanarPose::new(1.4 + 0.1 * c, 1.2 + 0.1 * s, 0.3),
             velocity: Vector3::new(-0.1 * w * s, 0.1 * w * c, 0.0),
@@ -227,7 +227,7 @@ fn stewart(report: &mut impl Report) {
     };
     let reference = |t: f32| {
         let w = core::f32::consts::TAU;
-        let (s, c) = ComplexField::sin_cos(w * t);
+        let (s, c) = kinematics::scalar::sin_cos(w * t);
         let turn = 0.02 * s;
         let v = SVector::<f32, 6>::from_column_slice(&[
             -0.05 * w * s,

@@ -70,11 +70,13 @@ fn the_board_prints_what_the_host_computes() {
         return;
     };
     let board = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    // (The measured regions' names and stack depths are the board's own.)
+    // (The measured regions' names and stack depths are the board's own,
+    // and the measurement plugin's counts, where it ran, are QEMU's.)
+    let measured = ["region: ", "stack: ", "regions: "];
     let board: Vec<&str> = board
         .lines()
         .map(str::trim_end)
-        .filter(|l| !l.is_empty() && !l.starts_with("region: ") && !l.starts_with("stack: "))
+        .filter(|l| !l.is_empty() && !measured.iter().any(|m| l.starts_with(m)))
         .collect();
     let host = host();
     for (i, line) in host.lines.iter().enumerate() {
