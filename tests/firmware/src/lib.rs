@@ -10,9 +10,7 @@
 
 use kinematics::__private::nalgebra::{SVector, Vector3};
 use kinematics::control::{ControlOptions, Damping, JointState, Reference};
-use kinematics::{
-    Control, DifferentialOptions, FkOptions, IkOptions, Kinematics, PlanarPose, SpatialPose,
-};
+use kinematics::{Control, DifferentialOptions, FkOptions, IkOptions, PlanarPose, SpatialPose};
 
 #[path = "../../../examples/stewart/mechanism.rs"]
 #[allow(dead_code)]
@@ -82,55 +80,33 @@ fn stewart_params() -> StewartParams<f32> {
     StewartParams(leg(p.0), leg(p.1), leg(p.2), leg(p.3), leg(p.4), leg(p.5))
 }
 
-/// The 3-RPR: IK at a pose, FK back from a guess off it, the differential
-/// and the singularity report there, then the loop along a circle.
+/// What one mechanism is run on: the IK target and seed, the FK guess
+/// off the target, the rates of `differential`, the loop's options and
+/// its reference.
+struct Case<
+    M: Control<K, NC, NA, NP, R, NT>,
+    F,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+    const NT: usize,
+> {
+    name: &'static str,
+    params: M::Params<f32>,
+    seed: SVector<f32, NC>,
+    target: M::Pose<f32>,
+    guess: M::Pose<f32>,
+    rates: SVector<f32, NA>,
+    options: ControlOptions<f32, NT>,
+    reference: F,
+}
+
+/// The 3-RPR along a circle of radius 0.1 about its IK pose. (Each
+/// mechanism in its own frame, which is gone when the next one runs.)
+#[inline(never)]
 fn three_rpr(report: &mut impl Report) {
-    let params = three_rpr_params();
-    let seed = three_rpr::general_seed().map(|v| v as f32);
-    let target = PlanarPose::new(1.5f32, 1.2, 0.3);
-    let ik = match region(report, "3rpr IK", || {
-        ThreeRpr::inverse_kinematics(&target, &seed, &params, &IkOptions::default())
-    }) {
-        Ok(ik) => ik,
-        Err(_) => return report.failed("3rpr ik"),
-    };
-    report.values("3rpr ik q_c", ik.q_c.as_slice());
-    let guess = PlanarPose::new(1.52f32, 1.19, 0.31);
-    let fk = match region(report, "3rpr FK from a pose guess", || {
-        ThreeRpr::forward_kinematics_from_pose(&ik.q_a, &guess, &params, &FkOptions::default())
-    }) {
-        Ok(fk) => fk,
-        Err(_) => return report.failed("3rpr fk"),
-    };
-    report.values("3rpr fk pose", &[fk.pose.x, fk.pose.y, fk.pose.phi]);
-    report.values("3rpr fk q_c", fk.q_c.as_slice());
-    let rates = Vector3::new(0.1f32, -0.2, 0.3);
-    let d = match region(report, "3rpr differential", || {
-        ThreeRpr::differential(
-            &fk.q_c,
-            Some(&rates),
-            &params,
-            &DifferentialOptions::default(),
-        )
-    }) {
-        Ok(d) => d,
-        Err(_) => return report.failed("3rpr differential"),
-    };
-    report.values("3rpr J_c", d.jacobian.as_slice());
-    report.values("3rpr J_c dot", d.jacobian_dot.as_slice());
-    let margins = region(report, "3rpr singularity report", || {
-        ThreeRpr::singularities(&fk.q_c, &params)
-    });
-    report.values(
-        "3rpr singularities",
-        &[
-            margins.type_two.sigma_min,
-            margins.type_two.sigma_max,
-            margins.type_one.conditioning.sigma_min,
-        ],
-    );
-    // The loop: a circle of radius 0.1 about the IK pose, once round in
-    // CYCLES cycles of 1 ms.
     let options = ControlOptions {
         d_max: 0.05,
         damping: Damping::Adaptive {
@@ -149,73 +125,29 @@ fn three_rpr(report: &mut impl Report) {
             acceleration: Vector3::new(-0.1 * w * w * c, -0.1 * w * w * s, 0.0),
         }
     };
-    let start = match ThreeRpr::inverse_kinematics(
-        &reference(0.0).pose,
-        &fk.q_c,
-        &params,
-        &IkOptions::default(),
-    ) {
-        Ok(ik) => ik.q_c,
-        Err(_) => return report.failed("3rpr loop start"),
+    let case: Case<ThreeRpr, _, 3, 9, 3, 6, 6, 3> = Case {
+        name: "3rpr",
+        params: three_rpr_params(),
+        seed: three_rpr::general_seed().map(|v| v as f32),
+        target: PlanarPose::new(1.5, 1.2, 0.3),
+        guess: PlanarPose::new(1.52, 1.19, 0.31),
+        rates: Vector3::new(0.1, -0.2, 0.3),
+        options,
+        reference,
     };
-    let at = reference(0.0).pose;
-    run_loop::<ThreeRpr, 3, 9, 3, 6, 6, 3>("3rpr", &params, start, at, &options, reference, report);
+    exercise(&case, report);
 }
 
-/// The Stewart platform: the same, along a circle in x and y with a small
-/// turn about z.
+/// The Stewart platform along a circle in x and y, with a small turn
+/// about z.
+#[inline(never)]
 fn stewart(report: &mut impl Report) {
-    let params = stewart_params();
-    let seed = stewart::seed().map(|v| v as f32);
     let pose = |x: f32, y: f32, z: f32, w: Vector3<f32>| {
         SpatialPose::new(
             Vector3::new(x, y, z),
             *kinematics::__private::nalgebra::Rotation3::new(w).matrix(),
         )
     };
-    let target = pose(0.02, -0.01, 1.0, Vector3::new(0.05, -0.03, 0.02));
-    let ik = match region(report, "stewart IK", || {
-        Stewart::inverse_kinematics(&target, &seed, &params, &IkOptions::default())
-    }) {
-        Ok(ik) => ik,
-        Err(_) => return report.failed("stewart ik"),
-    };
-    report.values("stewart ik q_c", ik.q_c.as_slice());
-    let guess = pose(0.03, -0.01, 1.01, Vector3::new(0.04, -0.02, 0.03));
-    let fk = match region(report, "stewart FK from a pose guess", || {
-        Stewart::forward_kinematics_from_pose(&ik.q_a, &guess, &params, &FkOptions::default())
-    }) {
-        Ok(fk) => fk,
-        Err(_) => return report.failed("stewart fk"),
-    };
-    report.values("stewart fk position", fk.pose.position.as_slice());
-    report.values("stewart fk rotation", fk.pose.rotation.matrix().as_slice());
-    report.values("stewart fk q_c", fk.q_c.as_slice());
-    let rates = SVector::<f32, 6>::from_column_slice(&[0.01, -0.02, 0.03, 0.01, 0.0, -0.01]);
-    let d = match region(report, "stewart differential", || {
-        Stewart::differential(
-            &fk.q_c,
-            Some(&rates),
-            &params,
-            &DifferentialOptions::default(),
-        )
-    }) {
-        Ok(d) => d,
-        Err(_) => return report.failed("stewart differential"),
-    };
-    report.values("stewart J_c", d.jacobian.as_slice());
-    report.values("stewart J_c dot", d.jacobian_dot.as_slice());
-    let margins = region(report, "stewart singularity report", || {
-        Stewart::singularities(&fk.q_c, &params)
-    });
-    report.values(
-        "stewart singularities",
-        &[
-            margins.type_two.sigma_min,
-            margins.type_two.sigma_max,
-            margins.type_one.conditioning.sigma_min,
-        ],
-    );
     let options = ControlOptions {
         d_max: 0.02,
         damping: Damping::Adaptive {
@@ -228,42 +160,137 @@ fn stewart(report: &mut impl Report) {
     let reference = |t: f32| {
         let w = core::f32::consts::TAU;
         let (s, c) = kinematics::scalar::sin_cos(w * t);
-        let turn = 0.02 * s;
-        let v = SVector::<f32, 6>::from_column_slice(&[
-            -0.05 * w * s,
-            0.05 * w * c,
-            0.0,
-            0.0,
-            0.0,
-            0.02 * w * c,
-        ]);
-        let a = SVector::<f32, 6>::from_column_slice(&[
-            -0.05 * w * w * c,
-            -0.05 * w * w * s,
-            0.0,
-            0.0,
-            0.0,
-            -0.02 * w * w * s,
-        ]);
+        let (r, v, a) = (0.05, 0.05 * w, 0.05 * w * w);
+        let (turn, spin, spin_rate) = (0.02 * s, 0.02 * w * c, -0.02 * w * w * s);
         Reference {
-            pose: pose(0.05 * c, 0.05 * s, 1.0, Vector3::new(0.0, 0.0, turn)),
-            velocity: v,
-            acceleration: a,
+            pose: pose(r * c, r * s, 1.0, Vector3::new(0.0, 0.0, turn)),
+            velocity: SVector::from_column_slice(&[-v * s, v * c, 0.0, 0.0, 0.0, spin]),
+            acceleration: SVector::from_column_slice(&[-a * c, -a * s, 0.0, 0.0, 0.0, spin_rate]),
         }
     };
-    let start = match Stewart::inverse_kinematics(
-        &reference(0.0).pose,
-        &fk.q_c,
-        &params,
-        &IkOptions::default(),
-    ) {
-        Ok(ik) => ik.q_c,
-        Err(_) => return report.failed("stewart loop start"),
+    let case: Case<Stewart, _, 6, 36, 6, 30, 30, 6> = Case {
+        name: "stewart",
+        params: stewart_params(),
+        seed: stewart::seed().map(|v| v as f32),
+        target: pose(0.02, -0.01, 1.0, Vector3::new(0.05, -0.03, 0.02)),
+        guess: pose(0.03, -0.01, 1.01, Vector3::new(0.04, -0.02, 0.03)),
+        rates: SVector::from_column_slice(&[0.01, -0.02, 0.03, 0.01, 0.0, -0.01]),
+        options,
+        reference,
     };
-    let at = reference(0.0).pose;
-    run_loop::<Stewart, 6, 36, 6, 30, 30, 6>(
-        "stewart", &params, start, at, &options, reference, report,
+    exercise(&case, report);
+}
+
+/// IK at the target; FK back from the guess (reported by its pose's
+/// difference from the target and its joints); the differential and the
+/// singularity report there; then the loop, from the joints IK gives at
+/// the reference's start. (The loop runs once the single solves' frame is
+/// gone, so that the stack it reaches is the loop's own.)
+fn exercise<
+    M,
+    F,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+    const NT: usize,
+>(
+    case: &Case<M, F, K, NC, NA, NP, R, NT>,
+    report: &mut impl Report,
+) where
+    M: Control<K, NC, NA, NP, R, NT>,
+    F: Fn(f32) -> Reference<f32, M::Pose<f32>, NT>,
+{
+    if let Some(q_c) = solve_once(case, report) {
+        run_loop::<M, K, NC, NA, NP, R, NT>(case, q_c, (case.reference)(0.0).pose, report);
+    }
+}
+
+/// [`exercise`]'s single solves; the joints the loop starts from.
+#[inline(never)]
+fn solve_once<
+    M,
+    F,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+    const NT: usize,
+>(
+    case: &Case<M, F, K, NC, NA, NP, R, NT>,
+    report: &mut impl Report,
+) -> Option<SVector<f32, NC>>
+where
+    M: Control<K, NC, NA, NP, R, NT>,
+    F: Fn(f32) -> Reference<f32, M::Pose<f32>, NT>,
+{
+    let (name, params) = (case.name, &case.params);
+    let mut line = [0u8; 40];
+    let ik = region(report, label(&mut line, name, " IK", None), || {
+        M::inverse_kinematics(&case.target, &case.seed, params, &IkOptions::default())
+    });
+    let Ok(ik) = ik else {
+        report.failed(label(&mut line, name, " ik", None));
+        return None;
+    };
+    report.values(label(&mut line, name, " ik q_c", None), ik.q_c.as_slice());
+    let fk = region(
+        report,
+        label(&mut line, name, " FK from a pose guess", None),
+        || M::forward_kinematics_from_pose(&ik.q_a, &case.guess, params, &FkOptions::default()),
     );
+    let Ok(fk) = fk else {
+        report.failed(label(&mut line, name, " fk", None));
+        return None;
+    };
+    let off = M::pose_error(&case.target, &fk.pose);
+    report.values(
+        label(&mut line, name, " fk pose off the target", None),
+        off.as_slice(),
+    );
+    report.values(label(&mut line, name, " fk q_c", None), fk.q_c.as_slice());
+    let d = region(
+        report,
+        label(&mut line, name, " differential", None),
+        || {
+            M::differential(
+                &fk.q_c,
+                Some(&case.rates),
+                params,
+                &DifferentialOptions::default(),
+            )
+        },
+    );
+    let Ok(d) = d else {
+        report.failed(label(&mut line, name, " differential", None));
+        return None;
+    };
+    report.values(label(&mut line, name, " J_c", None), d.jacobian.as_slice());
+    report.values(
+        label(&mut line, name, " J_c dot", None),
+        d.jacobian_dot.as_slice(),
+    );
+    let margins = region(
+        report,
+        label(&mut line, name, " singularity report", None),
+        || M::singularities(&fk.q_c, params),
+    );
+    report.values(
+        label(&mut line, name, " singularities", None),
+        &[
+            margins.type_two.sigma_min,
+            margins.type_two.sigma_max,
+            margins.type_one.conditioning.sigma_min,
+        ],
+    );
+    let start = (case.reference)(0.0).pose;
+    let Ok(ik) = M::inverse_kinematics(&start, &fk.q_c, params, &IkOptions::default()) else {
+        report.failed(label(&mut line, name, " loop start", None));
+        return None;
+    };
+    Some(ik.q_c)
 }
 
 /// `CYCLES` cycles of 1 ms from `q_c` (closed at the reference's start):
@@ -281,16 +308,14 @@ fn run_loop<
     const R: usize,
     const NT: usize,
 >(
-    name: &str,
-    params: &M::Params<f32>,
+    case: &Case<M, impl Fn(f32) -> Reference<f32, M::Pose<f32>, NT>, K, NC, NA, NP, R, NT>,
     q_c: SVector<f32, NC>,
     pose: M::Pose<f32>,
-    options: &ControlOptions<f32, NT>,
-    reference: impl Fn(f32) -> Reference<f32, M::Pose<f32>, NT>,
     report: &mut impl Report,
 ) where
     M: Control<K, NC, NA, NP, R, NT>,
 {
+    let (name, params, options) = (case.name, &case.params, &case.options);
     let (dt, gain) = (1e-3f32, 50.0f32);
     let mut state = JointState {
         q: M::active(&q_c),
@@ -301,15 +326,15 @@ fn run_loop<
         Ok(tracker) => tracker,
         Err(_) => return report.failed(name),
     };
-    let mut line = [0u8; 32];
+    let mut line = [0u8; 40];
     for k in 0..CYCLES {
         let t = k as f32 * dt / (CYCLES as f32 * dt);
-        let r = reference(t);
+        let r = (case.reference)(t);
         // One cycle half way round measured, by its halves: N1 (the
         // tracker's forward kinematics, J_c and J̇_c), then the clamp and N2.
         let measured = k == CYCLES / 2;
         let forward = if measured {
-            region(report, label(&mut line, name, Label::N1), || {
+            region(report, label(&mut line, name, " N1 step", None), || {
                 tracker.step(&state, params, &options.fk)
             })
         } else {
@@ -317,7 +342,7 @@ fn run_loop<
         };
         let step = forward.and_then(|forward| {
             if measured {
-                region(report, label(&mut line, name, Label::N2), || {
+                region(report, label(&mut line, name, " N2 step", None), || {
                     M::control_step_after(&r, forward, options)
                 })
             } else {
@@ -330,13 +355,13 @@ fn run_loop<
         };
         if (k + 1) % 100 == 0 {
             report.values(
-                label(&mut line, name, Label::Cycle(k + 1)),
+                label(&mut line, name, " cycle ", Some(k + 1)),
                 state.q.as_slice(),
             );
         }
         if k + 1 == CYCLES {
             report.values(
-                label(&mut line, name, Label::LastError),
+                label(&mut line, name, " last error", None),
                 &[step.unclamped_norm],
             );
         }
@@ -351,17 +376,14 @@ fn run_loop<
     }
 }
 
-/// What a line of the loop is about.
-enum Label {
-    Cycle(usize),
-    LastError,
-    N1,
-    N2,
-}
-
-/// `"{name} cycle {k}"`, `"{name} last error"`, `"{name} N1 step"` or
-/// `"{name} N2 step"`, in `buffer`.
-fn label<'b>(buffer: &'b mut [u8; 32], name: &'b str, what: Label) -> &'b str {
+/// `name`, then `what`, then `number` if any, in `buffer` (cut at its
+/// length): a line's name without formatting machinery.
+fn label<'b>(
+    buffer: &'b mut [u8; 40],
+    name: &'b str,
+    what: &str,
+    number: Option<usize>,
+) -> &'b str {
     let mut len = 0;
     let mut put = |bytes: &[u8]| {
         for &b in bytes {
@@ -372,28 +394,17 @@ fn label<'b>(buffer: &'b mut [u8; 32], name: &'b str, what: Label) -> &'b str {
         }
     };
     put(name.as_bytes());
-    let k = match what {
-        Label::Cycle(k) => k,
-        Label::LastError => 0,
-        Label::N1 => {
-            put(b" N1 step");
-            0
-        }
-        Label::N2 => {
-            put(b" N2 step");
-            0
-        }
-    };
-    if matches!(what, Label::LastError) {
-        put(b" last error");
-    } else if k > 0 {
-        put(b" cycle ");
-        let mut digits = [0u8; 8];
+    put(what.as_bytes());
+    if let Some(k) = number {
+        let mut digits = [0u8; 20];
         let (mut n, mut d) = (k, digits.len());
-        while n > 0 && d > 0 {
+        loop {
             d -= 1;
             digits[d] = b'0' + (n % 10) as u8;
             n /= 10;
+            if n == 0 || d == 0 {
+                break;
+            }
         }
         put(&digits[d..]);
     }

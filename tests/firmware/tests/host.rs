@@ -43,7 +43,8 @@ fn the_host_runs_every_step_and_tracks_both_references() {
     let host = host();
     assert!(host.failures.is_empty(), "{:?}", host.failures);
     let cycles = firmware::CYCLES / 100;
-    // Each mechanism: IK, FK (its pose and joints), J_c, J̇_c, the margins,
+    // Each mechanism: IK, FK (its pose off the target and its joints), J_c,
+    // J̇_c, the margins,
     // the actuators every 100 cycles and the last error.
     let expected = |name: &str| {
         host.values
@@ -52,7 +53,7 @@ fn the_host_runs_every_step_and_tracks_both_references() {
             .count()
     };
     assert_eq!(expected("3rpr"), 6 + cycles + 1);
-    assert_eq!(expected("stewart"), 7 + cycles + 1);
+    assert_eq!(expected("stewart"), 6 + cycles + 1);
     for (name, values) in &host.values {
         assert!(values.iter().all(|v| v.is_finite()), "{name}: {values:?}");
         // The loop keeps up with the reference: the last pose error is
