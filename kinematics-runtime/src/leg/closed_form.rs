@@ -746,16 +746,16 @@ impl<T: RealField + Copy> LegInverse<T> {
     }
 }
 
-/// Whether `joint` at `value` (held as in [`Values`]) is in its declared
-/// working mode (every value is, for a joint with none): the sign of a
-/// revolute joint's sine, of a prismatic joint's length.
+/// Whether `joint` at `value` (an angle's cosine and sine, or a length as
+/// [`length`] holds it) is in its declared working mode (every value is,
+/// for a joint with none): the sign of a revolute joint's sine, of a
+/// prismatic joint's length.
 fn in_declared_mode<T: RealField + Copy>(joint: &Joint, value: &Angle<T>) -> bool {
     joint.branch.is_none_or(|b| {
-        let s = match joint.kind {
+        b.has_sign(match joint.kind {
             JointKind::Revolute => value.sin,
             JointKind::Prismatic => value.cos,
-        };
-        b.holds(JointKind::Prismatic, s)
+        })
     })
 }
 

@@ -242,19 +242,17 @@ where
                 .unwrap_or_else(|| task_rows(&L::jacobian(&q, params), task));
             conditioning(&jacobian)
         }),
-        other_branch: if answer.clean {
-            None
-        } else {
-            other_branch(leg, &q).map(|i| offset + i)
-        },
-        outside: if answer.clean {
-            None
-        } else {
-            outside_limits(leg, q.as_slice()).map(|mut o| {
+        // (Checked only where the closed form's choice has not already.)
+        other_branch: (!answer.clean)
+            .then(|| other_branch(leg, &q).map(|i| offset + i))
+            .flatten(),
+        outside: (!answer.clean)
+            .then(|| outside_limits(leg, q.as_slice()))
+            .flatten()
+            .map(|mut o| {
                 o.joint += offset;
                 o
-            })
-        },
+            }),
     }
 }
 

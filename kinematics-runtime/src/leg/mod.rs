@@ -116,20 +116,22 @@ impl Branch {
     /// a Type I singularity), is on both.
     pub fn holds<T: RealField + Copy>(self, kind: JointKind, value: T) -> bool {
         match kind {
-            // The sign of the sine by the angle's turn, `[0, π]` or
-            // `[−π, 0]` and `π` (no `sin`, which the compiler would
-            // compute for prismatic joints too).
+            // The sign of the sine, by the angle's turn: that of the
+            // wrapped angle, and `π` on both (no `sin`, which the compiler
+            // would compute for prismatic joints too).
             JointKind::Revolute => {
                 let a = crate::pose::wrap_angle(value);
-                match self {
-                    Branch::Positive => a >= T::zero(),
-                    Branch::Negative => a <= T::zero() || a >= T::pi(),
-                }
+                self.has_sign(a) || a >= T::pi()
             }
-            JointKind::Prismatic => match self {
-                Branch::Positive => value >= T::zero(),
-                Branch::Negative => value <= T::zero(),
-            },
+            JointKind::Prismatic => self.has_sign(value),
+        }
+    }
+
+    /// Whether `s` has this branch's sign (zero has both).
+    pub fn has_sign<T: RealField + Copy>(self, s: T) -> bool {
+        match self {
+            Branch::Positive => s >= T::zero(),
+            Branch::Negative => s <= T::zero(),
         }
     }
 
