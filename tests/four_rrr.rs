@@ -114,7 +114,7 @@ fn inverse_kinematics_meets_the_closed_form_and_forward_kinematics_returns() {
         // The closed form's motor angles agree: forward kinematics closes the
         // loop on all nine equations, at the pose.
         let back = fk(&expected);
-        assert!(back.residual <= FkOptions::<f64>::default().tolerance);
+        assert!(back.residual < 1e-13, "{x:?}: {}", back.residual);
         assert!(pose_error(&back.pose, &x) < 1e-11, "{x:?}: {:?}", back.pose);
     }
 }
@@ -123,7 +123,8 @@ fn inverse_kinematics_meets_the_closed_form_and_forward_kinematics_returns() {
 fn inconsistent_motor_angles_are_reported_with_their_least_squares_pose() {
     let mut rng = Rng::new(402);
     let params = params();
-    let tolerance = FkOptions::<f64>::default().tolerance;
+    // A loop closed to rounding.
+    let closed = 1e-13;
     for _ in 0..POSES / 10 {
         let x = random_pose(&mut rng);
         let consistent = motors(&x);
@@ -171,7 +172,7 @@ fn inconsistent_motor_angles_are_reported_with_their_least_squares_pose() {
         )
         .expect("finite");
         assert!(
-            again.residual < 1e-3 * out.residual || again.residual <= tolerance,
+            again.residual < 1e-3 * out.residual || again.residual < closed,
             "{} after {}",
             again.residual,
             out.residual

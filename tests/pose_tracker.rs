@@ -239,3 +239,66 @@ fn a_mechanism_with_a_leg_it_does_not_fit_has_no_pose_tracker() {
         }
     );
 }
+
+#[test]
+fn in_single_precision_the_second_order_predictor_leaves_most_cycles_no_step() {
+    // The 3-RPR along a circle of radius 0.1 in 1,000 cycles, its joint
+    // state measured in `f32` (the `f64` inverse kinematics of the path,
+    // rounded). The predictor to second order along the last rates
+    // (docs/math.md, "N1 on the pose") lands within `f32`'s tolerance but
+    // for its rounding, so most cycles stop at the guess (measured: 178 of
+    // 1,000 take a step, and 602 with the first-order predictor); each
+    // answer is within a few units of `f32` of the path.
+    use three_rpr::*;
+    let params64 = general_params();
+    let leg = |l: RprParams<f64>| RprParams {
+        bx: l.bx as f32,
+        by: l.by as f32,
+        px: l.px as f32,
+        py: l.py as f32,
+    };
+    let params = ThreeRprParams(leg(params64.0), leg(params64.1), leg(params64.2));
+    let options = FkOptions::<f32>::default();
+    let cycles = 1000;
+    let path = |t: f64| {
+        let (s, c) = (std::f64::consts::TAU * t).sin_cos();
+        PlanarPose::new(1.4 + 0.1 * c, 1.2 + 0.1 * s, 0.3 + 0.05 * s)
+    };
+    let mut q_c = general_seed();
+    let mut state_at = |k: usize| {
+        let t = k as f64 / cycles as f64;
+        let x = path(t);
+        let ik = ThreeRpr::inverse_kinematics(&x, &q_c, &params64, &IkOptions::default()).unwrap();
+        q_c = ik.q_c;
+        let fk =
+            ThreeRpr::forward_kinematics_task_space(&ik.q_a, &x, &params64, &FkOptions::default())
+                .unwrap();
+        let h = 1e-6;
+        let x_dot = ThreeRpr::pose_error(&path(t + h), &path(t - h)) / (2.0 * h);
+        let state = JointState {
+            q: ik.q_a.cast::<f32>(),
+            q_dot: (fk.inverse_jacobian * x_dot).cast::<f32>(),
+            q_ddot: SVector::zeros(),
+        };
+        (state, x)
+    };
+    let (state, x) = state_at(0);
+    let start = PlanarPose::new(x.x as f32, x.y as f32, x.phi as f32);
+    let mut tracker = ThreeRpr::pose_tracker(&state, &start, &params, &options).unwrap();
+    let (mut stepped, mut worst) = (0, 0.0f64);
+    for k in 1..=cycles {
+        let (state, x) = state_at(k);
+        let block = tracker.step(&state, &params, &options).unwrap();
+        assert_eq!(block.fk.status, FkStatus::Converged, "cycle {k}");
+        stepped += usize::from(block.fk.iterations > 0);
+        let p = block.state.pose;
+        let off = [p.x as f64 - x.x, p.y as f64 - x.y, p.phi as f64 - x.phi];
+        worst = off.iter().fold(worst, |w, v| w.max(v.abs()));
+    }
+    eprintln!("{stepped} of {cycles} cycles took a Newton step; pose within {worst:e}");
+    assert!(
+        stepped * 4 <= cycles,
+        "{stepped} of {cycles} cycles stepped"
+    );
+    assert!(worst < 2e-6, "{worst:e}");
+}

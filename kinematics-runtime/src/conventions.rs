@@ -106,4 +106,6 @@
 //!   a singularity with `σ_min` and the threshold, or an index out of
 //!   range. Nothing panics, allocates or loops unboundedly.
 //! - Thresholds default to `√ε` of the scalar type (1.5e-8 in `f64`,
-//!   3.5e-4 in `f32`) and tolerances to `100 ε`.
+//!   3.5e-4 in `f32`). Tolerances are relative to the values tested, so
+//!   the same in metres and millimetres: Newton's corrections within
+//!   `4 ε` (at least `2e-14`), a leg's own iteration within `100 ε`.

@@ -157,6 +157,12 @@ pub trait TaskPose<T: RealField + Copy, const M: usize>: Copy {
 
     /// Whether every component is finite.
     fn is_finite(&self) -> bool;
+
+    /// The size of the coordinate on each row of [`error`](TaskPose::error),
+    /// which a step on that row is measured against: planar `(|x|, |y|,
+    /// |φ|)`; spatial `|p|` on each axis and zero on the rotation's rows,
+    /// whose steps are angles in radians.
+    fn magnitudes(&self) -> nalgebra::SVector<T, M>;
 }
 
 impl<T: RealField + Copy> TaskPose<T, 3> for PlanarPose<T> {
@@ -174,6 +180,10 @@ impl<T: RealField + Copy> TaskPose<T, 3> for PlanarPose<T> {
 
     fn is_finite(&self) -> bool {
         self.x.is_finite() && self.y.is_finite() && self.phi.is_finite()
+    }
+
+    fn magnitudes(&self) -> Vector3<T> {
+        Vector3::new(self.x.abs(), self.y.abs(), self.phi.abs())
     }
 }
 
@@ -195,6 +205,11 @@ impl<T: RealField + Copy> TaskPose<T, 6> for SpatialPose<T> {
     fn is_finite(&self) -> bool {
         self.position.iter().all(|v| v.is_finite())
             && self.rotation.matrix().iter().all(|v| v.is_finite())
+    }
+
+    fn magnitudes(&self) -> nalgebra::SVector<T, 6> {
+        let p = self.position.abs();
+        nalgebra::SVector::<T, 6>::new(p.x, p.y, p.z, T::zero(), T::zero(), T::zero())
     }
 }
 

@@ -46,6 +46,28 @@ pub fn sqrt<T: RealField + Copy>(x: T) -> T {
     x.sqrt()
 }
 
+/// `‖v‖`, with [`sqrt`]: nalgebra's `norm`, with the FPU's square root
+/// for `f32` on Arm.
+#[inline]
+pub(crate) fn norm<T: RealField + Copy, const N: usize>(v: &nalgebra::SVector<T, N>) -> T {
+    sqrt(v.norm_squared())
+}
+
+/// The larger of `a` and `b` by one comparison, `a` where `b` is NaN (as
+/// `max` is): inline, where `RealField::max` calls libm's `fmaxf` on a
+/// target without `std`.
+#[inline]
+pub(crate) fn larger<T: RealField + Copy>(a: T, b: T) -> T {
+    if b > a { b } else { a }
+}
+
+/// The smaller of `a` and `b` by one comparison, `a` where `b` is NaN:
+/// [`larger`]'s counterpart.
+#[inline]
+pub(crate) fn smaller<T: RealField + Copy>(a: T, b: T) -> T {
+    if b < a { b } else { a }
+}
+
 /// `VSQRT.F32`. (Rust names the FPU's registers only with a target
 /// feature it does not let a stable build enable, so the value goes in
 /// and out through core registers, and `s0` is saved around it.)

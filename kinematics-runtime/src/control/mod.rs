@@ -283,7 +283,7 @@ where
     let task = &M::TASK;
     let state = forward.state();
     let dx = select(&M::pose_error(&reference.pose, &state.pose), task);
-    let unclamped_norm = options.weights.apply(&dx).norm();
+    let unclamped_norm = crate::scalar::norm(&options.weights.apply(&dx));
     let mut error = OperationalError {
         dx: clamp(&dx, options.d_max, &options.weights),
         dx_dot: reference.velocity - select(&state.velocity, task),

@@ -52,7 +52,8 @@ impl<T: RealField + Copy, P: Copy, const K: usize, const NA: usize> ForwardOutpu
 ///
 /// Each cycle is Newton on `g(x) = IK_a(x) − q_a`
 /// ([`forward_kinematics_task_space`](Kinematics::forward_kinematics_task_space))
-/// from the predictor `x ⊕ J_c Δq_a`, then `J_c = J_inv⁻¹` and
+/// from the predictor `x ⊕ (J_c Δq_a + ½ h J̇_c Δq_a)` (second order along
+/// the last cycle's rates), then `J_c = J_inv⁻¹` and
 /// `J̇_c = −J_c J̇_inv J_c` from the same legs. A jump too far for Newton,
 /// or one that lands in another assembly mode (the sign of `det J_inv`),
 /// is taken again in steps from the last answer, halved while they fail;
@@ -75,6 +76,8 @@ pub struct PoseTracker<
     block: PoseBlock<T, M::Pose<T>, K, NA>,
     /// The actuators of the last answer.
     q_a: SVector<T, NA>,
+    /// Their rates, along which the last answer's `J̇_c` is.
+    q_a_dot: SVector<T, NA>,
     mechanism: PhantomData<M>,
 }
 
@@ -100,6 +103,7 @@ where
         Ok(PoseTracker {
             block: Self::block_at(fk, state, options)?,
             q_a: state.q,
+            q_a_dot: state.q_dot,
             mechanism: PhantomData,
         })
     }
@@ -116,23 +120,30 @@ where
     ) -> Result<&PoseBlock<T, M::Pose<T>, K, NA>, KinematicsError<T>> {
         check_state(state)?;
         let previous = &self.block;
-        let guess = M::closure_moved(
-            &previous.state.pose,
-            &(previous.differential.jacobian * (state.q - self.q_a)),
-        );
-        let mut fk =
-            task_space::solve::<M, T, K, NC, NA, NP, R>(&state.q, &guess, params, options)?;
+        let guess = M::closure_moved(&previous.state.pose, &self.predicted_step(&state.q));
+        // Borrowed in the result, not moved out of it: the answer is copied
+        // once, into the block.
+        let mut solved =
+            task_space::solve::<M, T, K, NC, NA, NP, R>(&state.q, &guess, params, options);
+        let fk = match &mut solved {
+            Ok(fk) => fk,
+            Err(e) => return Err(*e),
+        };
         let branch = previous.fk.branch;
         let jumped = fk.status == FkStatus::DidNotConverge || changed(fk.branch, branch);
         if jumped && previous.fk.status.closed() {
             if let Some(stepped) = self.in_steps(&state.q, params, options)? {
-                fk = stepped;
+                *fk = stepped;
             }
             if fk.status == FkStatus::Converged && changed(fk.branch, branch) {
                 fk.status = FkStatus::AssemblyModeChanged;
             }
         }
-        let differential = Self::differential_at(&fk, state, options)?;
+        let differential = Self::differential_at(fk, state, options);
+        let differential = match &differential {
+            Ok(d) => d,
+            Err(e) => return Err(*e),
+        };
         // Field by field, not built and then moved in.
         self.block.state = operational(
             fk.pose,
@@ -140,10 +151,35 @@ where
             &differential.jacobian_dot,
             state,
         );
-        self.block.fk = fk;
-        self.block.differential = differential;
+        self.block.fk = *fk;
+        self.block.differential = *differential;
         self.q_a = state.q;
+        self.q_a_dot = state.q_dot;
         Ok(&self.block)
+    }
+
+    /// The pose's step from the last answer to the actuators `q_a`, to
+    /// second order along the last cycle's motion (docs/math.md, "N1 on
+    /// the pose"): `J_c Δq_a + ½ h J̇_c Δq_a`, where `J̇_c` is along the
+    /// last rates `q̇_a` and `h = Δq_a·q̇_a / q̇_a·q̇_a` is the time they
+    /// take to cover `Δq_a`. At rest, or where the second-order term is
+    /// not the smaller, `J_c Δq_a` alone.
+    #[inline]
+    fn predicted_step(&self, q_a: &SVector<T, NA>) -> SVector<T, K> {
+        let moved = q_a - self.q_a;
+        let differential = &self.block.differential;
+        let first = differential.jacobian * moved;
+        let rates = self.q_a_dot.norm_squared();
+        if rates <= T::zero() {
+            return first;
+        }
+        let h = moved.dot(&self.q_a_dot) / rates;
+        let second = differential.jacobian_dot * moved * (h * nalgebra::convert::<f64, T>(0.5));
+        if second.amax() < first.amax() {
+            first + second
+        } else {
+            first
+        }
     }
 
     /// The last cycle's output.

@@ -63,7 +63,7 @@ pub fn clamp<T: RealField + Copy, const K: usize>(
     d_max: T,
     weights: &TaskWeights<T, K>,
 ) -> SVector<T, K> {
-    let norm = weights.apply(dx).norm();
+    let norm = crate::scalar::norm(&weights.apply(dx));
     if norm < d_max {
         *dx
     } else {

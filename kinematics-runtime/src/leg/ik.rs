@@ -10,6 +10,7 @@ use super::{Joint, JointKind, Leg, PoseOf, SpaceKind, TaskSpace};
 use crate::error::all_finite;
 use crate::linalg::{Conditioning, Qr, conditioning};
 use crate::pose::{TaskPose, wrap_angle};
+use crate::solve::relative_size;
 
 /// How inverse kinematics iterates, leg by leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,7 +19,10 @@ pub struct IkOptions<T> {
     /// takes in steps of `max_step` (`‖e‖ / max_step` at the start), so that
     /// a far target that is reachable is reached.
     pub max_iterations: usize,
-    /// Converged when `‖target ⊖ F_j(q_j)‖ ≤ tolerance` on the task rows.
+    /// Converged when each task row of `target ⊖ F_j(q_j)` is within
+    /// `tolerance` of the target's coordinate on it, relative (absolute
+    /// under one: `|eᵢ| ≤ tolerance · max(|xᵢ|, 1)`), so the same in any
+    /// unit of length.
     pub tolerance: T,
     /// Damping `λ` of the step `Jᵀ (J Jᵀ + λ² I)⁻¹ e`.
     pub damping: T,
@@ -40,7 +44,7 @@ pub struct IkOptions<T> {
 }
 
 impl<T: RealField + Copy> Default for IkOptions<T> {
-    /// 50 iterations, `‖e‖ ≤ 100 ε`, `λ = √ε`, steps of at most 0.5, closed
+    /// 50 iterations, errors within `100 ε`, `λ = √ε`, steps of at most 0.5, closed
     /// forms used, no singularity report (`σ_min < √ε` singular when it is asked for).
     fn default() -> Self {
         let eps = T::default_epsilon();
@@ -346,7 +350,8 @@ where
         if !residual.is_finite() {
             break (false, residual, jac);
         }
-        if residual <= options.tolerance {
+        let size = task_rows_vector(&target.magnitudes(), task);
+        if relative_size(e.as_slice(), size.as_slice()) <= options.tolerance {
             break (true, residual, jac);
         }
         let bound = *budget.get_or_insert_with(|| {

@@ -195,6 +195,12 @@ impl<T: RealField + Copy, S: BlockColumns, const K: usize, const R: usize, const
         super::min_abs(self.diag.iter())
     }
 
+    /// Whether `B_p` has lost rank to rounding: its smallest `|R_kk|`
+    /// within `max(R, C) ε` of its largest.
+    pub fn rank_lost(&self) -> bool {
+        super::rank_lost(self.diag.iter(), R, C)
+    }
+
     /// The sign of `det B_p` (square `B_p`): `+1`, `−1`, or `0` when a
     /// diagonal entry of `R` is zero. Each reflector has determinant `−1`,
     /// `R` contributes its diagonal's signs, and the reordering its parity.

@@ -29,7 +29,26 @@ use nalgebra::RealField;
 fn min_abs<'a, T: RealField + Copy>(diagonal: impl IntoIterator<Item = &'a T>) -> T {
     diagonal
         .into_iter()
-        .fold(T::max_value().unwrap_or(T::one()), |m, d| m.min(d.abs()))
+        .fold(T::max_value().unwrap_or(T::one()), |m, d| {
+            crate::scalar::smaller(m, d.abs())
+        })
+}
+
+/// Whether a factorisation's diagonal says its matrix has lost rank to
+/// rounding: its smallest `|d|` within `max(R, C) ε` of its largest, the
+/// usual cut of numerical rank. A solve with it is noise in the lost
+/// direction.
+fn rank_lost<'a, T: RealField + Copy>(
+    diagonal: impl IntoIterator<Item = &'a T> + Clone,
+    rows: usize,
+    columns: usize,
+) -> bool {
+    let largest = diagonal
+        .clone()
+        .into_iter()
+        .fold(T::zero(), |m, d| crate::scalar::larger(m, d.abs()));
+    let cut = T::default_epsilon() * nalgebra::convert::<f64, T>(rows.max(columns) as f64);
+    min_abs(diagonal) <= cut * largest
 }
 
 /// The project's seeded test generator, for the unit tests of this module.

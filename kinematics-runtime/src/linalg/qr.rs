@@ -68,6 +68,12 @@ impl<T: RealField + Copy, const R: usize, const C: usize> Qr<T, R, C> {
         super::min_abs(self.diag.iter())
     }
 
+    /// Whether the matrix has lost rank to rounding: its smallest `|R_kk|`
+    /// within `max(R, C) ε` of its largest.
+    pub fn rank_lost(&self) -> bool {
+        super::rank_lost(self.diag.iter(), R, C)
+    }
+
     /// The least-squares solution `X` of `A X = B` (the exact one for square,
     /// invertible `A`).
     pub fn solve<const K: usize>(&self, b: &SMatrix<T, R, K>) -> SMatrix<T, C, K> {

@@ -88,6 +88,11 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
         step: &SVector<T, K>,
     ) -> Self::Pose<T>;
 
+    /// The size of each closure row's coordinate of `pose`
+    /// ([`TaskPose::magnitudes`](crate::TaskPose::magnitudes)): what a
+    /// correction of the pose is measured against.
+    fn closure_magnitudes<T: RealField + Copy>(pose: &Self::Pose<T>) -> SVector<T, K>;
+
     /// Whether every component of a pose is finite.
     fn pose_finite<T: RealField + Copy>(pose: &Self::Pose<T>) -> bool;
 

@@ -5,7 +5,8 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use crate::error::{KinematicsError, all_finite};
+use super::stopping::{Corrections, closes, reach, relative_size};
+use crate::error::KinematicsError;
 use crate::leg::{JointTrig, outside_limits, select};
 use crate::linalg::{BlockQr, Qr, gated_sigma_min};
 use crate::mechanism::{Closure, Layout};
@@ -15,7 +16,12 @@ use crate::mechanism::{Closure, Layout};
 pub struct FkOptions<T> {
     /// Newton iterations at most.
     pub max_iterations: usize,
-    /// Converged when `‖r‖ ≤ tolerance`.
+    /// Converged when the Newton correction of each passive joint (of
+    /// each coordinate of the pose, on the pose) is within `tolerance` of
+    /// its value, relative (absolute under one: `|Δᵢ| ≤ tolerance ·
+    /// max(|xᵢ|, 1)`), or where rounding keeps a correction within `√ε`
+    /// from shrinking (docs/math.md, "When Newton stops"). The same in any
+    /// unit of length.
     pub tolerance: T,
     /// Levenberg-Marquardt damping `μ` of the step `(B_pᵀB_p + μ²I)⁻¹ B_pᵀ r`;
     /// zero for the plain Newton step `B_p⁻¹ r`.
@@ -30,13 +36,15 @@ pub struct FkOptions<T> {
 }
 
 impl<T: RealField + Copy> Default for FkOptions<T> {
-    /// 50 iterations, `‖r‖ ≤ 100 ε`, no damping, `σ_min < √ε` singular,
-    /// steps of at most 0.5.
+    /// 50 iterations, corrections within `4 ε` and at least `2·10⁻¹⁴`
+    /// (`4.8·10⁻⁷` in `f32`, `2·10⁻¹⁴` in `f64`), no damping, `σ_min < √ε`
+    /// singular, steps of at most 0.5.
     fn default() -> Self {
         let eps = T::default_epsilon();
         FkOptions {
             max_iterations: 50,
-            tolerance: eps * nalgebra::convert::<f64, T>(100.0),
+            tolerance: (eps * nalgebra::convert::<f64, T>(4.0))
+                .max(nalgebra::convert::<f64, T>(2e-14)),
             damping: T::zero(),
             singular_threshold: eps.sqrt(),
             max_step: nalgebra::convert::<f64, T>(0.5),
@@ -47,7 +55,8 @@ impl<T: RealField + Copy> Default for FkOptions<T> {
 /// How a forward kinematics solve ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FkStatus {
-    /// The closure residual met the tolerance, away from any singularity.
+    /// Newton's correction met the tolerance (or rounding stopped it
+    /// shrinking: [`FkOptions::tolerance`]), away from any singularity.
     Converged,
     /// The iteration bound was reached first.
     DidNotConverge,
@@ -65,11 +74,11 @@ pub enum FkStatus {
     OutsideLimits,
     /// The actuator values are inconsistent: with more actuators than
     /// degrees of freedom (closure equations outnumbering the passive
-    /// joints), no passive joints close the loop at these `q_a` to the
-    /// tolerance. The answer is the least-squares one, where the
-    /// Gauss-Newton step has stopped (the part of the residual it can still
-    /// reduce, `‖B_p Δq_p‖`, is within the tolerance), and `residual` is
-    /// how far it is from closing.
+    /// joints), no passive joints close the loop at these `q_a`. The answer
+    /// is the least-squares one, where the Gauss-Newton corrections have
+    /// stopped with `‖r‖` more than `ε^¾` of the closure's reach
+    /// (docs/math.md, "When Newton stops"), and `residual` is how far it is
+    /// from closing.
     Inconsistent,
 }
 
@@ -297,51 +306,65 @@ where
         };
         let start = self.q_c;
         let mut iterations = 0;
-        let mut norm = left(&self.closure).norm();
+        let mut corrections = Corrections::new();
+        let mut norm = crate::scalar::norm(&left(&self.closure));
         let status = loop {
             let c = &self.closure;
             M::check_kinematics(c.residual.as_slice(), params)?;
-            if norm <= options.tolerance {
-                break FkStatus::Converged;
+            let residual = left(c);
+            // The Newton correction (Gauss-Newton when R > NP), whose
+            // size says how far the answer is.
+            let correction = self.qr.solve(&residual);
+            let q_p = select(&self.q_c, &M::PASSIVE);
+            let size = relative_size(correction.as_slice(), q_p.as_slice());
+            if !size.is_finite() {
+                // Either B_p is not finite, or it is exactly singular and no
+                // Newton step exists.
+                M::check_kinematics(c.b_p.as_slice(), params)?;
+                break FkStatus::Singular;
+            }
+            if corrections.stop(size, options.tolerance) {
+                // With more equations than unknowns, the corrections stop
+                // where the residual is orthogonal to the columns of B_p:
+                // the least-squares answer, which closes the loop only if
+                // the actuators agree.
+                let reach = || reach(c.b_p.as_slice().chunks_exact(R), q_p.as_slice());
+                break if R > NP && !closes(norm, reach()) {
+                    FkStatus::Inconsistent
+                } else {
+                    FkStatus::Converged
+                };
+            }
+            if self.qr.rank_lost() {
+                // B_p is singular to rounding: the correction is noise
+                // along the direction it lost, and no step is taken.
+                break FkStatus::Singular;
             }
             if iterations >= options.max_iterations {
                 break FkStatus::DidNotConverge;
             }
-            let residual = left(c);
             let mut step = if options.damping == T::zero() {
-                // The Newton step (Gauss-Newton when R > NP).
-                self.qr.solve(&residual)
+                correction
             } else {
                 let bt = c.b_p.transpose();
                 let normal = bt * c.b_p
                     + SMatrix::<T, NP, NP>::identity() * (options.damping * options.damping);
                 Qr::new(normal).solve(&(bt * residual))
             };
-            if !all_finite(step.as_slice()) {
-                // Either B_p is not finite, or it is exactly singular and no
-                // Newton step exists.
-                M::check_kinematics(c.b_p.as_slice(), params)?;
-                break FkStatus::Singular;
-            }
-            // With more equations than unknowns, the step stops where the
-            // residual is orthogonal to the columns of B_p: the least-squares
-            // answer, which closes the loop only if the actuators agree.
-            if R > NP && (c.b_p * step).norm() <= options.tolerance {
-                break FkStatus::Inconsistent;
-            }
             let largest = step.amax();
             if largest > options.max_step {
                 step *= options.max_step / largest;
             }
             self.move_passive(&step, -T::one(), params);
             iterations += 1;
-            // A step that made the residual larger goes half as far.
+            // A step that made the residual larger goes half as far (but
+            // within rounding's reach, where the residual is noise).
             let mut halvings = 0;
-            let mut moved = left(&self.closure).norm();
-            while moved > norm && halvings < 4 {
+            let mut moved = crate::scalar::norm(&left(&self.closure));
+            while moved > norm && halvings < 4 && !corrections.in_rounding(size) {
                 step *= nalgebra::convert::<f64, T>(0.5);
                 self.move_passive(&step, T::one(), params);
-                moved = left(&self.closure).norm();
+                moved = crate::scalar::norm(&left(&self.closure));
                 halvings += 1;
             }
             norm = moved;
@@ -374,7 +397,7 @@ where
             pose: c.pose,
             q_c: self.q_c,
             iterations,
-            residual: left(c).norm(),
+            residual: crate::scalar::norm(&left(c)),
             sigma_min,
         })
     }

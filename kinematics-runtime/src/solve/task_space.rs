@@ -6,9 +6,10 @@
 
 use nalgebra::{RealField, SMatrix, SVector, Vector3};
 
+use super::stopping::{Corrections, closes, reach, relative_size};
 use super::{FkOptions, FkStatus};
 use crate::closed_form::Actuator;
-use crate::error::{KinematicsError, all_finite};
+use crate::error::KinematicsError;
 use crate::leg::SpaceKind;
 use crate::linalg::{Qr, gated_sigma_min};
 use crate::mechanism::{Actuation, Layout};
@@ -190,14 +191,17 @@ where
         return Err(KinematicsError::NotTaskSpace { mechanism: M::NAME });
     }
     let inverses = M::leg_inverses(params);
-    let fk = solve_from::<M, T, K, NC, NA, NP, R>(q_a, guess, params, &inverses, None, options)?;
-    if NA > K && fk.status == FkStatus::Inconsistent {
-        return Ok(
-            without_one::<M, T, K, NC, NA, NP, R>(q_a, guess, params, &inverses, options)?
-                .unwrap_or(fk),
-        );
+    let solved = solve_from::<M, T, K, NC, NA, NP, R>(q_a, guess, params, &inverses, None, options);
+    // (Returned as it is, not taken out of its `Result` and put back.)
+    match &solved {
+        Ok(fk) if NA > K && fk.status == FkStatus::Inconsistent => {
+            Ok(
+                without_one::<M, T, K, NC, NA, NP, R>(q_a, guess, params, &inverses, options)?
+                    .unwrap_or(*fk),
+            )
+        }
+        _ => solved,
     }
-    Ok(fk)
 }
 
 /// An answer on the pose, if one was found.
@@ -303,31 +307,47 @@ where
         });
     };
     let half = nalgebra::convert::<f64, T>(0.5);
-    let mut norm = g.norm();
+    let mut norm = crate::scalar::norm(&g);
     let mut iterations = 0;
     let mut qr = Qr::new(j);
     let guess_branch = branch_of(&qr);
+    let mut corrections = Corrections::new();
+    // What each correction is measured against: the pose's coordinates at
+    // the guess (a solve moves them by far less than their size).
+    let x = M::closure_magnitudes(&pose);
     let status = loop {
-        if norm <= options.tolerance {
-            break FkStatus::Converged;
+        let mut step = qr.solve(&g);
+        let size = relative_size(step.as_slice(), x.as_slice());
+        if !size.is_finite() {
+            // A correction that is not finite (`relative_size` keeps NaN).
+            break FkStatus::Singular;
+        }
+        if corrections.stop(size, options.tolerance) {
+            // Redundant actuators: the corrections stop at the
+            // least-squares pose, which meets them all only if they agree.
+            let reach = || reach(j.as_slice().chunks_exact(NA), x.as_slice());
+            break if NA > K && !closes(norm, reach()) {
+                FkStatus::Inconsistent
+            } else {
+                FkStatus::Converged
+            };
+        }
+        if qr.rank_lost() {
+            // `J_inv` is singular to rounding: the correction is noise
+            // along the direction it lost, and no step is taken.
+            break FkStatus::Singular;
         }
         if iterations >= options.max_iterations {
             break FkStatus::DidNotConverge;
-        }
-        let mut step = qr.solve(&g);
-        if !all_finite(step.as_slice()) {
-            break FkStatus::Singular;
-        }
-        if NA > K && (j * step).norm() <= options.tolerance {
-            break FkStatus::Inconsistent;
         }
         let largest = step.amax();
         if largest > options.max_step {
             step *= options.max_step / largest;
         }
         iterations += 1;
-        // A step that makes ‖g‖ larger goes half as far, up to four times;
-        // one that leaves a leg's reach, up to ten.
+        // A step that makes ‖g‖ larger goes half as far, up to four times
+        // (but not within rounding's reach, where ‖g‖ is noise); one that
+        // leaves a leg's reach, up to ten.
         let mut halvings = 0;
         let moved = loop {
             let next = M::closure_moved(&pose, &(-step));
@@ -340,7 +360,13 @@ where
                 left_out,
             );
             match at {
-                Some((g2, j2)) if g2.norm() <= norm || halvings >= 4 => break Some((next, g2, j2)),
+                Some((g2, j2))
+                    if crate::scalar::norm(&g2) <= norm
+                        || halvings >= 4
+                        || corrections.in_rounding(size) =>
+                {
+                    break Some((next, g2, j2));
+                }
                 _ if halvings >= 10 => break None,
                 _ => {}
             }
@@ -361,7 +387,7 @@ where
             break FkStatus::DidNotConverge;
         };
         (pose, g, j) = (next, g2, j2);
-        norm = g.norm();
+        norm = crate::scalar::norm(&g);
         qr = Qr::new(j);
     };
     M::check_kinematics(j.as_slice(), params)?;

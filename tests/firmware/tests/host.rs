@@ -94,14 +94,14 @@ fn the_board_prints_what_the_host_computes() {
 
 #[test]
 fn single_precision_kinematics_follows_double_over_the_loop() {
-    // Measured (session 11): the 3-RPR's within 1.2e-4. The target
-    // is 1e-5; until it is met this holds what is reached.
+    // The target: within 1e-5 (measured: 3.2e-6 for the 3-RPR,
+    // 5.4e-6 for the Stewart platform).
     for mechanism in [firmware::Mechanism::ThreeRpr, firmware::Mechanism::Stewart] {
         let gap = firmware::jacobian_gap(mechanism).expect("every solve succeeds");
         eprintln!(
             "{mechanism:?}: f32 J_c within {gap:e} of f64's, relative, over {} cycles",
             firmware::CYCLES
         );
-        assert!(gap <= 2e-4, "{mechanism:?}: {gap:e}");
+        assert!(gap <= 1e-5, "{mechanism:?}: {gap:e}");
     }
 }

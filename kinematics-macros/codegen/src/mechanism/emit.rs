@@ -256,6 +256,14 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
                 <#pose as #krate::TaskPose<T, #m>>::moved(pose, &full)
             }
 
+            fn closure_magnitudes<T: #na::RealField + Copy>(pose: &#pose) -> #na::SVector<T, #kk> {
+                let full = <#pose as #krate::TaskPose<T, #m>>::magnitudes(pose);
+                let rows = &<Self as #krate::Mechanism<#sizes>>::CLOSURE;
+                #na::SVector::<T, #kk>::from_fn(|k, _| {
+                    rows.get(k).and_then(|&row| full.get(row)).copied().unwrap_or_else(T::zero)
+                })
+            }
+
             fn pose_finite<T: #na::RealField + Copy>(pose: &#pose) -> bool {
                 <#pose as #krate::TaskPose<T, #m>>::is_finite(pose)
             }
