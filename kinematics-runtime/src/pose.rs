@@ -262,9 +262,18 @@ pub fn log_so3<T: RealField + Copy>(m: &Matrix3<T>) -> Vector3<T> {
         // symmetric part, `R + Rᵀ = 2 cos θ I + 2 (1 − cos θ) a aᵀ`.
         let one_minus_c = T::one() - c;
         let mut axis = Vector3::new(
-            ((m[(0, 0)] - c) / one_minus_c).max(T::zero()).sqrt(),
-            ((m[(1, 1)] - c) / one_minus_c).max(T::zero()).sqrt(),
-            ((m[(2, 2)] - c) / one_minus_c).max(T::zero()).sqrt(),
+            crate::scalar::sqrt(crate::scalar::larger(
+                T::zero(),
+                (m[(0, 0)] - c) / one_minus_c,
+            )),
+            crate::scalar::sqrt(crate::scalar::larger(
+                T::zero(),
+                (m[(1, 1)] - c) / one_minus_c,
+            )),
+            crate::scalar::sqrt(crate::scalar::larger(
+                T::zero(),
+                (m[(2, 2)] - c) / one_minus_c,
+            )),
         );
         // Signs relative to the largest component, then along v.
         let k = axis.imax();

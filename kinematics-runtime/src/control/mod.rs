@@ -181,7 +181,7 @@ pub trait Control<
             task_error::<Self, T, K, NC, NA, NP, R, NT, F>(reference, forward, options)?;
         let (mut correction, inverse, svd) =
             inverse_block_svd(&error, &j, &j_dot, options.damping, &options.weights)?;
-        let mut n = null_space_of(&svd, T::default_epsilon().sqrt());
+        let mut n = null_space_of(&svd, crate::scalar::sqrt(T::default_epsilon()));
         if let Some(actuation) = forward.actuation() {
             // The null space of J_T N holds the forbidden rates, P, which the
             // free motion must not take.

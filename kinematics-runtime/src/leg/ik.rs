@@ -51,11 +51,11 @@ impl<T: RealField + Copy> Default for IkOptions<T> {
         IkOptions {
             max_iterations: 50,
             tolerance: eps * nalgebra::convert::<f64, T>(100.0),
-            damping: eps.sqrt(),
+            damping: crate::scalar::sqrt(eps),
             max_step: nalgebra::convert::<f64, T>(0.5),
             closed_form: true,
             singularity_report: false,
-            singular_threshold: eps.sqrt(),
+            singular_threshold: crate::scalar::sqrt(eps),
         }
     }
 }

@@ -226,7 +226,7 @@ impl<T: RealField + Copy> Conditioning<T> {
 /// in `f32`, whose `√ε` is so much larger that a margin of `10⁴` would put
 /// every closure matrix of a real mechanism under it.
 pub fn svd_margin<T: RealField + Copy>() -> T {
-    T::default_epsilon().sqrt().sqrt().recip()
+    crate::scalar::sqrt(crate::scalar::sqrt(T::default_epsilon())).recip()
 }
 
 /// `Some(σ_min(a))`, by SVD, when `bound` (an upper bound on `σ_min(a)`,

@@ -26,7 +26,7 @@ impl<T: RealField + Copy> Default for DifferentialOptions<T> {
     /// `√ε` of the scalar type: 1.5e-8 in `f64`, 3.5e-4 in `f32`.
     fn default() -> Self {
         DifferentialOptions {
-            singular_threshold: T::default_epsilon().sqrt(),
+            singular_threshold: crate::scalar::sqrt(T::default_epsilon()),
         }
     }
 }
@@ -96,7 +96,10 @@ where
     T: RealField + Copy,
 {
     let svd = Svd::new(b_a - b_p * m);
-    let rank = svd.rank(R.saturating_sub(NP), T::default_epsilon().sqrt());
+    let rank = svd.rank(
+        R.saturating_sub(NP),
+        crate::scalar::sqrt(T::default_epsilon()),
+    );
     let forbidden = svd.row_space(rank);
     let c_inverse = svd.pseudo_inverse(rank);
     let mut acceleration_correction = c_inverse * drift;

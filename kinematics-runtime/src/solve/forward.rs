@@ -46,7 +46,7 @@ impl<T: RealField + Copy> Default for FkOptions<T> {
             tolerance: (eps * nalgebra::convert::<f64, T>(4.0))
                 .max(nalgebra::convert::<f64, T>(2e-14)),
             damping: T::zero(),
-            singular_threshold: eps.sqrt(),
+            singular_threshold: crate::scalar::sqrt(eps),
             max_step: nalgebra::convert::<f64, T>(0.5),
         }
     }
@@ -205,7 +205,7 @@ where
     }
 
     /// The passive joints moved by `sign · step`, and the closure there.
-    #[inline(always)]
+    #[inline]
     fn move_passive(&mut self, step: &SVector<T, NP>, sign: T, params: &M::Params<T>) {
         for (&at, &d) in M::PASSIVE.iter().zip(step.iter()) {
             if let Some(slot) = self.q_c.get_mut(at) {
@@ -293,7 +293,7 @@ where
 
     /// Iterates to where the closure is `offset` instead of zero (a step
     /// of a Newton homotopy), or zero with none.
-    #[inline(always)]
+    #[inline]
     pub(crate) fn run_to(
         &mut self,
         params: &M::Params<T>,
