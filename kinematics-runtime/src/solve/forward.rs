@@ -346,10 +346,7 @@ where
             let mut step = if options.damping == T::zero() {
                 correction
             } else {
-                let bt = c.b_p.transpose();
-                let normal = bt * c.b_p
-                    + SMatrix::<T, NP, NP>::identity() * (options.damping * options.damping);
-                Qr::new(normal).solve(&(bt * residual))
+                damped_step(&c.b_p, &residual, options.damping)
             };
             let largest = step.amax();
             if largest > options.max_step {
@@ -401,4 +398,19 @@ where
             sigma_min,
         })
     }
+}
+
+/// The Levenberg-Marquardt step `(B_pᵀB_p + μ²I)⁻¹ B_pᵀ r`. Its own frame:
+/// the normal matrix and its factorisation (`NP × NP` twice, 7 KB for the
+/// Stewart platform in `f32`) are on the stack only while it runs, not
+/// through every undamped Newton iteration.
+#[inline(never)]
+fn damped_step<T: RealField + Copy, const R: usize, const NP: usize>(
+    b_p: &SMatrix<T, R, NP>,
+    residual: &SVector<T, R>,
+    damping: T,
+) -> SVector<T, NP> {
+    let bt = b_p.transpose();
+    let normal = bt * b_p + SMatrix::<T, NP, NP>::identity() * (damping * damping);
+    Qr::new(normal).solve(&(bt * residual))
 }

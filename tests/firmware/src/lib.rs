@@ -52,9 +52,17 @@ pub trait Report<T = f32> {
 /// `f()` as the region `name`.
 fn region<T, R>(report: &mut impl Report<T>, name: &str, f: impl FnOnce() -> R) -> R {
     report.begin(name);
-    let r = core::hint::black_box(f());
+    let r = core::hint::black_box(alone(f));
     report.end();
     r
+}
+
+/// `f()` in a frame of its own: what the call needs is on the stack only
+/// while it runs, as in a firmware that makes it from its own function,
+/// and not reserved in the caller's frame for every region it runs.
+#[inline(never)]
+fn alone<R>(f: impl FnOnce() -> R) -> R {
+    f()
 }
 
 /// Control cycles per mechanism.
