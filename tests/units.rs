@@ -54,6 +54,57 @@ fn three_rpr_params<T: RealField + Copy>(scale: f64) -> three_rpr::ThreeRprParam
     three_rpr::ThreeRprParams(leg(&p.0), leg(&p.1), leg(&p.2))
 }
 
+/// At the actuators `q_a` of the joints `q_c` (closed at `target`),
+/// forward kinematics on the pose from `guess` and on the passive joints
+/// from `q_c`'s moved by 0.01 rad: both converge. Returns the larger error
+/// of the first `P` rows (positions) over `scale`, and of the others
+/// (angles, in radians).
+fn both_ways<
+    M,
+    T,
+    const P: usize,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>(
+    q_c: &nalgebra::SVector<T, NC>,
+    target: &M::Pose<T>,
+    guess: &M::Pose<T>,
+    params: &M::Params<T>,
+    scale: f64,
+) -> (f64, f64)
+where
+    M: Kinematics<K, NC, NA, NP, R>,
+    T: RealField + Copy,
+{
+    let q_a = M::active(q_c);
+    let options = FkOptions::default();
+    let on_pose = M::forward_kinematics_from_pose(&q_a, guess, params, &options).expect("finite");
+    let passive = M::passive(q_c).map(|v| v + c(0.01));
+    let on_joints = M::forward_kinematics(&q_a, &passive, params, &options).expect("finite");
+    let (mut position, mut rotation) = (0.0f64, 0.0f64);
+    for fk in [on_pose, on_joints] {
+        assert_eq!(
+            fk.status,
+            FkStatus::Converged,
+            "{}, scale {scale}: {fk:?}",
+            M::NAME
+        );
+        let e = M::pose_error(&fk.pose, target);
+        for (row, v) in e.iter().enumerate() {
+            let v = nalgebra::try_convert::<T, f64>(*v).unwrap().abs();
+            if row < P {
+                position = position.max(v / scale);
+            } else {
+                rotation = rotation.max(v);
+            }
+        }
+    }
+    (position, rotation)
+}
+
 /// For `POSES` poses of the Stewart platform's workspace at `scale`:
 /// inverse kinematics, then forward kinematics from a guess 2% of the
 /// scale off (on the pose, and on the passive joints from the answer's
@@ -82,22 +133,9 @@ fn stewart_at<T: RealField + Copy>(scale: f64) -> (f64, f64) {
             position: target.position + off,
             rotation: target.rotation,
         };
-        let on_pose =
-            Stewart::forward_kinematics_from_pose(&ik.q_a, &guess, &params, &FkOptions::default())
-                .expect("finite");
-        let passive = Stewart::passive(&ik.q_c).map(|v| v + c(0.01));
-        let on_joints =
-            Stewart::forward_kinematics(&ik.q_a, &passive, &params, &FkOptions::default())
-                .expect("finite");
-        for fk in [on_pose, on_joints] {
-            assert_eq!(fk.status, FkStatus::Converged, "scale {scale}: {fk:?}");
-            let e = fk
-                .pose
-                .error(&target)
-                .map(|v| nalgebra::try_convert::<T, f64>(v).unwrap());
-            position = position.max(e.fixed_rows::<3>(0).amax() / scale);
-            rotation = rotation.max(e.fixed_rows::<3>(3).amax());
-        }
+        let (p, r) =
+            both_ways::<Stewart, T, 3, 6, 36, 6, 30, 30>(&ik.q_c, &target, &guess, &params, scale);
+        (position, rotation) = (position.max(p), rotation.max(r));
     }
     (position, rotation)
 }
@@ -127,22 +165,9 @@ fn three_rpr_at<T: RealField + Copy>(scale: f64) -> (f64, f64) {
             target.y - c(0.01 * scale),
             target.phi + c(0.01),
         );
-        let on_pose =
-            ThreeRpr::forward_kinematics_from_pose(&ik.q_a, &guess, &params, &FkOptions::default())
-                .expect("finite");
-        let passive = ThreeRpr::passive(&ik.q_c).map(|v| v + c(0.01));
-        let on_joints =
-            ThreeRpr::forward_kinematics(&ik.q_a, &passive, &params, &FkOptions::default())
-                .expect("finite");
-        for fk in [on_pose, on_joints] {
-            assert_eq!(fk.status, FkStatus::Converged, "scale {scale}: {fk:?}");
-            let e = fk
-                .pose
-                .error(&target)
-                .map(|v| nalgebra::try_convert::<T, f64>(v).unwrap());
-            position = position.max(e.fixed_rows::<2>(0).amax() / scale);
-            rotation = rotation.max(e[2].abs());
-        }
+        let (p, r) =
+            both_ways::<ThreeRpr, T, 2, 3, 9, 3, 6, 6>(&ik.q_c, &target, &guess, &params, scale);
+        (position, rotation) = (position.max(p), rotation.max(r));
     }
     (position, rotation)
 }
