@@ -222,6 +222,9 @@ pub(crate) fn items(model: &Model, exprs: &LegExprs, symbols: &Symbols) -> Token
             type Space = #space;
             type Params<T: #na::RealField + Copy> = #params_ty;
             const NAME: &'static str = #name_str;
+            // (Travels as written, such as `limits(-3.14159265, 3.14159265)`
+            // or a URDF file's, are the user's numbers.)
+            #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
             const JOINTS: [#krate::Joint; #n] = [#(#joint_consts),*];
             const N_ACTIVE: usize = Self::N_ACTIVE;
             #(#fwd)*
