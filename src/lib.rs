@@ -57,6 +57,38 @@
 //! Mistakes are compile errors at the offending token; every semantic
 //! mistake of a declaration is reported in the same build.
 //!
+//! ## A leg from a URDF file
+//!
+//! ```ignore
+//! kinematics::leg! {
+//!     pub spatial leg Arm from urdf("robots/arm.urdf", base = "base_link", tip = "tool0") {
+//!         active shoulder_pan_joint, elbow_joint;
+//!     }
+//! }
+//! ```
+//!
+//! reads the chain of joints from the link `base` to the link `tip` of the
+//! file (the path relative to the crate's manifest directory; the build
+//! reruns when the file changes) and declares it as if it had been typed:
+//!
+//! - each joint's `<origin xyz rpy>` is a `frame(…)`, folded into
+//!   constants;
+//! - `revolute` and `continuous` joints are `revolute` about the joint's
+//!   `<axis>`, `prismatic` joints `prismatic` along it, with the joint's
+//!   name, and `fixed` joints are their origin alone;
+//! - a `revolute` or `prismatic` joint's `<limit lower upper>` is its
+//!   `limits(…)`;
+//! - the body says which joints are active (`active a, b;`), every other
+//!   joint is passive.
+//!
+//! A `planar` leg may be read from a chain that stays in the plane: its
+//! origins turn about `z` only (an offset along `z`, the plane's normal, is
+//! left out), its revolute joints turn about `z` and its prismatic joints
+//! slide in `x` and `y`. A chain that does not is refused, naming the
+//! joint. So are a missing link, links no chain joins, a `mimic` joint, and
+//! a `floating` or `planar` joint on the chain. Each error points at the
+//! path and names the file, the element and its line.
+//!
 //! # What a declaration expands to
 //!
 //! For `pub planar leg Rpr { … }` with `n` joints and `m` task rows (3

@@ -4,6 +4,11 @@
 //! The expected output depends on the compiler's diagnostics, so the
 //! toolchain is pinned in `rust-toolchain.toml`. After a deliberate change,
 //! regenerate with `TRYBUILD=overwrite cargo test --test compile_fail`.
+//!
+//! The cases under `tests/ui/urdf/` read `tests/ui/urdf/arm.urdf`. trybuild
+//! builds each case from `target/tests/trybuild/kinematics/`, which is
+//! their crate's manifest directory, so their paths climb four levels back
+//! to the repository (the default target directory).
 
 #[test]
 fn ui() {

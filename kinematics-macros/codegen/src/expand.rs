@@ -17,12 +17,23 @@ pub(crate) fn leg(input: TokenStream) -> TokenStream {
         Err(e) => return e.into_compile_error(),
     };
     let shape = shape(&decl);
+    // A leg read from a file: the build reruns when the file changes.
+    let track = decl
+        .source_file
+        .as_ref()
+        .filter(|file| file.is_file())
+        .and_then(|file| file.to_str())
+        .map(|file| {
+            quote!(
+                const _: &[u8] = ::core::include_bytes!(#file);
+            )
+        });
     match model::check(decl).and_then(|m| generate(&m)) {
-        Ok((items, _)) => items,
+        Ok((items, _)) => quote!(#track #items),
         Err(e) => {
             let errors = e.into_compile_error();
             let stub = emit::stub(&shape);
-            quote!(#errors #stub)
+            quote!(#track #errors #stub)
         }
     }
 }

@@ -113,6 +113,9 @@ pub(crate) struct LegDecl {
     pub(crate) stmts: Vec<Stmt>,
     /// Statements that could not be read; parsing went on after each.
     pub(crate) syntax_errors: Vec<syn::Error>,
+    /// The description file the statements were read from
+    /// (`from urdf(…)`), absolute, for the build to track.
+    pub(crate) source_file: Option<std::path::PathBuf>,
 }
 
 /// One `;`-terminated statement in the leg body.

@@ -20,3 +20,4 @@
 pub(crate) mod ast;
 mod expr;
 mod parse;
+pub(crate) mod urdf;

@@ -8,11 +8,12 @@ use proc_macro2::{Delimiter, Group, TokenStream, TokenTree};
 use quote::{ToTokens, quote};
 use syn::parse::{Parse, ParseStream, Parser};
 use syn::punctuated::Punctuated;
-use syn::{Attribute, Ident, Result, Token, Visibility, braced, parenthesized};
+use syn::{Attribute, Ident, LitStr, Result, Token, Visibility, braced, parenthesized};
 
 use super::ast::{
     AxisSpec, ConstExpr, FramePart, JointDecl, JointKind, LegDecl, Modifier, Space, Stmt,
 };
+use super::urdf;
 
 impl Parse for LegDecl {
     fn parse(input: ParseStream) -> Result<Self> {
@@ -38,15 +39,35 @@ impl Parse for LegDecl {
             ));
         }
         let name: Ident = input.parse()?;
+        let source = if input.peek(Ident) {
+            Some(parse_source(input)?)
+        } else {
+            None
+        };
         let content;
         braced!(content in input);
         if !input.is_empty() {
             return Err(input.error("expected one leg declaration per `leg!` invocation"));
         }
-        let body: TokenStream = content.parse()?;
-
+        let mut body: TokenStream = content.parse()?;
         let mut stmts = Vec::new();
         let mut syntax_errors = Vec::new();
+        // A leg read from a file: its statements written from the file. The
+        // file is tracked even when it has an error, so that the build
+        // reruns once it is fixed.
+        let source_file = source.as_ref().map(urdf::file_of);
+        if let Some(source) = &source {
+            body = match parse_active
+                .parse2(body)
+                .and_then(|active| urdf::read(source, space, &active))
+            {
+                Ok(leg) => leg.statements,
+                Err(e) => {
+                    syntax_errors.push(e);
+                    TokenStream::new()
+                }
+            };
+        }
         for stmt_tokens in split_statements(body) {
             match Stmt::parse.parse2(stmt_tokens) {
                 Ok(stmt) => stmts.push(stmt),
@@ -60,8 +81,87 @@ impl Parse for LegDecl {
             name,
             stmts,
             syntax_errors,
+            source_file,
         })
     }
+}
+
+/// `from urdf("path", base = "link", tip = "link")`.
+fn parse_source(input: ParseStream) -> Result<urdf::UrdfSource> {
+    let from: Ident = input.parse()?;
+    if from != "from" {
+        return Err(syn::Error::new_spanned(
+            &from,
+            "expected `{ … }` or `from urdf(\"file\", base = \"link\", tip = \"link\") { … }` after the leg's name",
+        ));
+    }
+    let format: Ident = input.parse()?;
+    if format != "urdf" {
+        return Err(syn::Error::new_spanned(
+            &format,
+            format!("unknown description format `{format}`: a leg is read `from urdf(…)`"),
+        ));
+    }
+    let content;
+    parenthesized!(content in input);
+    let path: LitStr = content.parse()?;
+    let (mut base, mut tip) = (None, None);
+    while !content.is_empty() {
+        content.parse::<Token![,]>()?;
+        if content.is_empty() {
+            break;
+        }
+        let key: Ident = content.parse()?;
+        content.parse::<Token![=]>()?;
+        let value: LitStr = content.parse()?;
+        match key.to_string().as_str() {
+            "base" if base.is_none() => base = Some(value),
+            "tip" if tip.is_none() => tip = Some(value),
+            "base" | "tip" => {
+                return Err(syn::Error::new_spanned(
+                    &key,
+                    format!("`{key}` is given twice"),
+                ));
+            }
+            _ => {
+                return Err(syn::Error::new_spanned(
+                    &key,
+                    format!(
+                        "unknown argument `{key}`: expected `base = \"link\"` and `tip = \"link\"`"
+                    ),
+                ));
+            }
+        }
+    }
+    let missing = |what: &str| {
+        syn::Error::new(
+            path.span(),
+            format!("`from urdf(…)` needs `{what} = \"link\"`: the chain's {what} link"),
+        )
+    };
+    Ok(urdf::UrdfSource {
+        base: base.ok_or_else(|| missing("base"))?,
+        tip: tip.ok_or_else(|| missing("tip"))?,
+        path,
+    })
+}
+
+/// The body of a leg read from a file: `active a, b;` (or nothing).
+fn parse_active(input: ParseStream) -> Result<Vec<Ident>> {
+    let mut active = Vec::new();
+    while !input.is_empty() {
+        let word: Ident = input.parse()?;
+        if word != "active" {
+            return Err(syn::Error::new_spanned(
+                &word,
+                "a leg read from a file says only which of its joints are active: `active a, b;`",
+            ));
+        }
+        let names = Punctuated::<Ident, Token![,]>::parse_separated_nonempty(input)?;
+        input.parse::<Token![;]>()?;
+        active.extend(names);
+    }
+    Ok(active)
 }
 
 /// Cuts the body after each top-level `;`. The `;` stays with its statement,
