@@ -52,4 +52,11 @@
     <axis xyz="0 0 1"/>
   </joint>
   <link name="islet"/>
+  <joint name="short_origin" type="revolute">
+    <parent link="islet"/>
+    <child link="reef"/>
+    <origin xyz="0 0.1"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+  <link name="reef"/>
 </robot>

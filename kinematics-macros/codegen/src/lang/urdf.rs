@@ -208,8 +208,42 @@ fn link_of<'a>(joint: roxmltree::Node<'a, '_>, end: &str) -> Option<&'a str> {
         .and_then(|n| n.attribute("link"))
 }
 
-/// Three numbers from an attribute such as `xyz="0 0 0.1"`, or `default`
-/// when it is absent.
+/// The `N` numbers of an attribute such as `xyz="0 0 0.1"`, if present.
+fn numbers_of<const N: usize>(
+    doc: &roxmltree::Document<'_>,
+    node: roxmltree::Node<'_, '_>,
+    attribute: &str,
+    file: &str,
+    at: Span,
+) -> syn::Result<Option<[f64; N]>> {
+    let Some(text) = node.attribute(attribute) else {
+        return Ok(None);
+    };
+    let values: Vec<f64> = text
+        .split_whitespace()
+        .map_while(|w| w.parse().ok())
+        .filter(|v: &f64| v.is_finite())
+        .collect();
+    let wanted = if N == 1 {
+        "a finite number".to_owned()
+    } else {
+        format!("{N} finite numbers")
+    };
+    <[f64; N]>::try_from(values.as_slice())
+        .map(Some)
+        .map_err(|_| {
+            syn::Error::new(
+                at,
+                format!(
+                    "{}: {attribute}=\"{text}\" is not {wanted}",
+                    place(doc, node, file)
+                ),
+            )
+        })
+}
+
+/// Three numbers of the child element `node` (an `<origin>` or `<axis>`),
+/// or `default` where it or the attribute is absent.
 fn triple(
     doc: &roxmltree::Document<'_>,
     node: Option<roxmltree::Node<'_, '_>>,
@@ -221,23 +255,7 @@ fn triple(
     let Some(node) = node else {
         return Ok(default);
     };
-    let Some(text) = node.attribute(attribute) else {
-        return Ok(default);
-    };
-    let values: Vec<f64> = text
-        .split_whitespace()
-        .map_while(|w| w.parse().ok())
-        .collect();
-    match values[..] {
-        [a, b, c] if values.iter().all(|v| v.is_finite()) => Ok([a, b, c]),
-        _ => Err(syn::Error::new(
-            at,
-            format!(
-                "{}: {attribute}=\"{text}\" is not three finite numbers",
-                place(doc, node, file)
-            ),
-        )),
-    }
+    Ok(numbers_of::<3>(doc, node, attribute, file, at)?.unwrap_or(default))
 }
 
 /// One number attribute of `node`, if present.
@@ -248,19 +266,7 @@ fn number(
     file: &str,
     at: Span,
 ) -> syn::Result<Option<f64>> {
-    let Some(text) = node.attribute(attribute) else {
-        return Ok(None);
-    };
-    match text.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(Some(v)),
-        _ => Err(syn::Error::new(
-            at,
-            format!(
-                "{}: {attribute}=\"{text}\" is not a finite number",
-                place(doc, node, file)
-            ),
-        )),
-    }
+    Ok(numbers_of::<1>(doc, node, attribute, file, at)?.map(|[v]| v))
 }
 
 /// A `<joint>` element, checked.
