@@ -23,7 +23,7 @@ pub(crate) struct UrdfLeg {
     pub(crate) statements: TokenStream,
 }
 
-/// The joint kinds a leg may hold, and the ones it may not.
+/// The kinds of joint a chain may have: one degree of freedom, or none.
 enum Kind {
     Revolute { limited: bool },
     Prismatic,
