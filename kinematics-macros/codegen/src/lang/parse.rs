@@ -61,7 +61,7 @@ impl Parse for LegDecl {
                 .parse2(body)
                 .and_then(|active| urdf::read(source, space, &active))
             {
-                Ok(leg) => leg.statements,
+                Ok(statements) => statements,
                 Err(e) => {
                     syntax_errors.push(e);
                     TokenStream::new()

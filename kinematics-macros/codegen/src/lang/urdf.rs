@@ -18,14 +18,9 @@ pub(crate) struct UrdfSource {
     pub(crate) tip: LitStr,
 }
 
-/// A URDF chain as leg statements.
-pub(crate) struct UrdfLeg {
-    pub(crate) statements: TokenStream,
-}
-
 /// The kinds of joint a chain may have: one degree of freedom, or none.
 enum Kind {
-    Revolute { limited: bool },
+    Revolute,
     Prismatic,
     Fixed,
 }
@@ -43,7 +38,11 @@ struct Joint {
 /// Reads `source` (relative to the crate's manifest directory) and writes
 /// the chain from its base to its tip as leg statements for `space`, with
 /// the joints named in `active` marked active.
-pub(crate) fn read(source: &UrdfSource, space: Space, active: &[Ident]) -> syn::Result<UrdfLeg> {
+pub(crate) fn read(
+    source: &UrdfSource,
+    space: Space,
+    active: &[Ident],
+) -> syn::Result<TokenStream> {
     let at = source.path.span();
     let relative = source.path.value();
     let file = file_of(source);
@@ -86,7 +85,7 @@ pub(crate) fn read(source: &UrdfSource, space: Space, active: &[Ident]) -> syn::
             ));
         }
     }
-    Ok(UrdfLeg { statements })
+    Ok(statements)
 }
 
 /// The file `source` names, relative to the crate's manifest directory, and
@@ -287,26 +286,8 @@ fn read_joint(
             "a mimic joint follows another joint, which a leg's joints do not; model the coupling in the mechanism instead".into(),
         ));
     }
-    let limit = child("limit");
-    let limits = match limit {
-        Some(l) => match (
-            number(doc, l, "lower", file, at)?,
-            number(doc, l, "upper", file, at)?,
-        ) {
-            (Some(lower), Some(upper)) if lower < upper => Some((lower, upper)),
-            (Some(lower), Some(upper)) if lower == upper => None,
-            (Some(lower), Some(upper)) => {
-                return Err(fail(format!(
-                    "its limits are in the wrong order: lower {lower} > upper {upper}"
-                )));
-            }
-            _ => None,
-        },
-        None => None,
-    };
     let kind = match node.attribute("type") {
-        Some("revolute") => Kind::Revolute { limited: true },
-        Some("continuous") => Kind::Revolute { limited: false },
+        Some("revolute" | "continuous") => Kind::Revolute,
         Some("prismatic") => Kind::Prismatic,
         Some("fixed") => Kind::Fixed,
         Some(other @ ("floating" | "planar")) => {
@@ -317,6 +298,23 @@ fn read_joint(
         Some(other) => return Err(fail(format!("unknown joint type `{other}`"))),
         None => return Err(fail("a joint needs a type".into())),
     };
+    // A continuous joint has no travel, whatever its <limit> says.
+    let limit = child("limit").filter(|_| node.attribute("type") != Some("continuous"));
+    let limits = match limit {
+        Some(l) => match (
+            number(doc, l, "lower", file, at)?,
+            number(doc, l, "upper", file, at)?,
+        ) {
+            (Some(lower), Some(upper)) if lower < upper => Some((lower, upper)),
+            (Some(lower), Some(upper)) if lower > upper => {
+                return Err(fail(format!(
+                    "its limits are in the wrong order: lower {lower} > upper {upper}"
+                )));
+            }
+            _ => None,
+        },
+        None => None,
+    };
     let origin = child("origin");
     let axis = triple(doc, child("axis"), "xyz", [1.0, 0.0, 0.0], file, at)?;
     if !matches!(kind, Kind::Fixed) && axis.iter().all(|v| *v == 0.0) {
@@ -324,11 +322,7 @@ fn read_joint(
     }
     Ok(Joint {
         name: name.to_owned(),
-        limits: if matches!(kind, Kind::Revolute { limited: false }) {
-            None
-        } else {
-            limits
-        },
+        limits,
         kind,
         xyz: triple(doc, origin, "xyz", [0.0; 3], file, at)?,
         rpy: triple(doc, origin, "rpy", [0.0; 3], file, at)?,
@@ -370,7 +364,7 @@ fn write_joint(
             let in_plane = roll == 0.0
                 && pitch == 0.0
                 && match joint.kind {
-                    Kind::Revolute { .. } => axis[0] == 0.0 && axis[1] == 0.0,
+                    Kind::Revolute => axis[0] == 0.0 && axis[1] == 0.0,
                     Kind::Prismatic => axis[2] == 0.0,
                     Kind::Fixed => true,
                 };
@@ -402,7 +396,7 @@ fn write_joint(
     }
     let (keyword, preposition) = match joint.kind {
         Kind::Fixed => return Ok(()),
-        Kind::Revolute { .. } => ("revolute", "about"),
+        Kind::Revolute => ("revolute", "about"),
         Kind::Prismatic => ("prismatic", "along"),
     };
     // A joint's name becomes the leg's name for it: a Rust identifier, not
@@ -422,13 +416,13 @@ fn write_joint(
     let name = Ident::new(&name.to_string(), at);
     out.extend([
         word(keyword, at),
-        TokenTree::Ident(name.clone()),
+        TokenTree::Ident(name),
         word(preposition, at),
     ]);
-    match (space, joint.kind_is_revolute()) {
-        (Space::Planar, true) if axis[2] > 0.0 => out.extend([word("z", at)]),
-        (Space::Planar, true) => out.extend([punct('-', at), word("z", at)]),
-        (Space::Planar, false) => out.extend([numbers(&[axis[0], axis[1], 0.0], at)]),
+    match (space, &joint.kind) {
+        (Space::Planar, Kind::Revolute) if axis[2] > 0.0 => out.extend([word("z", at)]),
+        (Space::Planar, Kind::Revolute) => out.extend([punct('-', at), word("z", at)]),
+        (Space::Planar, _) => out.extend([numbers(&[axis[0], axis[1], 0.0], at)]),
         (Space::Spatial, _) => out.extend([numbers(&axis, at)]),
     }
     if active.iter().any(|a| a == &joint.name) {
@@ -443,12 +437,6 @@ fn write_joint(
     }
     out.extend([punct(';', at)]);
     Ok(())
-}
-
-impl Joint {
-    fn kind_is_revolute(&self) -> bool {
-        matches!(self.kind, Kind::Revolute { .. })
-    }
 }
 
 /// A word at `at`.
