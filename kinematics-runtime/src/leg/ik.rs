@@ -10,6 +10,7 @@ use super::{Joint, JointKind, Leg, PoseOf, SpaceKind, TaskSpace};
 use crate::error::all_finite;
 use crate::linalg::{Conditioning, Qr, conditioning};
 use crate::pose::{TaskPose, wrap_angle};
+use crate::scalar::{larger, smaller};
 use crate::solve::relative_size;
 
 /// How inverse kinematics iterates, leg by leg.
@@ -339,7 +340,9 @@ where
     let mut iterations = 0;
     // The bound on iterations, and as many more as the way to the target
     // takes in steps of at most `max_step`: a far target is not cut short.
-    let mut budget = None;
+    // Counted in `T`, so that an `f32` target emulates no `f64`.
+    let mut way = None;
+    let mut beyond = T::zero();
     let lambda2 = options.damping * options.damping;
     let (converged, residual, jacobian) = loop {
         let (pose, full) = L::pose_and_jacobian(&q, params);
@@ -354,12 +357,17 @@ where
         if relative_size(e.as_slice(), size.as_slice()) <= options.tolerance {
             break (true, residual, jac);
         }
-        let bound = *budget.get_or_insert_with(|| {
-            let way = nalgebra::try_convert::<T, f64>(residual / options.max_step).unwrap_or(0.0);
-            options.max_iterations + way.clamp(0.0, 1e6) as usize
+        let way = *way.get_or_insert_with(|| {
+            // Within 0 and a million steps; NaN is none.
+            let steps = larger(T::zero(), residual / options.max_step);
+            smaller(steps, nalgebra::convert::<f64, T>(1e6))
         });
-        if iterations >= bound {
-            break (false, residual, jac);
+        if iterations >= options.max_iterations {
+            // `beyond` whole steps are `floor(way)` once `beyond + 1 > way`.
+            if beyond + T::one() > way {
+                break (false, residual, jac);
+            }
+            beyond += T::one();
         }
         let jjt = jac * jac.transpose() + SMatrix::<T, K, K>::identity() * lambda2;
         let mut step = jac.transpose() * Qr::new(jjt).solve(&e);
