@@ -18,6 +18,7 @@
 //! ```
 
 pub(crate) mod ast;
+pub(crate) mod description;
 mod expr;
 mod parse;
 pub(crate) mod urdf;

@@ -13,7 +13,7 @@ use syn::{Attribute, Ident, LitStr, Result, Token, Visibility, braced, parenthes
 use super::ast::{
     AxisSpec, ConstExpr, FramePart, JointDecl, JointKind, LegDecl, Modifier, Space, Stmt,
 };
-use super::urdf;
+use super::{description, urdf};
 
 impl Parse for LegDecl {
     fn parse(input: ParseStream) -> Result<Self> {
@@ -55,7 +55,7 @@ impl Parse for LegDecl {
         // A leg read from a file: its statements written from the file. The
         // file is tracked even when it has an error, so that the build
         // reruns once it is fixed.
-        let source_file = source.as_ref().map(urdf::file_of);
+        let source_file = source.as_ref().map(|s| description::file_of(&s.path));
         if let Some(source) = &source {
             body = match parse_active
                 .parse2(body)

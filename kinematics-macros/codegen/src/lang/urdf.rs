@@ -4,12 +4,14 @@
 //! rest of the pipeline sees a leg as if it had been typed. Every token
 //! written carries the span of the path literal, where any error points.
 
-use std::path::PathBuf;
-
-use proc_macro2::{Delimiter, Group, Ident, Literal, Punct, Spacing, Span, TokenStream, TokenTree};
+use proc_macro2::{Delimiter, Ident, Span, TokenStream, TokenTree};
 use syn::LitStr;
 
 use super::ast::Space;
+use super::description::{
+    group, identifier, list, number, number_tokens, numbers, numbers_of, parse_xml, place, punct,
+    read_text, word,
+};
 
 /// Where the leg comes from: `from urdf("path", base = "…", tip = "…")`.
 pub(crate) struct UrdfSource {
@@ -45,18 +47,8 @@ pub(crate) fn read(
 ) -> syn::Result<TokenStream> {
     let at = source.path.span();
     let relative = source.path.value();
-    let file = file_of(source);
-    let text = std::fs::read_to_string(&file).map_err(|e| {
-        syn::Error::new(
-            at,
-            format!(
-                "cannot read `{}` (relative to the crate's manifest directory): {e}",
-                file.display()
-            ),
-        )
-    })?;
-    let doc = roxmltree::Document::parse(&text)
-        .map_err(|e| syn::Error::new(at, format!("`{relative}` is not well-formed XML: {e}")))?;
+    let text = read_text(&source.path)?;
+    let doc = parse_xml(&text, &source.path)?;
     let chain = chain(
         &doc,
         &relative,
@@ -86,36 +78,6 @@ pub(crate) fn read(
         }
     }
     Ok(statements)
-}
-
-/// The file `source` names, relative to the crate's manifest directory, and
-/// absolute where it exists.
-pub(crate) fn file_of(source: &UrdfSource) -> PathBuf {
-    let dir = std::env::var_os("CARGO_MANIFEST_DIR").map_or_else(PathBuf::new, PathBuf::from);
-    let file = dir.join(source.path.value());
-    std::fs::canonicalize(&file).unwrap_or(file)
-}
-
-/// `a`, `b` and `c`.
-fn list(names: &[String]) -> String {
-    if names.is_empty() {
-        return "none".to_owned();
-    }
-    names
-        .iter()
-        .map(|n| format!("`{n}`"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-/// `file:line: <tag name="…">`, for an error about `node`.
-fn place(doc: &roxmltree::Document<'_>, node: roxmltree::Node<'_, '_>, file: &str) -> String {
-    let pos = doc.text_pos_at(node.range().start);
-    let name = node
-        .attribute("name")
-        .map(|n| format!(" name=\"{n}\""))
-        .unwrap_or_default();
-    format!("{file}:{}: <{}{name}>", pos.row, node.tag_name().name())
 }
 
 /// The joints from `base` to `tip`, base first.
@@ -207,40 +169,6 @@ fn link_of<'a>(joint: roxmltree::Node<'a, '_>, end: &str) -> Option<&'a str> {
         .and_then(|n| n.attribute("link"))
 }
 
-/// The `N` numbers of an attribute such as `xyz="0 0 0.1"`, if present.
-fn numbers_of<const N: usize>(
-    doc: &roxmltree::Document<'_>,
-    node: roxmltree::Node<'_, '_>,
-    attribute: &str,
-    file: &str,
-    at: Span,
-) -> syn::Result<Option<[f64; N]>> {
-    let Some(text) = node.attribute(attribute) else {
-        return Ok(None);
-    };
-    let values: Vec<f64> = text
-        .split_whitespace()
-        .map_while(|w| w.parse().ok())
-        .filter(|v: &f64| v.is_finite())
-        .collect();
-    let wanted = if N == 1 {
-        "a finite number".to_owned()
-    } else {
-        format!("{N} finite numbers")
-    };
-    <[f64; N]>::try_from(values.as_slice())
-        .map(Some)
-        .map_err(|_| {
-            syn::Error::new(
-                at,
-                format!(
-                    "{}: {attribute}=\"{text}\" is not {wanted}",
-                    place(doc, node, file)
-                ),
-            )
-        })
-}
-
 /// Three numbers of the child element `node` (an `<origin>` or `<axis>`),
 /// or `default` where it or the attribute is absent.
 fn triple(
@@ -255,17 +183,6 @@ fn triple(
         return Ok(default);
     };
     Ok(numbers_of::<3>(doc, node, attribute, file, at)?.unwrap_or(default))
-}
-
-/// One number attribute of `node`, if present.
-fn number(
-    doc: &roxmltree::Document<'_>,
-    node: roxmltree::Node<'_, '_>,
-    attribute: &str,
-    file: &str,
-    at: Span,
-) -> syn::Result<Option<f64>> {
-    Ok(numbers_of::<1>(doc, node, attribute, file, at)?.map(|[v]| v))
 }
 
 /// A `<joint>` element, checked.
@@ -399,21 +316,16 @@ fn write_joint(
         Kind::Revolute => ("revolute", "about"),
         Kind::Prismatic => ("prismatic", "along"),
     };
-    // A joint's name becomes the leg's name for it: a Rust identifier, not
-    // a keyword and not raw (`r#…`).
-    let name = syn::parse_str::<Ident>(&joint.name)
-        .ok()
-        .filter(|name| *name == joint.name && !joint.name.starts_with("r#"))
-        .ok_or_else(|| {
-            syn::Error::new(
-                at,
-                format!(
-                    "`{file}`: joint `{}` is not named as a Rust identifier is (letters, digits and `_`, not a keyword); rename it in the file",
-                    joint.name
-                ),
-            )
-        })?;
-    let name = Ident::new(&name.to_string(), at);
+    // A joint's name becomes the leg's name for it.
+    let name = identifier(&joint.name, at).ok_or_else(|| {
+        syn::Error::new(
+            at,
+            format!(
+                "`{file}`: joint `{}` is not named as a Rust identifier is (letters, digits and `_`, not a keyword); rename it in the file",
+                joint.name
+            ),
+        )
+    })?;
     out.extend([
         word(keyword, at),
         TokenTree::Ident(name),
@@ -437,47 +349,4 @@ fn write_joint(
     }
     out.extend([punct(';', at)]);
     Ok(())
-}
-
-/// A word at `at`.
-fn word(text: &str, at: Span) -> TokenTree {
-    TokenTree::Ident(Ident::new(text, at))
-}
-
-/// A punctuation character at `at`.
-fn punct(c: char, at: Span) -> TokenTree {
-    let mut p = Punct::new(c, Spacing::Alone);
-    p.set_span(at);
-    TokenTree::Punct(p)
-}
-
-/// `stream` in delimiters, at `at`.
-fn group(delimiter: Delimiter, stream: TokenStream, at: Span) -> TokenTree {
-    let mut g = Group::new(delimiter, stream);
-    g.set_span(at);
-    TokenTree::Group(g)
-}
-
-/// A number as tokens: a literal, negated when negative.
-fn number_tokens(v: f64, at: Span) -> Vec<TokenTree> {
-    let mut lit = Literal::f64_unsuffixed(v.abs());
-    lit.set_span(at);
-    let lit = TokenTree::Literal(lit);
-    if v.is_sign_negative() && v != 0.0 {
-        vec![punct('-', at), lit]
-    } else {
-        vec![lit]
-    }
-}
-
-/// `(a, b, …)`.
-fn numbers(values: &[f64], at: Span) -> TokenTree {
-    let mut stream = TokenStream::new();
-    for (i, v) in values.iter().enumerate() {
-        if i > 0 {
-            stream.extend([punct(',', at)]);
-        }
-        stream.extend(number_tokens(*v, at));
-    }
-    group(Delimiter::Parenthesis, stream, at)
 }
