@@ -1,8 +1,9 @@
 //! The mechanism declaration and its checks.
 
 use syn::parse::{Parse, ParseStream};
-use syn::{Attribute, Ident, Path, Result, Token, Visibility, braced};
+use syn::{Attribute, Ident, LitStr, Path, Result, Token, Visibility, braced, parenthesized};
 
+use crate::lang::mjcf::MjcfSource;
 use crate::model::{Errors, Space, attributes};
 
 pub(crate) struct MechanismDecl {
@@ -23,6 +24,9 @@ pub(crate) struct MechanismDecl {
     pub(crate) task_kw: Ident,
     pub(crate) task: Vec<Ident>,
     pub(crate) krate: Path,
+    /// `from mjcf(…)`: the file the legs and the closure are read from
+    /// (the declaration then holds only its task).
+    pub(crate) source: Option<MjcfSource>,
 }
 
 /// The head of a declaration, up to the mechanism's name: what an error
@@ -79,8 +83,42 @@ impl Parse for MechanismDecl {
         };
         expect_word(input, "mechanism", "expected `mechanism` after the space")?;
         let name: Ident = input.parse()?;
+        let source = if input.peek(syn::token::Brace) {
+            None
+        } else {
+            Some(parse_source(input)?)
+        };
         let content;
         braced!(content in input);
+        if let Some(source) = source {
+            let task_kw = expect_word(
+                &content,
+                "task",
+                "expected `task: x, y, z;` (the rows the controller commands): a mechanism read from a file takes its legs and closure from it",
+            )?;
+            content.parse::<Token![:]>()?;
+            let task = rows(&content)?;
+            if !content.is_empty() {
+                return Err(content.error("expected the end of the mechanism after `task: …;`"));
+            }
+            let mut errors = Errors::default();
+            let (attrs, krate) = attributes(attrs, "a mechanism", &mut errors);
+            errors.finish()?;
+            return Ok(MechanismDecl {
+                attrs,
+                vis,
+                space,
+                name,
+                legs_kw: Ident::new("legs", source.path.span()),
+                legs: Vec::new(),
+                modes: Vec::new(),
+                closure: None,
+                task_kw,
+                task,
+                krate,
+                source: Some(source),
+            });
+        }
         let legs_kw = expect_word(&content, "legs", "expected `legs: LegA, LegB, …;`")?;
         content.parse::<Token![:]>()?;
         let mut legs = Vec::new();
@@ -139,8 +177,63 @@ impl Parse for MechanismDecl {
             task_kw,
             task,
             krate,
+            source: None,
         })
     }
+}
+
+/// `from mjcf("path", base = "body", platform = "body")`, both optional.
+fn parse_source(input: ParseStream) -> Result<MjcfSource> {
+    let from: Ident = input.parse()?;
+    if from != "from" {
+        return Err(syn::Error::new_spanned(
+            &from,
+            "expected `{ … }` or `from mjcf(\"file\") { task: …; }` after the mechanism's name",
+        ));
+    }
+    let format: Ident = input.parse()?;
+    if format != "mjcf" {
+        return Err(syn::Error::new_spanned(
+            &format,
+            format!("unknown description format `{format}`: a mechanism is read `from mjcf(…)`"),
+        ));
+    }
+    let content;
+    parenthesized!(content in input);
+    let path: LitStr = content.parse()?;
+    let (mut base, mut platform) = (None, None);
+    while !content.is_empty() {
+        content.parse::<Token![,]>()?;
+        if content.is_empty() {
+            break;
+        }
+        let key: Ident = content.parse()?;
+        content.parse::<Token![=]>()?;
+        let value: LitStr = content.parse()?;
+        let slot = match key.to_string().as_str() {
+            "base" => &mut base,
+            "platform" => &mut platform,
+            _ => {
+                return Err(syn::Error::new_spanned(
+                    &key,
+                    format!(
+                        "unknown argument `{key}`: expected `base = \"body\"` or `platform = \"body\"`"
+                    ),
+                ));
+            }
+        };
+        if slot.replace(value).is_some() {
+            return Err(syn::Error::new_spanned(
+                &key,
+                format!("`{key}` is given twice"),
+            ));
+        }
+    }
+    Ok(MjcfSource {
+        path,
+        base,
+        platform,
+    })
 }
 
 /// The rows a declaration names, resolved: the closure rows as indices
