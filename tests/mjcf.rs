@@ -4,14 +4,22 @@
 //! the constraints, the active joints from the `<actuator>`s. Each is
 //! checked against the same robot written in the leg language.
 
+#[path = "../examples/five_bar/mechanism.rs"]
+#[allow(dead_code)]
+mod five_bar;
 #[path = "../examples/stewart/mechanism.rs"]
 #[allow(dead_code)]
 mod stewart;
+#[path = "../examples/three_rpr/legs.rs"]
+#[allow(dead_code)]
+mod three_rpr;
 
 mod common;
 use common::Rng;
 use kinematics::prelude::*;
-use kinematics::{DifferentialOptions, FkOptions, FkStatus, IkOptions, IkStatus, SpatialPose};
+use kinematics::{
+    DifferentialOptions, FkOptions, FkStatus, IkOptions, IkStatus, PlanarPose, SpatialPose,
+};
 use nalgebra::{SVector, Vector3};
 
 kinematics::mechanism! {
@@ -24,6 +32,26 @@ kinematics::mechanism! {
     }
 }
 
+kinematics::mechanism! {
+    /// The 3-RPR of `examples/three_rpr` (`tests/fixtures/robots/three_rpr.xml`):
+    /// two legs end in connect constraints, the third carries its last
+    /// hinge and is welded to the platform, so the loops close on the
+    /// platform's whole pose.
+    pub planar mechanism ThreeRprFile from mjcf("tests/fixtures/robots/three_rpr.xml") {
+        task: x, y, phi;
+    }
+}
+
+kinematics::mechanism! {
+    /// The five-bar of `examples/five_bar` (`tests/fixtures/robots/five_bar.xml`):
+    /// one connect constraint joins the forearms' ends, so the loop closes on
+    /// that point's position; the platform is the right forearm, whose leg
+    /// comes first.
+    pub planar mechanism FiveBarFile from mjcf("tests/fixtures/robots/five_bar.xml") {
+        task: x, y;
+    }
+}
+
 /// The larger of the largest difference of `a` and `b` and of `a`'s
 /// largest entry, for relative comparisons.
 fn relative(a: &[f64], b: &[f64]) -> f64 {
@@ -32,6 +60,22 @@ fn relative(a: &[f64], b: &[f64]) -> f64 {
         .zip(b)
         .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
         / scale
+}
+
+/// The bounds every mechanism read from a file meets against the written
+/// one. Inverse kinematics is in closed form and `J_c` one solve, so the
+/// actuators and `J_c` differ by the rounding of the file's numbers (its
+/// decimal angles, the poses composed from them) as the loop's conditioning
+/// carries it: 1e-14. `J̇_c` is a second derivative through two solves, and
+/// forward kinematics stops when its correction is within 2e-14 of the
+/// pose's size (docs/math.md, "When Newton stops"): 5e-14.
+fn within(actuators: f64, pose: f64, jacobian: f64, jacobian_dot: f64) {
+    eprintln!("actuators {actuators:e}, pose {pose:e}, J_c {jacobian:e}, J̇_c {jacobian_dot:e}");
+    assert!(actuators < 1e-14 && jacobian < 1e-14, "actuators or J_c");
+    assert!(
+        pose < 5e-14 && jacobian_dot < 5e-14,
+        "forward kinematics or J̇_c"
+    );
 }
 
 #[test]
@@ -92,6 +136,142 @@ fn the_stewart_platform_from_its_file_is_the_written_one() {
             file_d.jacobian_dot.as_slice(),
         ));
     }
-    eprintln!("actuators {actuators:e}, pose {pose:e}, J_c {jacobian:e}, J̇_c {jacobian_dot:e}");
-    assert!(actuators < 1e-14 && pose < 1e-14 && jacobian < 1e-14 && jacobian_dot < 1e-14);
+    within(actuators, pose, jacobian, jacobian_dot);
+}
+
+#[test]
+fn the_three_rpr_from_its_file_is_the_written_one() {
+    let params = three_rpr::general_params();
+    let mut rng = Rng::new(1703);
+    let (mut actuators, mut pose, mut jacobian, mut jacobian_dot) =
+        (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for _ in 0..100 {
+        let target = PlanarPose::new(
+            1.5 + rng.uniform(-0.2, 0.2),
+            1.2 + rng.uniform(-0.2, 0.2),
+            0.3 + rng.uniform(-0.2, 0.2),
+        );
+        let options = IkOptions::default();
+        let ik = three_rpr::ThreeRpr::inverse_kinematics(
+            &target,
+            &three_rpr::general_seed(),
+            &params,
+            &options,
+        )
+        .expect("finite");
+        let file_ik = ThreeRprFile::inverse_kinematics(
+            &target,
+            &ThreeRprFile::home(),
+            &Default::default(),
+            &options,
+        )
+        .expect("finite");
+        assert_eq!(ik.status, IkStatus::Converged);
+        assert_eq!(file_ik.status, IkStatus::Converged, "{target:?}");
+        let q_a = three_rpr::ThreeRpr::active(&ik.q_c);
+        actuators = actuators.max(relative(
+            q_a.as_slice(),
+            ThreeRprFile::active(&file_ik.q_c).as_slice(),
+        ));
+        let guess = PlanarPose::new(target.x + 0.01, target.y - 0.01, target.phi + 0.01);
+        let fk = ThreeRprFile::forward_kinematics_from_pose(
+            &q_a,
+            &guess,
+            &Default::default(),
+            &FkOptions::default(),
+        )
+        .expect("finite");
+        assert_eq!(fk.status, FkStatus::Converged);
+        pose = pose.max(ThreeRprFile::pose_error(&fk.pose, &target).amax());
+        let rates = SVector::<f64, 3>::from_fn(|_, _| rng.uniform(-0.1, 0.1));
+        let options = DifferentialOptions::default();
+        let d = three_rpr::ThreeRpr::differential(&ik.q_c, Some(&rates), &params, &options)
+            .expect("regular");
+        let file_d =
+            ThreeRprFile::differential(&file_ik.q_c, Some(&rates), &Default::default(), &options)
+                .expect("regular");
+        jacobian = jacobian.max(relative(d.jacobian.as_slice(), file_d.jacobian.as_slice()));
+        jacobian_dot = jacobian_dot.max(relative(
+            d.jacobian_dot.as_slice(),
+            file_d.jacobian_dot.as_slice(),
+        ));
+    }
+    within(actuators, pose, jacobian, jacobian_dot);
+}
+
+/// The angles the file draws the five-bar's shoulders at (its hinges'
+/// zero), left and right.
+const FIVE_BAR_SHOULDERS: [f64; 2] = [2.164046368755176, 0.977546284834617];
+
+#[test]
+fn the_five_bar_from_its_file_is_the_written_one() {
+    use core::f64::consts::TAU;
+    let params = five_bar::params();
+    // The file's legs: the right arm (the platform's), then the left.
+    assert_eq!(FiveBarFileRightFore::JOINTS[0].name, "right_shoulder");
+    assert_eq!(FiveBarFileLeftFore::JOINTS[0].name, "left_shoulder");
+    let swap = |v: &SVector<f64, 2>| SVector::<f64, 2>::new(v[1], v[0]);
+    let mut rng = Rng::new(1704);
+    let (mut actuators, mut pose, mut jacobian, mut jacobian_dot) =
+        (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for _ in 0..100 {
+        let target = five_bar::pose([rng.uniform(0.0, 1.0), rng.uniform(0.0, 1.0)]);
+        let options = IkOptions::default();
+        let ik =
+            five_bar::FiveBar::inverse_kinematics(&target, &five_bar::seed(), &params, &options)
+                .expect("finite");
+        let file_ik = FiveBarFile::inverse_kinematics(
+            &target,
+            &FiveBarFile::home(),
+            &Default::default(),
+            &options,
+        )
+        .expect("finite");
+        assert_eq!(ik.status, IkStatus::Converged);
+        assert_eq!(file_ik.status, IkStatus::Converged, "{target:?}");
+        // The file's shoulder angles are from where it draws them.
+        let q_a = five_bar::FiveBar::active(&ik.q_c);
+        let file_q_a = swap(&FiveBarFile::active(&file_ik.q_c));
+        for i in 0..2 {
+            let turn = q_a[i] - (file_q_a[i] + FIVE_BAR_SHOULDERS[i]);
+            actuators = actuators.max((turn - TAU * (turn / TAU).round()).abs());
+        }
+        let guess = PlanarPose::new(target.x + 0.01, target.y - 0.01, 0.0);
+        let fk = FiveBarFile::forward_kinematics_from_pose(
+            &swap(&file_q_a),
+            &guess,
+            &Default::default(),
+            &FkOptions::default(),
+        )
+        .expect("finite");
+        assert_eq!(fk.status, FkStatus::Converged);
+        pose = pose.max(
+            (fk.pose.x - target.x)
+                .abs()
+                .max((fk.pose.y - target.y).abs()),
+        );
+        let rates = SVector::<f64, 2>::from_fn(|_, _| rng.uniform(-0.1, 0.1));
+        let options = DifferentialOptions::default();
+        let d = five_bar::FiveBar::differential(&ik.q_c, Some(&rates), &params, &options)
+            .expect("regular");
+        let file_d = FiveBarFile::differential(
+            &file_ik.q_c,
+            Some(&swap(&rates)),
+            &Default::default(),
+            &options,
+        )
+        .expect("regular");
+        let columns_swapped = |m: &nalgebra::SMatrix<f64, 2, 2>| {
+            nalgebra::SMatrix::<f64, 2, 2>::from_columns(&[m.column(1), m.column(0)])
+        };
+        jacobian = jacobian.max(relative(
+            d.jacobian.as_slice(),
+            columns_swapped(&file_d.jacobian).as_slice(),
+        ));
+        jacobian_dot = jacobian_dot.max(relative(
+            d.jacobian_dot.as_slice(),
+            columns_swapped(&file_d.jacobian_dot).as_slice(),
+        ));
+    }
+    within(actuators, pose, jacobian, jacobian_dot);
 }
