@@ -532,25 +532,27 @@ impl<'a, 'i> Reader<'a, 'i> {
         Ok(())
     }
 
-    /// The body named `name`, or an error at `node` listing the bodies.
+    /// The body named `name`, or an error listing the bodies: at `node`,
+    /// the element that names it, or (`None`) at the declaration's.
     fn body_named(
         &self,
         bodies: &[Body<'_, '_>],
         name: &str,
-        node: Node<'_, '_>,
+        node: Option<Node<'_, '_>>,
         role: &str,
     ) -> syn::Result<usize> {
         bodies
             .iter()
             .position(|b| b.name == Some(name))
             .ok_or_else(|| {
-                self.fail(
-                    node,
-                    format!(
-                        "no body is named `{name}` (the {role}); the bodies are {}",
-                        body_list(bodies)
-                    ),
-                )
+                let what = format!(
+                    "no body is named `{name}` (the {role}); the bodies are {}",
+                    body_list(bodies)
+                );
+                match node {
+                    Some(node) => self.fail(node, what),
+                    None => syn::Error::new(self.at, format!("in `{}`, {what}", self.file)),
+                }
             })
     }
 
@@ -590,7 +592,7 @@ impl<'a, 'i> Reader<'a, 'i> {
                     return Err(self.fail(
                         node,
                         format!(
-                            "an <{tag}> equality couples {tag}s, which a mechanism's loops do not: its loops are <connect> and <weld> constraints between bodies"
+                            "a <{tag}> equality couples {tag}s, which a mechanism's loops do not: its loops are <connect> and <weld> constraints between bodies"
                         ),
                     ));
                 }
@@ -610,9 +612,9 @@ impl<'a, 'i> Reader<'a, 'i> {
                 let Some(body1) = node.attribute("body1") else {
                     return Err(self.fail(node, "it names no body1 (or site1 and site2)"));
                 };
-                let a = self.body_named(bodies, body1, node, "body1")?;
+                let a = self.body_named(bodies, body1, Some(node), "body1")?;
                 let b = match node.attribute("body2") {
-                    Some(name) => self.body_named(bodies, name, node, "body2")?,
+                    Some(name) => self.body_named(bodies, name, Some(node), "body2")?,
                     None => 0,
                 };
                 // Where the file places the two bodies: `b` in `a`'s frame.
@@ -807,9 +809,8 @@ impl<'a, 'i> Model<'_, 'a, 'i> {
         actuated: &[(&str, Node<'_, '_>)],
     ) -> syn::Result<MjcfMechanism> {
         let reader = self.reader;
-        let root = reader.doc.root_element();
         let base = match &source.base {
-            Some(name) => reader.body_named(self.bodies, &name.value(), root, "base")?,
+            Some(name) => reader.body_named(self.bodies, &name.value(), None, "base")?,
             None => 0,
         };
         let platform = self.platform(source)?;
@@ -961,8 +962,7 @@ impl<'a, 'i> Model<'_, 'a, 'i> {
     fn platform(&self, source: &MjcfSource) -> syn::Result<usize> {
         let reader = self.reader;
         if let Some(name) = &source.platform {
-            let root = reader.doc.root_element();
-            let platform = reader.body_named(self.bodies, &name.value(), root, "platform")?;
+            let platform = reader.body_named(self.bodies, &name.value(), None, "platform")?;
             if let Some(l) = self
                 .loops
                 .iter()

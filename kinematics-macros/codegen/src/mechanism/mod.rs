@@ -38,7 +38,7 @@ pub(crate) fn expand(input: TokenStream) -> TokenStream {
     };
     // A mechanism read from a file: its legs first, and the build reruns
     // when the file changes.
-    let mut legs = TokenStream::new();
+    let (mut legs, mut at_home) = (TokenStream::new(), TokenStream::new());
     if let Some(source) = &decl.source {
         let file = description::file_of(&source.path);
         if let Some(file) = file.to_str().filter(|_| file.is_file()) {
@@ -48,9 +48,9 @@ pub(crate) fn expand(input: TokenStream) -> TokenStream {
         }
         match mjcf::read(source, &decl.name, decl.space) {
             Ok(read) => {
-                let at_home: Vec<f64> = read.legs.iter().flat_map(|l| l.home.clone()).collect();
+                let home_values: Vec<f64> = read.legs.iter().flat_map(|l| l.home.clone()).collect();
                 from_file(&mut decl, read, &mut legs);
-                legs.extend(home(&decl, &at_home));
+                at_home = home(&decl, &home_values);
             }
             Err(e) => {
                 let (errors, stub) = (e.into_compile_error(), stub());
@@ -61,7 +61,7 @@ pub(crate) fn expand(input: TokenStream) -> TokenStream {
     match parse::check(&decl) {
         Ok(rows) => {
             let items = emit::emit(&decl, &rows);
-            quote!(#legs #items)
+            quote!(#legs #items #at_home)
         }
         Err(e) => {
             let (errors, stub) = (e.into_compile_error(), stub());
