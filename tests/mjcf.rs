@@ -25,8 +25,10 @@ use nalgebra::{SVector, Vector3};
 kinematics::mechanism! {
     /// The Stewart platform of `examples/stewart`, as MuJoCo writes it
     /// (`tests/fixtures/robots/stewart.xml`): struts drawn turned towards
-    /// the platform at its home pose, connect constraints for the ball
-    /// joints, the platform on a free joint.
+    /// the platform at its home pose (hinge and slide reference values), the
+    /// platform on a free joint, and the struts' ends joined to it three
+    /// ways: connects between bodies, connects between sites, and ball
+    /// joints welded to it (with and without `relpose`).
     pub spatial mechanism StewartFile from mjcf("tests/fixtures/robots/stewart.xml") {
         task: x, y, z, rx, ry, rz;
     }
