@@ -89,6 +89,49 @@
 //! a `floating` or `planar` joint on the chain. Each error points at the
 //! path and names the file, the element and its line.
 //!
+//! ## A mechanism from an MJCF file
+//!
+//! ```ignore
+//! kinematics::mechanism! {
+//!     pub spatial mechanism Stewart from mjcf("robots/stewart.xml") {
+//!         task: x, y, z, rx, ry, rz;
+//!     }
+//! }
+//! ```
+//!
+//! reads a whole mechanism from a MuJoCo file, whose closed loops are
+//! `<equality>` constraints between bodies of its tree (docs/math.md, "A
+//! mechanism from a body tree and its constraints"):
+//!
+//! - the platform is the body every `<connect>` and `<weld>` involves (or
+//!   `platform = "body"`), the legs are the tree's paths from the world (or
+//!   `base = "body"`) to the bodies constrained to it, and to the platform
+//!   itself when it hangs from the base by joints rather than floats on a
+//!   free joint;
+//! - each leg is declared as `leg!` would declare it, named after its last
+//!   body (`StewartPiston0` for the body `piston0`), with its joints' names:
+//!   hinges are `revolute`, slides `prismatic`, a `ball` three revolute
+//!   joints `name_x`, `name_y`, `name_z`; a joint's `range` is its
+//!   `limits(…)`, its `ref` the value at which the body is where the file
+//!   draws it; `<default>` classes, `childclass`, `<frame>`s, sites, every
+//!   orientation attribute and `<compiler angle eulerseq autolimits>` are
+//!   read;
+//! - the loops close on the whole pose, each `connect` adding a spherical
+//!   joint (`name_x`, `name_y`, `name_z`, after the constraint's name, else
+//!   `connect`), unless every constraint is a `connect` at one point of the
+//!   platform: then on that point's position (a five-bar's `x, y`);
+//! - the joints an `<actuator>` drives are active, every other passive;
+//! - `Stewart::HOME` and `Stewart::home()` are the joints where the file
+//!   draws the mechanism (MuJoCo's `qpos0`), a seed for inverse kinematics;
+//!   the parameters are none (`StewartParams::default()`).
+//!
+//! The body holds only the task rows. Each error points at the path and
+//! names the file, the element and its line: a missing body, a constrained
+//! body not below the base, loops that do not close on one body (or no
+//! loop), a free joint on a leg, a joint on two legs, a chain declared
+//! `planar` that leaves the plane, an actuator that drives a tendon or no
+//! joint of a leg, a joint coupling, `<include>`.
+//!
 //! # What a declaration expands to
 //!
 //! For `pub planar leg Rpr { … }` with `n` joints and `m` task rows (3

@@ -2,9 +2,11 @@
 //! `proc_macro2` tokens, so that it can be tested, fuzzed and benchmarked
 //! outside a compiler. The `kinematics-macros` crate is only its door.
 //!
-//! One module per layer: `lang` reads the leg language, `model` checks it,
-//! `kin` builds the kinematics on the expression graph of `expr`, and `emit`
-//! writes Rust; `expand` is the pipeline, `mechanism` the assembly macro.
+//! One module per layer: `lang` reads the leg language (and the robot
+//! description files, URDF and MJCF, which it writes out in that language),
+//! `model` checks it, `kin` builds the kinematics on the expression graph of
+//! `expr`, and `emit` writes Rust; `expand` is the pipeline, `mechanism` the
+//! assembly macro.
 
 #![forbid(unsafe_code)]
 #![cfg_attr(

@@ -16,7 +16,8 @@
 //!   revolute joints about `x`, `y`, `z`; planar, one about `z`), which is
 //!   the rotation the constraint leaves free.
 //!
-//! The active joints are those an `<actuator>` drives. Every token written
+//! The active joints are those an `<actuator>` drives (docs/math.md, "A
+//! mechanism from a body tree and its constraints"). Every token written
 //! carries the span of the path literal, where any error points.
 
 use std::collections::HashMap;
