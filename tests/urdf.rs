@@ -1,7 +1,8 @@
 //! Legs read from URDF files (`leg! { … from urdf(…) }`): the chain from
 //! the base link to the tip link, every `<origin>` folded into constants,
 //! the joints' axes and limits as the file gives them. Checked against the
-//! `k` crate reading the same file with its own parser (urdf-rs).
+//! `k` crate reading the same file with its own parser (urdf-rs), and
+//! against the same legs written out.
 
 use kinematics::{JointKind, Leg};
 use nalgebra::SVector;
@@ -107,6 +108,50 @@ fn the_joints_take_their_names_kinds_and_limits_from_the_file() {
         arm.iter().map(|j| j.active).collect::<Vec<_>>(),
         [true, true, true, false, false]
     );
+}
+
+kinematics::leg! {
+    /// The UR5 of `tests/fixtures/robots/ur5.urdf` written out as one types
+    /// it from the file: each joint's origin a frame (translations alone
+    /// where the origin does not turn), each axis named.
+    pub spatial leg Ur5Written {
+        frame(xyz = (0.1, -0.2, 0.05), rpy = (0.1, -0.2, 0.3));
+        translate(0.0, 0.0, 0.089159);
+        revolute shoulder_pan_joint about z, active, limits(-6.2831853, 6.2831853);
+        frame(xyz = (0.0, 0.13585, 0.0), rpy = (0.0, 1.570796325, 0.0));
+        revolute shoulder_lift_joint about y, active, limits(-6.2831853, 6.2831853);
+        translate(0.0, -0.1197, 0.425);
+        revolute elbow_joint about y, active, limits(-3.14159265, 3.14159265);
+        frame(xyz = (0.0, 0.0, 0.39225), rpy = (0.0, 1.570796325, 0.0));
+        revolute wrist_1_joint about y, active, limits(-6.2831853, 6.2831853);
+        translate(0.0, 0.093, 0.0);
+        revolute wrist_2_joint about z, active, limits(-6.2831853, 6.2831853);
+        translate(0.0, 0.0, 0.09465);
+        revolute wrist_3_joint about y, active;
+        frame(xyz = (0.0, 0.0823, 0.0), rpy = (0.0, 0.0, 1.570796325));
+    }
+}
+
+#[test]
+fn the_urdf_arm_is_the_arm_written_out() {
+    let mut rng = Rng::new(1705);
+    let (mut pose, mut jacobian, mut jacobian_dot) = (0.0f64, 0.0f64, 0.0f64);
+    for _ in 0..200 {
+        let q = SVector::<f64, 6>::from_fn(|_, _| rng.uniform(-3.0, 3.0));
+        let q_dot = SVector::<f64, 6>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        let (read, written) = (
+            Ur5::kinematics(&q, &q_dot, &()),
+            Ur5Written::kinematics(&q, &q_dot, &()),
+        );
+        pose = pose
+            .max((read.pose.position - written.pose.position).amax())
+            .max((read.pose.rotation.matrix() - written.pose.rotation.matrix()).amax());
+        jacobian = jacobian.max((read.jacobian - written.jacobian).amax());
+        jacobian_dot = jacobian_dot.max((read.jacobian_dot - written.jacobian_dot).amax());
+    }
+    eprintln!("pose {pose:e}, J {jacobian:e}, J̇ {jacobian_dot:e}");
+    assert!(pose < 1e-14 && jacobian < 1e-14 && jacobian_dot < 1e-14);
+    assert_eq!(Ur5::JOINTS, Ur5Written::JOINTS);
 }
 
 kinematics::leg! {
