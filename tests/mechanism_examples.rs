@@ -1,4 +1,5 @@
-//! The mechanisms of the examples (3-RRR, five-bar, Delta, Stewart-Gough),
+//! The mechanisms of the examples (3-RRR, five-bar, Delta, Stewart-Gough,
+//! and the Stewart-Gough platform read from its MJCF file),
 //! each through the same checks: IK → FK round trip, `J_c` against finite
 //! differences of the FK solve, `J̇_c` against finite differences of `J_c`,
 //! finite singularity margins, the legs' closed forms against their
@@ -10,6 +11,9 @@ mod common;
 mod delta;
 #[path = "../examples/five_bar/mechanism.rs"]
 mod five_bar;
+#[path = "../examples/robot_files/mechanism.rs"]
+#[allow(dead_code)]
+mod robot_files;
 #[path = "../examples/stewart/mechanism.rs"]
 mod stewart;
 #[path = "../examples/three_rrr/mechanism.rs"]
@@ -253,4 +257,18 @@ fn stewart() {
     };
     let p32 = StewartParams(leg(p.0), leg(p.1), leg(p.2), leg(p.3), leg(p.4), leg(p.5));
     check::<Stewart, _, _, _, _, _, _, _>(64, 10_000, pose, &seed(), &p, &p32);
+}
+
+#[test]
+fn stewart_from_its_file() {
+    use robot_files::StewartFromFile;
+    let home = StewartFromFile::home();
+    check::<StewartFromFile, _, _, _, _, _, _, _>(
+        65,
+        10_000,
+        stewart::pose,
+        &home,
+        &Default::default(),
+        &Default::default(),
+    );
 }

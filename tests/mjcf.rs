@@ -7,6 +7,9 @@
 #[path = "../examples/five_bar/mechanism.rs"]
 #[allow(dead_code)]
 mod five_bar;
+#[path = "../examples/robot_files/mechanism.rs"]
+#[allow(dead_code)]
+mod robot_files;
 #[path = "../examples/stewart/mechanism.rs"]
 #[allow(dead_code)]
 mod stewart;
@@ -21,35 +24,24 @@ use kinematics::{
     DifferentialOptions, FkOptions, FkStatus, IkOptions, IkStatus, PlanarPose, SpatialPose,
 };
 use nalgebra::{SVector, Vector3};
+use robot_files::StewartFromFile;
 
 kinematics::mechanism! {
-    /// The Stewart platform of `examples/stewart`, as MuJoCo writes it
-    /// (`tests/fixtures/robots/stewart.xml`): struts drawn turned towards
-    /// the platform at its home pose (hinge and slide reference values), the
-    /// platform on a free joint, and the struts' ends joined to it three
-    /// ways: connects between bodies, connects between sites, and ball
-    /// joints welded to it (with and without `relpose`).
-    pub spatial mechanism StewartFile from mjcf("tests/fixtures/robots/stewart.xml") {
-        task: x, y, z, rx, ry, rz;
-    }
-}
-
-kinematics::mechanism! {
-    /// The 3-RPR of `examples/three_rpr` (`tests/fixtures/robots/three_rpr.xml`):
+    /// The 3-RPR of `examples/three_rpr` (`examples/robots/three_rpr.xml`):
     /// two legs end in connect constraints, the third carries its last
     /// hinge and is welded to the platform, so the loops close on the
     /// platform's whole pose.
-    pub planar mechanism ThreeRprFile from mjcf("tests/fixtures/robots/three_rpr.xml") {
+    pub planar mechanism ThreeRprFile from mjcf("examples/robots/three_rpr.xml") {
         task: x, y, phi;
     }
 }
 
 kinematics::mechanism! {
-    /// The five-bar of `examples/five_bar` (`tests/fixtures/robots/five_bar.xml`):
+    /// The five-bar of `examples/five_bar` (`examples/robots/five_bar.xml`):
     /// one connect constraint joins the forearms' ends, so the loop closes on
     /// that point's position; the platform is the right forearm, whose leg
     /// comes first.
-    pub planar mechanism FiveBarFile from mjcf("tests/fixtures/robots/five_bar.xml") {
+    pub planar mechanism FiveBarFile from mjcf("examples/robots/five_bar.xml") {
         task: x, y;
     }
 }
@@ -88,7 +80,7 @@ fn the_stewart_platform_from_its_file_is_the_written_one() {
         (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     // The file's joints at its home pose: every hinge and slide at its
     // reference value, every ball joint at zero.
-    let file_seed = StewartFile::home();
+    let file_seed = StewartFromFile::home();
     for _ in 0..100 {
         let target = stewart::pose(core::array::from_fn(|_| rng.uniform(0.0, 1.0)));
         let ik = stewart::Stewart::inverse_kinematics(
@@ -98,7 +90,7 @@ fn the_stewart_platform_from_its_file_is_the_written_one() {
             &IkOptions::default(),
         )
         .expect("finite");
-        let file_ik = StewartFile::inverse_kinematics(
+        let file_ik = StewartFromFile::inverse_kinematics(
             &target,
             &file_seed,
             &Default::default(),
@@ -108,7 +100,7 @@ fn the_stewart_platform_from_its_file_is_the_written_one() {
         assert_eq!(ik.status, IkStatus::Converged);
         assert_eq!(file_ik.status, IkStatus::Converged, "{target:?}");
         let q_a = stewart::Stewart::active(&ik.q_c);
-        let file_q_a = StewartFile::active(&file_ik.q_c);
+        let file_q_a = StewartFromFile::active(&file_ik.q_c);
         actuators = actuators.max(relative(q_a.as_slice(), file_q_a.as_slice()));
         // Forward kinematics from a guess off the pose, on the file's
         // mechanism: the target again.
@@ -116,7 +108,7 @@ fn the_stewart_platform_from_its_file_is_the_written_one() {
             target.position + Vector3::new(0.02, -0.01, 0.015),
             *target.rotation.matrix(),
         );
-        let fk = StewartFile::forward_kinematics_from_pose(
+        let fk = StewartFromFile::forward_kinematics_from_pose(
             &q_a,
             &guess,
             &Default::default(),
@@ -124,14 +116,18 @@ fn the_stewart_platform_from_its_file_is_the_written_one() {
         )
         .expect("finite");
         assert_eq!(fk.status, FkStatus::Converged);
-        pose = pose.max(StewartFile::pose_error(&fk.pose, &target).amax());
+        pose = pose.max(StewartFromFile::pose_error(&fk.pose, &target).amax());
         let rates = SVector::<f64, 6>::from_fn(|_, _| rng.uniform(-0.1, 0.1));
         let options = DifferentialOptions::default();
         let d = stewart::Stewart::differential(&ik.q_c, Some(&rates), &params, &options)
             .expect("regular");
-        let file_d =
-            StewartFile::differential(&file_ik.q_c, Some(&rates), &Default::default(), &options)
-                .expect("regular");
+        let file_d = StewartFromFile::differential(
+            &file_ik.q_c,
+            Some(&rates),
+            &Default::default(),
+            &options,
+        )
+        .expect("regular");
         jacobian = jacobian.max(relative(d.jacobian.as_slice(), file_d.jacobian.as_slice()));
         jacobian_dot = jacobian_dot.max(relative(
             d.jacobian_dot.as_slice(),

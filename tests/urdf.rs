@@ -11,8 +11,8 @@ mod common;
 use common::Rng;
 
 kinematics::leg! {
-    /// The UR5 of `tests/fixtures/robots/ur5.urdf`, from its world link.
-    pub spatial leg Ur5 from urdf("tests/fixtures/robots/ur5.urdf", base = "world", tip = "tool0") {
+    /// The UR5 of `examples/robots/ur5.urdf`, from its world link.
+    pub spatial leg Ur5 from urdf("examples/robots/ur5.urdf", base = "world", tip = "tool0") {
         active shoulder_pan_joint, shoulder_lift_joint, elbow_joint;
         active wrist_1_joint, wrist_2_joint, wrist_3_joint;
     }
@@ -20,15 +20,12 @@ kinematics::leg! {
 
 kinematics::leg! {
     /// The same arm from its base link to the wrist, the wrist passive.
-    pub spatial leg Ur5Arm from urdf("tests/fixtures/robots/ur5.urdf", base = "base_link", tip = "wrist_2_link") {
+    pub spatial leg Ur5Arm from urdf("examples/robots/ur5.urdf", base = "base_link", tip = "wrist_2_link") {
         active shoulder_pan_joint, shoulder_lift_joint, elbow_joint;
     }
 }
 
-const FILE: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/tests/fixtures/robots/ur5.urdf"
-);
+const FILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/robots/ur5.urdf");
 
 /// `k`'s pose of `link` at the joints `q` (its joints in the file's order),
 /// in this crate's nalgebra (`k` has its own).
@@ -111,7 +108,7 @@ fn the_joints_take_their_names_kinds_and_limits_from_the_file() {
 }
 
 kinematics::leg! {
-    /// The UR5 of `tests/fixtures/robots/ur5.urdf` written out as one types
+    /// The UR5 of `examples/robots/ur5.urdf` written out as one types
     /// it from the file: each joint's origin a frame (translations alone
     /// where the origin does not turn), each axis named.
     pub spatial leg Ur5Written {
@@ -155,8 +152,8 @@ fn the_urdf_arm_is_the_arm_written_out() {
 }
 
 kinematics::leg! {
-    /// The R-P-R leg of `tests/fixtures/robots/rpr.urdf`, planar.
-    pub planar leg RprFromFile from urdf("tests/fixtures/robots/rpr.urdf", base = "ground", tip = "platform") {
+    /// The R-P-R leg of `examples/robots/rpr.urdf`, planar.
+    pub planar leg RprFromFile from urdf("examples/robots/rpr.urdf", base = "ground", tip = "platform") {
         active rho;
     }
 }
