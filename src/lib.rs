@@ -120,6 +120,11 @@
 //!   joint (`name_x`, `name_y`, `name_z`, after the constraint's name, else
 //!   `connect`), unless every constraint is a `connect` at one point of the
 //!   platform: then on that point's position (a five-bar's `x, y`);
+//! - a `planar` mechanism lies in the `x`-`y` plane, its hinges about `z`;
+//!   or, as MuJoCo models often do, in the `x`-`z` plane, every hinge about
+//!   `y`, read with the file's `(x, z)` as its `(x, y)` and `φ` from `x`
+//!   towards `z`; or in the `y`-`z` plane, every hinge about `x`, its
+//!   `(y, z)` as `(x, y)`;
 //! - the joints an `<actuator>` drives are active, every other passive;
 //! - `Stewart::HOME` and `Stewart::home()` are the joints where the file
 //!   draws the mechanism (MuJoCo's `qpos0`), a seed for inverse kinematics;

@@ -46,6 +46,15 @@ kinematics::mechanism! {
     }
 }
 
+kinematics::mechanism! {
+    /// The same five-bar drawn in the x-z plane, its hinges about `−y`
+    /// (`examples/robots/five_bar_xz.xml`): read in that plane, its `(x, y)`
+    /// the file's `(x, z)`.
+    pub planar mechanism FiveBarXzFile from mjcf("examples/robots/five_bar_xz.xml") {
+        task: x, y;
+    }
+}
+
 /// The larger of the largest difference of `a` and `b` and of `a`'s
 /// largest entry, for relative comparisons.
 fn relative(a: &[f64], b: &[f64]) -> f64 {
@@ -272,4 +281,41 @@ fn the_five_bar_from_its_file_is_the_written_one() {
         ));
     }
     within(actuators, pose, jacobian, jacobian_dot);
+}
+
+#[test]
+fn a_planar_mechanism_in_the_x_z_plane_reads_as_in_the_x_y_plane() {
+    let mut rng = Rng::new(1706);
+    let (mut actuators, mut jacobian) = (0.0f64, 0.0f64);
+    for _ in 0..100 {
+        let target = five_bar::pose([rng.uniform(0.0, 1.0), rng.uniform(0.0, 1.0)]);
+        let options = IkOptions::default();
+        let xy = FiveBarFile::inverse_kinematics(
+            &target,
+            &FiveBarFile::home(),
+            &Default::default(),
+            &options,
+        )
+        .expect("finite");
+        let xz = FiveBarXzFile::inverse_kinematics(
+            &target,
+            &FiveBarXzFile::home(),
+            &Default::default(),
+            &options,
+        )
+        .expect("finite");
+        assert_eq!(xz.status, IkStatus::Converged, "{target:?}");
+        actuators = actuators.max(relative(
+            FiveBarFile::active(&xy.q_c).as_slice(),
+            FiveBarXzFile::active(&xz.q_c).as_slice(),
+        ));
+        let options = DifferentialOptions::default();
+        let d = FiveBarFile::differential(&xy.q_c, None, &Default::default(), &options)
+            .expect("regular");
+        let d_xz = FiveBarXzFile::differential(&xz.q_c, None, &Default::default(), &options)
+            .expect("regular");
+        jacobian = jacobian.max(relative(d.jacobian.as_slice(), d_xz.jacobian.as_slice()));
+    }
+    eprintln!("actuators {actuators:e}, J_c {jacobian:e}");
+    assert!(actuators < 1e-14 && jacobian < 1e-14);
 }

@@ -928,9 +928,19 @@ impl<'a, 'i> Model<'_, 'a, 'i> {
             ends.push((*leg_body, path, end, l.node));
         }
         self.check_disjoint(&ends)?;
+        let turn = self.plane(space, &ends);
         let mut legs: Vec<MjcfLeg> = Vec::new();
         for (i, (body, path, end, node)) in ends.iter().enumerate() {
-            let leg = self.leg(mechanism, i, *body, path, end, space, actuated, *node)?;
+            let leg = self.leg(
+                mechanism,
+                i,
+                *body,
+                path,
+                end,
+                (space, &turn),
+                actuated,
+                *node,
+            )?;
             legs.push(leg);
         }
         // Each actuator drives a joint of a leg.
@@ -1014,6 +1024,39 @@ impl<'a, 'i> Model<'_, 'a, 'i> {
         })
     }
 
+    /// The turn that takes a planar mechanism's plane to the leg language's
+    /// `x`-`y` plane: none when its hinges turn about `z`; when they all
+    /// turn about `y` (MuJoCo's habit), the one that takes `(x, z)` to
+    /// `(x, y)` and `−y` to `z`; about `x`, the one that takes `(y, z)` to
+    /// `(x, y)` and `x` to `z`.
+    fn plane(&self, space: Space, ends: &[(usize, Vec<usize>, End, Node<'_, '_>)]) -> Rigid {
+        if space == Space::Spatial {
+            return Rigid::IDENTITY;
+        }
+        let hinges: Vec<[f64; 3]> = ends
+            .iter()
+            .flat_map(|(_, path, _, _)| path)
+            .flat_map(|&b| {
+                let turned = world_pose(self.bodies, b);
+                self.bodies[b]
+                    .joints
+                    .iter()
+                    .filter(|j| j.motion == Motion::Hinge)
+                    .map(move |j| turned.apply_rotation(j.axis))
+            })
+            .collect();
+        let along = |k: usize| {
+            !hinges.is_empty() && hinges.iter().all(|a| (a[k].abs() - 1.0).abs() <= PLANAR)
+        };
+        if along(1) {
+            Rigid::rotation([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
+        } else if along(0) && !along(2) {
+            Rigid::rotation([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
+        } else {
+            Rigid::IDENTITY
+        }
+    }
+
     /// No joint is on two legs.
     fn check_disjoint(&self, ends: &[(usize, Vec<usize>, End, Node<'_, '_>)]) -> syn::Result<()> {
         for (i, (a, path_a, _, _)) in ends.iter().enumerate() {
@@ -1046,7 +1089,7 @@ impl<'a, 'i> Model<'_, 'a, 'i> {
         body: usize,
         path: &[usize],
         end: &End,
-        space: Space,
+        (space, turn): (Space, &Rigid),
         actuated: &[(&str, Node<'_, '_>)],
         node: Node<'_, '_>,
     ) -> syn::Result<MjcfLeg> {
@@ -1063,6 +1106,7 @@ impl<'a, 'i> Model<'_, 'a, 'i> {
         let mut w = Writer {
             reader,
             space,
+            turn: *turn,
             pending: Rigid::IDENTITY,
             out: TokenStream::new(),
             names: Vec::new(),
@@ -1191,6 +1235,9 @@ fn leg_type_name(mechanism: &Ident, body: Option<&str>, index: usize) -> Ident {
 struct Writer<'r, 'a, 'i> {
     reader: &'r Reader<'a, 'i>,
     space: Space,
+    /// What a planar mechanism's plane is turned by (`Model::plane`):
+    /// every constant and axis is written turned.
+    turn: Rigid,
     pending: Rigid,
     out: TokenStream,
     /// The joints written, by name.
@@ -1205,7 +1252,8 @@ const PLANAR: f64 = 1e-12;
 
 impl Writer<'_, '_, '_> {
     fn constant(&mut self, t: &Rigid) {
-        self.pending = self.pending.then(t);
+        let turned = self.turn.then(t).then(&self.turn.inverse());
+        self.pending = self.pending.then(&turned);
     }
 
     /// The constants gathered since the last joint, as statements.
@@ -1241,7 +1289,7 @@ impl Writer<'_, '_, '_> {
                 if !flat {
                     return Err(self.reader.fail(
                         node,
-                        "the chain leaves the plane of a planar mechanism here: a frame turns about an axis other than z. Declare the mechanism `spatial`",
+                        "the chain leaves the plane of a planar mechanism here: a frame turns about an axis other than the plane's normal (z, or y or x when every hinge turns about it). Declare the mechanism `spatial`",
                     ));
                 }
                 self.out.extend([
@@ -1276,6 +1324,7 @@ impl Writer<'_, '_, '_> {
         node: Node<'_, '_>,
     ) -> syn::Result<()> {
         self.flush(node)?;
+        let (written, axis) = (axis, self.turn.apply_rotation(axis));
         let at = self.reader.at;
         let ident = identifier(name, at).ok_or_else(|| {
             self.reader.fail(
@@ -1314,8 +1363,8 @@ impl Writer<'_, '_, '_> {
                 return Err(self.reader.fail(
                     node,
                     format!(
-                        "joint `{name}` leaves the plane of a planar mechanism: its axis is {} {} {}; a planar leg's hinges turn about z and its slides move in x and y. Declare the mechanism `spatial`",
-                        axis[0], axis[1], axis[2]
+                        "joint `{name}` leaves the plane of a planar mechanism: its axis is {} {} {}; a planar mechanism's hinges all turn about z (or all about y, or all about x) and its slides move in their plane. Declare the mechanism `spatial`",
+                        written[0], written[1], written[2]
                     ),
                 ));
             }
@@ -1356,10 +1405,12 @@ impl Writer<'_, '_, '_> {
             ],
         };
         for (suffix, axis) in axes {
+            // (About the plane's normal, turned back: `joint` turns it.)
+            let axis = self.turn.inverse().apply_rotation(*axis);
             self.joint(
                 &format!("{name}_{suffix}"),
                 Motion::Hinge,
-                *axis,
+                axis,
                 false,
                 None,
                 node,
