@@ -7,7 +7,62 @@
 use std::path::PathBuf;
 
 use proc_macro2::{Delimiter, Group, Ident, Literal, Punct, Spacing, Span, TokenStream, TokenTree};
-use syn::LitStr;
+use syn::parse::ParseStream;
+use syn::{LitStr, Token, parenthesized};
+
+/// `from FORMAT("path", key = "value", …)` after a declaration's name,
+/// each key one of `keys` and given at most once: the path, and each key's
+/// value in `keys`' order. `what` is what is read (`a leg`), `hint` what
+/// else may follow the name.
+pub(crate) fn parse_source<const N: usize>(
+    input: ParseStream,
+    format: &str,
+    keys: [&str; N],
+    what: &str,
+    hint: &str,
+) -> syn::Result<(LitStr, [Option<LitStr>; N])> {
+    let from: Ident = input.parse()?;
+    if from != "from" {
+        return Err(syn::Error::new_spanned(&from, hint));
+    }
+    let written: Ident = input.parse()?;
+    if written != format {
+        return Err(syn::Error::new_spanned(
+            &written,
+            format!("unknown description format `{written}`: {what} is read `from {format}(…)`"),
+        ));
+    }
+    let content;
+    parenthesized!(content in input);
+    let path: LitStr = content.parse()?;
+    let mut values = [const { None }; N];
+    while !content.is_empty() {
+        content.parse::<Token![,]>()?;
+        if content.is_empty() {
+            break;
+        }
+        let key: Ident = content.parse()?;
+        content.parse::<Token![=]>()?;
+        let value: LitStr = content.parse()?;
+        let Some(slot) = keys.iter().position(|k| key == k) else {
+            let expected: Vec<String> = keys.iter().map(|k| format!("`{k} = \"…\"`")).collect();
+            return Err(syn::Error::new_spanned(
+                &key,
+                format!(
+                    "unknown argument `{key}`: expected {}",
+                    expected.join(" or ")
+                ),
+            ));
+        };
+        if values[slot].replace(value).is_some() {
+            return Err(syn::Error::new_spanned(
+                &key,
+                format!("`{key}` is given twice"),
+            ));
+        }
+    }
+    Ok((path, values))
+}
 
 /// The text of the file `path` names (relative to the crate's manifest
 /// directory).

@@ -189,17 +189,35 @@ impl<'a, 'i> Reader<'a, 'i> {
         )
     }
 
+    /// The value of `attribute` on `node`, which must be one of `choices`.
+    fn choice(
+        &self,
+        node: Node<'_, '_>,
+        attribute: &str,
+        choices: &[&'static str],
+    ) -> syn::Result<Option<&'static str>> {
+        let Some(value) = node.attribute(attribute) else {
+            return Ok(None);
+        };
+        match choices.iter().find(|c| **c == value) {
+            Some(c) => Ok(Some(*c)),
+            None => Err(self.fail(
+                node,
+                format!(
+                    "{attribute}=\"{value}\" is not one of {}",
+                    choices
+                        .iter()
+                        .map(|c| format!("\"{c}\""))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            )),
+        }
+    }
+
     fn compiler(&mut self, node: Node<'a, 'i>) -> syn::Result<()> {
-        match node.attribute("angle") {
-            None => {}
-            Some("degree") => self.degrees = true,
-            Some("radian") => self.degrees = false,
-            Some(other) => {
-                return Err(self.fail(
-                    node,
-                    format!("angle=\"{other}\" is neither \"degree\" nor \"radian\""),
-                ));
-            }
+        if let Some(angle) = self.choice(node, "angle", &["degree", "radian"])? {
+            self.degrees = angle == "degree";
         }
         if let Some(seq) = node.attribute("eulerseq") {
             let chars: Vec<char> = seq.chars().collect();
@@ -213,16 +231,8 @@ impl<'a, 'i> Reader<'a, 'i> {
                 }
             }
         }
-        match node.attribute("autolimits") {
-            None => {}
-            Some("true") => self.autolimits = true,
-            Some("false") => self.autolimits = false,
-            Some(other) => {
-                return Err(self.fail(
-                    node,
-                    format!("autolimits=\"{other}\" is neither \"true\" nor \"false\""),
-                ));
-            }
+        if let Some(autolimits) = self.choice(node, "autolimits", &["true", "false"])? {
+            self.autolimits = autolimits == "true";
         }
         Ok(())
     }
@@ -422,16 +432,14 @@ impl<'a, 'i> Reader<'a, 'i> {
         };
         let reference = numbers("ref")?.map_or(0.0, |v| in_angles(v[0]));
         let range = numbers("range")?.map(|v| (in_angles(v[0]), in_angles(v[1])));
-        let limited = match value("limited").map(|(v, _)| v) {
+        let limited = match value("limited") {
+            Some((_, n)) => self.choice(n, "limited", &["true", "false", "auto"])?,
+            None => None,
+        };
+        let limited = match limited {
             Some("true") => true,
             Some("false") => false,
-            Some("auto") | None => self.autolimits && range.is_some(),
-            Some(other) => {
-                return Err(self.fail(
-                    node,
-                    format!("limited=\"{other}\" is not \"true\", \"false\" or \"auto\""),
-                ));
-            }
+            _ => self.autolimits && range.is_some(),
         };
         let range = match (limited, range, motion) {
             (false, _, _) | (_, _, Motion::Ball | Motion::Free) => None,

@@ -8,7 +8,7 @@ use proc_macro2::{Delimiter, Group, TokenStream, TokenTree};
 use quote::{ToTokens, quote};
 use syn::parse::{Parse, ParseStream, Parser};
 use syn::punctuated::Punctuated;
-use syn::{Attribute, Ident, LitStr, Result, Token, Visibility, braced, parenthesized};
+use syn::{Attribute, Ident, Result, Token, Visibility, braced, parenthesized};
 
 use super::ast::{
     AxisSpec, ConstExpr, FramePart, JointDecl, JointKind, LegDecl, Modifier, Space, Stmt,
@@ -88,51 +88,13 @@ impl Parse for LegDecl {
 
 /// `from urdf("path", base = "link", tip = "link")`.
 fn parse_source(input: ParseStream) -> Result<urdf::UrdfSource> {
-    let from: Ident = input.parse()?;
-    if from != "from" {
-        return Err(syn::Error::new_spanned(
-            &from,
-            "expected `{ … }` or `from urdf(\"file\", base = \"link\", tip = \"link\") { … }` after the leg's name",
-        ));
-    }
-    let format: Ident = input.parse()?;
-    if format != "urdf" {
-        return Err(syn::Error::new_spanned(
-            &format,
-            format!("unknown description format `{format}`: a leg is read `from urdf(…)`"),
-        ));
-    }
-    let content;
-    parenthesized!(content in input);
-    let path: LitStr = content.parse()?;
-    let (mut base, mut tip) = (None, None);
-    while !content.is_empty() {
-        content.parse::<Token![,]>()?;
-        if content.is_empty() {
-            break;
-        }
-        let key: Ident = content.parse()?;
-        content.parse::<Token![=]>()?;
-        let value: LitStr = content.parse()?;
-        match key.to_string().as_str() {
-            "base" if base.is_none() => base = Some(value),
-            "tip" if tip.is_none() => tip = Some(value),
-            "base" | "tip" => {
-                return Err(syn::Error::new_spanned(
-                    &key,
-                    format!("`{key}` is given twice"),
-                ));
-            }
-            _ => {
-                return Err(syn::Error::new_spanned(
-                    &key,
-                    format!(
-                        "unknown argument `{key}`: expected `base = \"link\"` and `tip = \"link\"`"
-                    ),
-                ));
-            }
-        }
-    }
+    let (path, [base, tip]) = description::parse_source(
+        input,
+        "urdf",
+        ["base", "tip"],
+        "a leg",
+        "expected `{ … }` or `from urdf(\"file\", base = \"link\", tip = \"link\") { … }` after the leg's name",
+    )?;
     let missing = |what: &str| {
         syn::Error::new(
             path.span(),

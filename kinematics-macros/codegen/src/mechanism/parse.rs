@@ -1,8 +1,9 @@
 //! The mechanism declaration and its checks.
 
 use syn::parse::{Parse, ParseStream};
-use syn::{Attribute, Ident, LitStr, Path, Result, Token, Visibility, braced, parenthesized};
+use syn::{Attribute, Ident, Path, Result, Token, Visibility, braced};
 
+use crate::lang::description;
 use crate::lang::mjcf::MjcfSource;
 use crate::model::{Errors, Space, attributes};
 
@@ -90,73 +91,35 @@ impl Parse for MechanismDecl {
         };
         let content;
         braced!(content in input);
-        if let Some(source) = source {
-            let task_kw = expect_word(
-                &content,
-                "task",
+        // A mechanism read from a file takes its legs and closure from it.
+        let (legs_kw, legs, modes, closure, task_hint) = match &source {
+            Some(source) => (
+                Ident::new("legs", source.path.span()),
+                Vec::new(),
+                Vec::new(),
+                None,
                 "expected `task: x, y, z;` (the rows the controller commands): a mechanism read from a file takes its legs and closure from it",
-            )?;
-            content.parse::<Token![:]>()?;
-            let task = rows(&content)?;
-            if !content.is_empty() {
-                return Err(content.error("expected the end of the mechanism after `task: …;`"));
+            ),
+            None => {
+                let (legs_kw, legs, modes) = parse_legs(&content)?;
+                let closure =
+                    if content.peek(Ident) && content.fork().parse::<Ident>()? == "closure" {
+                        let keyword: Ident = content.parse()?;
+                        content.parse::<Token![:]>()?;
+                        Some((keyword, rows(&content)?))
+                    } else {
+                        None
+                    };
+                (
+                    legs_kw,
+                    legs,
+                    modes,
+                    closure,
+                    "expected `task: x, y, phi;` (the rows the controller commands), after `legs: …;` and an optional `closure: …;`",
+                )
             }
-            let mut errors = Errors::default();
-            let (attrs, krate) = attributes(attrs, "a mechanism", &mut errors);
-            errors.finish()?;
-            return Ok(MechanismDecl {
-                attrs,
-                vis,
-                space,
-                name,
-                legs_kw: Ident::new("legs", source.path.span()),
-                legs: Vec::new(),
-                modes: Vec::new(),
-                closure: None,
-                task_kw,
-                task,
-                krate,
-                source: Some(source),
-            });
-        }
-        let legs_kw = expect_word(&content, "legs", "expected `legs: LegA, LegB, …;`")?;
-        content.parse::<Token![:]>()?;
-        let mut legs = Vec::new();
-        let mut modes = Vec::new();
-        while !content.peek(Token![;]) {
-            legs.push(content.parse::<Path>()?);
-            let mut leg_modes = Vec::new();
-            if content.peek(syn::token::Paren) {
-                let inner;
-                syn::parenthesized!(inner in content);
-                while !inner.is_empty() {
-                    let joint: Ident = inner.parse()?;
-                    inner.parse::<Token![:]>()?;
-                    let sign: Ident = inner.parse()?;
-                    leg_modes.push((joint, sign));
-                    if !inner.is_empty() {
-                        inner.parse::<Token![,]>()?;
-                    }
-                }
-            }
-            modes.push(leg_modes);
-            if !content.peek(Token![;]) {
-                content.parse::<Token![,]>()?;
-            }
-        }
-        content.parse::<Token![;]>()?;
-        let closure = if content.peek(Ident) && content.fork().parse::<Ident>()? == "closure" {
-            let keyword: Ident = content.parse()?;
-            content.parse::<Token![:]>()?;
-            Some((keyword, rows(&content)?))
-        } else {
-            None
         };
-        let task_kw = expect_word(
-            &content,
-            "task",
-            "expected `task: x, y, phi;` (the rows the controller commands), after `legs: …;` and an optional `closure: …;`",
-        )?;
+        let task_kw = expect_word(&content, "task", task_hint)?;
         content.parse::<Token![:]>()?;
         let task = rows(&content)?;
         if !content.is_empty() {
@@ -177,58 +140,55 @@ impl Parse for MechanismDecl {
             task_kw,
             task,
             krate,
-            source: None,
+            source,
         })
     }
 }
 
+/// The legs' working modes as written: `(joint, sign)` pairs.
+type Modes = Vec<(Ident, Ident)>;
+
+/// `legs: A, B(joint: sign, …), …;`: the keyword, the legs and their
+/// working modes.
+fn parse_legs(content: ParseStream) -> Result<(Ident, Vec<Path>, Vec<Modes>)> {
+    let legs_kw = expect_word(content, "legs", "expected `legs: LegA, LegB, …;`")?;
+    content.parse::<Token![:]>()?;
+    let mut legs = Vec::new();
+    let mut modes = Vec::new();
+    while !content.peek(Token![;]) {
+        legs.push(content.parse::<Path>()?);
+        let mut leg_modes = Vec::new();
+        if content.peek(syn::token::Paren) {
+            let inner;
+            syn::parenthesized!(inner in content);
+            while !inner.is_empty() {
+                let joint: Ident = inner.parse()?;
+                inner.parse::<Token![:]>()?;
+                let sign: Ident = inner.parse()?;
+                leg_modes.push((joint, sign));
+                if !inner.is_empty() {
+                    inner.parse::<Token![,]>()?;
+                }
+            }
+        }
+        modes.push(leg_modes);
+        if !content.peek(Token![;]) {
+            content.parse::<Token![,]>()?;
+        }
+    }
+    content.parse::<Token![;]>()?;
+    Ok((legs_kw, legs, modes))
+}
+
 /// `from mjcf("path", base = "body", platform = "body")`, both optional.
 fn parse_source(input: ParseStream) -> Result<MjcfSource> {
-    let from: Ident = input.parse()?;
-    if from != "from" {
-        return Err(syn::Error::new_spanned(
-            &from,
-            "expected `{ … }` or `from mjcf(\"file\") { task: …; }` after the mechanism's name",
-        ));
-    }
-    let format: Ident = input.parse()?;
-    if format != "mjcf" {
-        return Err(syn::Error::new_spanned(
-            &format,
-            format!("unknown description format `{format}`: a mechanism is read `from mjcf(…)`"),
-        ));
-    }
-    let content;
-    parenthesized!(content in input);
-    let path: LitStr = content.parse()?;
-    let (mut base, mut platform) = (None, None);
-    while !content.is_empty() {
-        content.parse::<Token![,]>()?;
-        if content.is_empty() {
-            break;
-        }
-        let key: Ident = content.parse()?;
-        content.parse::<Token![=]>()?;
-        let value: LitStr = content.parse()?;
-        let slot = match key.to_string().as_str() {
-            "base" => &mut base,
-            "platform" => &mut platform,
-            _ => {
-                return Err(syn::Error::new_spanned(
-                    &key,
-                    format!(
-                        "unknown argument `{key}`: expected `base = \"body\"` or `platform = \"body\"`"
-                    ),
-                ));
-            }
-        };
-        if slot.replace(value).is_some() {
-            return Err(syn::Error::new_spanned(
-                &key,
-                format!("`{key}` is given twice"),
-            ));
-        }
-    }
+    let (path, [base, platform]) = description::parse_source(
+        input,
+        "mjcf",
+        ["base", "platform"],
+        "a mechanism",
+        "expected `{ … }` or `from mjcf(\"file\") { task: …; }` after the mechanism's name",
+    )?;
     Ok(MjcfSource {
         path,
         base,
