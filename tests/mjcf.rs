@@ -48,8 +48,9 @@ kinematics::mechanism! {
 
 kinematics::mechanism! {
     /// The same five-bar drawn in the x-z plane, its hinges about `−y`
-    /// (`examples/robots/five_bar_xz.xml`): read in that plane, its `(x, y)`
-    /// the file's `(x, z)`.
+    /// (`examples/robots/five_bar_xz.xml`), each forearm's frame at its
+    /// middle and its elbow hinge behind it (a joint's `pos`): read in that
+    /// plane, its `(x, y)` the file's `(x, z)`.
     pub planar mechanism FiveBarXzFile from mjcf("examples/robots/five_bar_xz.xml") {
         task: x, y;
     }
