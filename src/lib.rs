@@ -7,6 +7,17 @@
 //! types). Everything works without `std` (disable the default `std`
 //! feature) and in `f32` as in `f64`.
 //!
+//! The `serde` feature (which works without `std` too) derives `Serialize`
+//! and `Deserialize` on every value type: poses, `LegKinematics`, the
+//! forward and inverse kinematics outcomes, `Differential`, the singularity
+//! report, the control blocks' values, the options and the errors. A vector
+//! is written as the list of its entries and a matrix as the list of its
+//! rows, as the math writes them (a rotation as its matrix's rows). The
+//! types that name a joint or a mechanism (`Joint`, `OutsideLimits`,
+//! `IkStatus`, the inverse kinematics outcomes, `Input`,
+//! `KinematicsError`) hold the name as a `&'static str`, so they
+//! deserialise from `'static` text only.
+//!
 //! # The leg language
 //!
 //! One `leg!` declares one leg *type*: a chain of elementary transforms from

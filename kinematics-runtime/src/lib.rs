@@ -43,6 +43,8 @@ pub mod linalg;
 mod mechanism;
 mod pose;
 pub mod scalar;
+#[cfg(feature = "serde")]
+mod serde_rows;
 mod solve;
 
 pub use closed_loop::Kinematics;

@@ -12,6 +12,14 @@ use nalgebra::{
 /// it is the exact value whose derivative the leg Jacobian's third row gives.
 /// The default is the base frame itself.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct PlanarPose<T> {
     /// Position along the base x axis.
     pub x: T,
@@ -41,10 +49,20 @@ impl<T: RealField + Copy> PlanarPose<T> {
 /// A pose in SE(3): position `p` and orientation `R`, both in the base frame
 /// ([conventions](crate::conventions#poses-and-their-rows)).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct SpatialPose<T: Scalar> {
     /// Position of the leg's end frame in the base frame.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub position: Vector3<T>,
     /// Orientation of the leg's end frame in the base frame.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows::rotation"))]
     pub rotation: Rotation3<T>,
 }
 

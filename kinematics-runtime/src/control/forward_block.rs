@@ -9,28 +9,57 @@ use crate::solve::{FkOptions, ForwardKinematics, Newton};
 
 /// The joint state `y = [q_a; q̇_a; q̈_a]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct JointState<T, const NA: usize> {
     /// Actuator positions.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub q: SVector<T, NA>,
     /// Actuator velocities.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub q_dot: SVector<T, NA>,
     /// Actuator accelerations.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub q_ddot: SVector<T, NA>,
 }
 
 /// The operational state N1 returns: pose, velocity and acceleration.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, P: serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, P: serde::Deserialize<'de>"
+    ))
+)]
 pub struct OperationalState<T, P, const K: usize> {
     /// `x = F_c(q_a)`.
     pub pose: P,
     /// `ẋ = J_c q̇_a`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub velocity: SVector<T, K>,
     /// `ẍ = J_c q̈_a + J̇_c q̇_a`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub acceleration: SVector<T, K>,
 }
 
 /// The output of N1 with what it computed on the way.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, P: serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, P: serde::Deserialize<'de>"
+    ))
+)]
 pub struct ForwardBlock<T, P, const K: usize, const NC: usize, const NA: usize, const NP: usize> {
     /// `(x, ẋ, ẍ)`.
     pub state: OperationalState<T, P, K>,

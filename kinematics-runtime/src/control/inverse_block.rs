@@ -10,23 +10,45 @@ use crate::linalg::Svd;
 
 /// The operational error `[Δx; Δẋ; Δẍ]` fed to N2.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct OperationalError<T, const K: usize> {
     /// Pose error `Δx` (angles wrapped; spatial rotation as a rotation vector).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub dx: SVector<T, K>,
     /// Velocity error `Δẋ`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub dx_dot: SVector<T, K>,
     /// Acceleration error `Δẍ`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub dx_ddot: SVector<T, K>,
 }
 
 /// The joint correction `[Δq_a; Δq̇_a; Δq̈_a]` N2 returns.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct JointCorrection<T, const NA: usize> {
     /// `Δq_a = J* Δx`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub dq: SVector<T, NA>,
     /// `Δq̇_a = J* Δẋ`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub dq_dot: SVector<T, NA>,
     /// `Δq̈_a = J* Δẍ − J* J̇_c J* Δẋ`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub dq_ddot: SVector<T, NA>,
 }
 

@@ -12,10 +12,20 @@ use crate::linalg::Svd;
 /// gradient of a joint-space objective times a gain, as
 /// [`centring`](SecondaryMotion::centring) is.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct SecondaryMotion<T, const NA: usize> {
     /// `q̇_0`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub q_dot: SVector<T, NA>,
     /// `q̈_0`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub q_ddot: SVector<T, NA>,
 }
 

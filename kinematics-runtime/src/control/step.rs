@@ -14,17 +14,35 @@ use crate::solve::FkOptions;
 /// task rows are to be reached, and a velocity and an acceleration on the
 /// task rows.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, P: serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, P: serde::Deserialize<'de>"
+    ))
+)]
 pub struct Reference<T, P, const NT: usize> {
     /// Pose to reach (its rows outside the task are not commanded).
     pub pose: P,
     /// Velocity to follow, on the task rows.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub velocity: SVector<T, NT>,
     /// Acceleration to follow, on the task rows.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub acceleration: SVector<T, NT>,
 }
 
 /// Settings of the control step.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct ControlOptions<T, const NT: usize> {
     /// `D_max` of the clamp, in weighted units (a length).
     pub d_max: T,
@@ -41,6 +59,14 @@ pub struct ControlOptions<T, const NT: usize> {
 /// `F` is N1's output: a [`ForwardBlock`], or a
 /// [`PoseBlock`](super::PoseBlock) for N1 on the pose.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, F: serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, F: serde::Deserialize<'de>"
+    ))
+)]
 pub struct ControlStep<
     T,
     P,
@@ -60,6 +86,7 @@ pub struct ControlStep<
     /// N1's output and what it computed.
     pub forward: F,
     /// The pose type N1's output is on (which `F`'s default names).
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub(crate) pose: PhantomData<fn() -> P>,
     /// The `J*` of the task rows of `J_c` used, with its damping and `σ_min`.
     pub inverse: DampedInverse<T, NT, NA>,

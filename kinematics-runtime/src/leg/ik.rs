@@ -15,6 +15,14 @@ use crate::solve::relative_size;
 
 /// How inverse kinematics iterates, leg by leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct IkOptions<T> {
     /// Iterations per leg at most, besides as many as the way to the target
     /// takes in steps of `max_step` (`‖e‖ / max_step` at the start), so that
@@ -63,6 +71,14 @@ impl<T: RealField + Copy> Default for IkOptions<T> {
 
 /// Which leg is worst conditioned, and how badly.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct LegConditioning<T> {
     /// Index of the leg (declaration order, from 0).
     pub leg: usize,
@@ -72,6 +88,14 @@ pub struct LegConditioning<T> {
 
 /// One leg's inverse kinematics.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, 'de: 'static"
+    ))
+)]
 pub struct LegIk<T> {
     /// Whether the leg reached the target.
     pub converged: bool,
@@ -92,6 +116,14 @@ pub struct LegIk<T> {
 
 /// A joint outside its declared travel (`limits(lower, upper)` in `leg!`).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'static>"
+    ))
+)]
 pub struct OutsideLimits<T> {
     /// Its index in `q_c`.
     pub joint: usize,
@@ -107,6 +139,14 @@ pub struct OutsideLimits<T> {
 
 /// Every leg's inverse kinematics, summarised.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, 'de: 'static"
+    ))
+)]
 pub struct LegsIk<T> {
     /// The first leg that did not converge, if any.
     pub failed: Option<usize>,

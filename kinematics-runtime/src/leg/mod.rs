@@ -26,6 +26,7 @@ pub use trig::JointTrig;
 
 /// Whether a task space is the plane or space.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum SpaceKind {
     /// SE(2): pose `(x, y, φ)`, 3 task rows.
     Planar,
@@ -74,6 +75,7 @@ impl TaskSpace<6> for Spatial {
 
 /// The kind of a joint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum JointKind {
     /// A rotation by the joint value (radians) about a unit axis.
     Revolute,
@@ -83,6 +85,8 @@ pub enum JointKind {
 
 /// What the runtime knows of one joint of a leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(bound(serialize = "", deserialize = "")))]
 pub struct Joint {
     /// The joint's name in the leg declaration.
     pub name: &'static str,
@@ -103,6 +107,7 @@ pub struct Joint {
 /// angle positive, bent the other way negative; a strut has a positive
 /// length.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Branch {
     /// Positive.
     Positive,
@@ -152,6 +157,7 @@ impl Branch {
 /// A joint's travel: radians for a revolute joint, lengths for a prismatic
 /// one.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Limits {
     /// The least value.
     pub lower: f64,
@@ -161,12 +167,22 @@ pub struct Limits {
 
 /// Pose, Jacobian and Jacobian time derivative of a leg, computed together.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, P: serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, P: serde::Deserialize<'de>"
+    ))
+)]
 pub struct LegKinematics<T, P, const M: usize, const N: usize> {
     /// The pose `F_j(q)`.
     pub pose: P,
     /// The Jacobian `J_j(q)`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub jacobian: SMatrix<T, M, N>,
     /// Its time derivative `J̇_j(q, q̇) = Σ_k ∂J_j/∂q_k q̇_k`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub jacobian_dot: SMatrix<T, M, N>,
 }
 

@@ -195,6 +195,14 @@ pub fn conditioning<T: RealField + Copy, const R: usize, const C: usize>(
 
 /// The extreme singular values of a matrix.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct Conditioning<T> {
     /// Smallest singular value: zero at a singularity.
     pub sigma_min: T,

@@ -17,6 +17,14 @@ use crate::linalg::Svd;
 /// ([`inverse_jacobian`](Differential::inverse_jacobian), a Type I one)
 /// counts as singular.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct DifferentialOptions<T> {
     /// Singular when the smallest singular value is under this.
     pub singular_threshold: T,
@@ -35,17 +43,29 @@ impl<T: RealField + Copy> Default for DifferentialOptions<T> {
 /// each matrix is a derivative of:
 /// [conventions](crate::conventions#jacobians-and-their-derivatives)).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct Differential<T, const K: usize, const NA: usize, const NP: usize> {
     /// `∂q_p/∂q_a = −B_p⁺ B_a` (`−B_p⁻¹ B_a` unless the actuators are
     /// redundant).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub dqp_dqa: SMatrix<T, NP, NA>,
     /// `J_c`: `ẋ = J_c q̇_a` on the closure rows, for every `q̇_a` that
     /// keeps the loop closed.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub jacobian: SMatrix<T, K, NA>,
     /// `J̇_c(q, q̇_a)` (zero when no `q̇_a` was given): `ẍ = J_c q̈_a + J̇_c q̇_a`
     /// along every motion that keeps the loop closed.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub jacobian_dot: SMatrix<T, K, NA>,
     /// `q̇_p = ∂q_p/∂q_a q̇_a` (zero when no `q̇_a` was given).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub q_p_dot: SVector<T, NP>,
     /// Which actuator motions keep the loop closed, when the actuators are
     /// redundant (more of them than degrees of freedom); `None` when every
@@ -57,19 +77,30 @@ pub struct Differential<T, const K: usize, const NA: usize, const NP: usize> {
 /// redundant (docs/math.md, "Redundant actuation"): only those in a
 /// subspace do, and the actuator values themselves must agree.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct Actuation<T, const NA: usize> {
     /// `P`: the orthogonal projector onto the actuator rates that would
     /// open the loop; `q̇_a` keeps it closed exactly when `P q̇_a = 0`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub forbidden: SMatrix<T, NA, NA>,
     /// `−C⁺ r`: the actuator change, in the forbidden directions, that
     /// closes the loop to first order from the least-squares closure `r`
     /// of inconsistent actuator values (zero when they agree).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub position_correction: SVector<T, NA>,
     /// `q̈_c − P q̈_a`: what the actuator accelerations lack to keep the
     /// loop closed to second order along `q̇_a`, where `q̈_a` is the
     /// acceleration the differential was taken with (N1's; zero from
     /// [`differential`](crate::Kinematics::differential)). An acceleration
     /// keeps the loop closed exactly when `P q̈_a = q̈_c`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub acceleration_correction: SVector<T, NA>,
     /// The mechanism's degrees of freedom here: `NA` less the rank of the
     /// actuators' closure constraint `C` (`NA − (R − NP)` in general).
@@ -117,18 +148,29 @@ where
 /// The inverse Jacobian of a closed loop, `q̇_a = J_inv ẋ`, and the statics
 /// it gives (docs/math.md, "Redundant actuation").
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct InverseJacobian<T, const K: usize, const NA: usize> {
     /// `J_inv = (J_c N)⁺`, `N = I − P`: the actuator rates that keep the
     /// loop closed and move the platform at `ẋ`. `J_c⁻¹` for a mechanism
     /// actuated on all its degrees of freedom and no more; exact for
     /// every `ẋ` the mechanism can make.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub matrix: SMatrix<T, NA, K>,
     /// `A = J_c N`: `J_c` on the admissible actuator rates (`J_c` unless
     /// the actuators are redundant).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub admissible_jacobian: SMatrix<T, K, NA>,
     /// `I − A⁺A`: the projector onto the actuator torques that do no work
     /// on any admissible motion (internal forces, the antagonistic preload
     /// of redundant actuators). Zero unless the actuators are redundant.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub internal: SMatrix<T, NA, NA>,
     /// The smallest of `A`'s singular values that must not vanish.
     pub sigma_min: T,

@@ -13,6 +13,14 @@ use crate::mechanism::{Closure, Layout};
 
 /// How forward kinematics iterates.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct FkOptions<T> {
     /// Newton iterations at most.
     pub max_iterations: usize,
@@ -54,6 +62,7 @@ impl<T: RealField + Copy> Default for FkOptions<T> {
 
 /// How a forward kinematics solve ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum FkStatus {
     /// Newton's correction met the tolerance (or rounding stopped it
     /// shrinking: [`FkOptions::tolerance`]), away from any singularity.
@@ -99,12 +108,21 @@ impl FkStatus {
 
 /// The answer of forward kinematics, with how it was reached.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, P: serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, P: serde::Deserialize<'de>"
+    ))
+)]
 pub struct ForwardKinematics<T, P, const NC: usize> {
     /// How the solve ended.
     pub status: FkStatus,
     /// The platform pose at `q_c`.
     pub pose: P,
     /// All joints: `q_a` as given, `q_p` as solved.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub q_c: SVector<T, NC>,
     /// Newton steps taken.
     pub iterations: usize,

@@ -8,6 +8,14 @@ use crate::leg::{LegsIk, OutsideLimits};
 
 /// How an inverse kinematics solve ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'static>"
+    ))
+)]
 pub enum IkStatus<T> {
     /// Every leg reached the target.
     Converged,
@@ -46,12 +54,22 @@ pub enum IkStatus<T> {
 
 /// The answer of inverse kinematics.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, 'de: 'static"
+    ))
+)]
 pub struct InverseKinematics<T, const NC: usize, const NA: usize> {
     /// How the solve ended.
     pub status: IkStatus<T>,
     /// All joints, leg by leg.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub q_c: SVector<T, NC>,
     /// The actuator set points, `S_a q_c`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub q_a: SVector<T, NA>,
     /// Per-leg summary.
     pub legs: LegsIk<T>,
@@ -60,12 +78,21 @@ pub struct InverseKinematics<T, const NC: usize, const NA: usize> {
 /// The answer of inverse kinematics for the actuators alone
 /// ([`Kinematics::inverse_actuators`](crate::Kinematics::inverse_actuators)).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, 'de: 'static"
+    ))
+)]
 pub struct InverseActuators<T, const NA: usize> {
     /// How the solve ended, as for the whole of inverse kinematics; where
     /// the passive joints were not solved for, only the actuators' working
     /// modes and travel are checked.
     pub status: IkStatus<T>,
     /// The actuator set points.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub q_a: SVector<T, NA>,
     /// Whether each actuator came from its leg's closed form at the pose
     /// alone (the mechanism is

@@ -53,12 +53,22 @@ pub struct TaskSpaceFk<T: RealField + Copy, P, const K: usize, const NA: usize> 
 /// `J_c` and `J̇_c` from forward kinematics on the pose
 /// ([`Kinematics::task_space_differential`](crate::Kinematics::task_space_differential)).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
+        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
+    ))
+)]
 pub struct TaskSpaceDifferential<T, const K: usize, const NA: usize> {
     /// `J_c = J_inv⁻¹` (`J_inv⁺` with redundant actuators): `ẋ = J_c q̇_a`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub jacobian: SMatrix<T, K, NA>,
     /// `J̇_c = −J_c J̇_inv J_c` along `q̇_a` (with redundant actuators, plus
     /// the term of the pseudo-inverse's derivative across `J_inv`'s range);
     /// zero when no `q̇_a` was given.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub jacobian_dot: SMatrix<T, K, NA>,
     /// Which actuator motions keep the loop closed, when the actuators are
     /// redundant (as [`Differential::actuation`](crate::Differential::actuation),
