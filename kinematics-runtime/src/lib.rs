@@ -25,6 +25,7 @@
 //! | `solve` | forward kinematics (Newton on the closure) and inverse kinematics |
 //! | `closed_loop` | [`Kinematics`], the solvers on every mechanism |
 //! | [`control`] | N1 and its [`Tracker`] (and [`PoseTracker`], on the pose), N2, the clamp, the control step: [`Control`] |
+//! | `report` | with `std`: stable text of a leg's or a mechanism's kinematics, for snapshot tests |
 #![cfg_attr(not(feature = "std"), no_std)]
 // Unsafe code nowhere but one FPU instruction (`scalar::vsqrt`), allowed
 // there with its reason.
@@ -42,6 +43,8 @@ mod leg;
 pub mod linalg;
 mod mechanism;
 mod pose;
+#[cfg(feature = "std")]
+pub mod report;
 pub mod scalar;
 #[cfg(feature = "serde")]
 mod serde_rows;
