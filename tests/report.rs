@@ -58,13 +58,14 @@ fn report_with<T: RealField + Copy>(
     for q in LEG_Q {
         let q = SVector::<T, 3>::from_fn(|i, _| c(q[i]));
         r.section("Rpr")
-            .leg::<Rpr, T, 3, 3>(&q, &SVector::repeat(c(0.1)), &params.1);
+            .leg(Rpr, &q, &SVector::repeat(c(0.1)), &params.1);
     }
     for q_a in Q_A {
         let q_a = SVector::<T, 3>::from_fn(|i, _| c(q_a[i]));
         let guess = PlanarPose::new(c(1.5), c(1.2), c(0.3));
         let rates = SVector::<T, 3>::new(c(0.1), c(-0.05), c(0.02));
-        r.section("ThreeRpr").forward::<ThreeRpr, T, 3, 9, 3, 6, 6>(
+        r.section("ThreeRpr").forward(
+            ThreeRpr,
             &q_a,
             &rates,
             &guess,

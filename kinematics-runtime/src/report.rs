@@ -124,9 +124,11 @@ impl Report {
         self
     }
 
-    /// A leg at `q` moving at `q_dot`: its pose, `J` and `J̇`.
+    /// The leg `L` (its unit value, `Rpr`) at `q` moving at `q_dot`: its
+    /// pose, `J` and `J̇`.
     pub fn leg<L, T, const M: usize, const N: usize>(
         &mut self,
+        _leg: L,
         q: &SVector<T, N>,
         q_dot: &SVector<T, N>,
         params: &L::Params<T>,
@@ -144,9 +146,10 @@ impl Report {
             .matrix("J_dot", &k.jacobian_dot)
     }
 
-    /// A mechanism's forward kinematics at the actuators `q_a` from
-    /// `guess`, moving at `q_a_dot`: status, iterations and pose, then `J_c`
-    /// and `J̇_c` at the answer (or why they are not).
+    /// The mechanism `M`'s (its unit value, `ThreeRpr`) forward kinematics
+    /// at the actuators `q_a` from `guess`, moving at `q_a_dot`: status,
+    /// iterations and pose, then `J_c` and `J̇_c` at the answer (or why they
+    /// are not).
     #[allow(clippy::too_many_arguments)]
     pub fn forward<
         M,
@@ -158,6 +161,7 @@ impl Report {
         const R: usize,
     >(
         &mut self,
+        _mechanism: M,
         q_a: &SVector<T, NA>,
         q_a_dot: &SVector<T, NA>,
         guess: &M::Pose<T>,
