@@ -5,7 +5,6 @@ use core::fmt;
 /// Which input of a call was at fault.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(bound(serialize = "", deserialize = "")))]
 pub enum Input {
     /// `q_a`, the actuators' values (of a call, or of a joint state).
     ActiveJoints,
@@ -65,13 +64,7 @@ impl fmt::Display for Input {
 /// Why a kinematics call returned no answer.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'static>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub enum KinematicsError<T> {
     /// An input, or what the legs computed from it, is NaN or infinite.
     NonFinite {

@@ -48,6 +48,8 @@ pub mod report;
 pub mod scalar;
 #[cfg(feature = "serde")]
 mod serde_rows;
+#[cfg(feature = "serde")]
+pub use serde_rows::{SerdeScalar, SerdeValue};
 mod solve;
 
 pub use closed_loop::Kinematics;

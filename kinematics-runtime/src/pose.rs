@@ -13,13 +13,7 @@ use nalgebra::{
 /// The default is the base frame itself.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct PlanarPose<T> {
     /// Position along the base x axis.
     pub x: T,
@@ -50,13 +44,7 @@ impl<T: RealField + Copy> PlanarPose<T> {
 /// ([conventions](crate::conventions#poses-and-their-rows)).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct SpatialPose<T: Scalar> {
     /// Position of the leg's end frame in the base frame.
     #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]

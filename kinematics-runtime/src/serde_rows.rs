@@ -8,9 +8,23 @@ use core::fmt;
 use core::marker::PhantomData;
 
 use nalgebra::{RealField, Rotation3, SMatrix};
+use serde::de::DeserializeOwned;
 use serde::de::{DeserializeSeed, Error as _, SeqAccess, Visitor};
 use serde::ser::SerializeSeq;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+/// The scalars the value types serialise (with the `serde` feature): any
+/// `RealField + Copy` that serde writes and reads, `f32` and `f64` among
+/// them.
+pub trait SerdeScalar: RealField + Copy + Serialize + DeserializeOwned {}
+
+impl<T: RealField + Copy + Serialize + DeserializeOwned> SerdeScalar for T {}
+
+/// The other values the value types hold and serialise (a pose type, a
+/// forward block).
+pub trait SerdeValue: Serialize + DeserializeOwned {}
+
+impl<T: Serialize + DeserializeOwned> SerdeValue for T {}
 
 /// A matrix of `R` rows and `C` columns: a list of `R` entries when `C` is
 /// 1, else of `R` rows of `C` entries.

@@ -9,13 +9,7 @@ use crate::linalg::Svd;
 /// How `J*` is formed from `J_c`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub enum Damping<T> {
     /// `λ = 0`: the pseudo-inverse `J_c†` (eq. 11); singular values at or
     /// under `tolerance` count as zero, so a rank-deficient `J_c` is handled.
@@ -43,13 +37,7 @@ pub enum Damping<T> {
 /// `J*` and the numbers that explain it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct DampedInverse<T, const K: usize, const NA: usize> {
     /// The damped pseudo-inverse `J*` (`NA × K`).
     #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]

@@ -10,13 +10,7 @@ use crate::solve::{FkOptions, ForwardKinematics, Newton};
 /// The joint state `y = [q_a; q̇_a; q̈_a]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct JointState<T, const NA: usize> {
     /// Actuator positions.
     #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
@@ -34,10 +28,7 @@ pub struct JointState<T, const NA: usize> {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, P: serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, P: serde::Deserialize<'de>"
-    ))
+    serde(bound = "T: crate::SerdeScalar, P: crate::SerdeValue")
 )]
 pub struct OperationalState<T, P, const K: usize> {
     /// `x = F_c(q_a)`.
@@ -55,10 +46,7 @@ pub struct OperationalState<T, P, const K: usize> {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, P: serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, P: serde::Deserialize<'de>"
-    ))
+    serde(bound = "T: crate::SerdeScalar, P: crate::SerdeValue")
 )]
 pub struct ForwardBlock<T, P, const K: usize, const NC: usize, const NA: usize, const NP: usize> {
     /// `(x, ẋ, ẍ)`.

@@ -11,13 +11,7 @@ use crate::linalg::Svd;
 /// The operational error `[Δx; Δẋ; Δẍ]` fed to N2.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct OperationalError<T, const K: usize> {
     /// Pose error `Δx` (angles wrapped; spatial rotation as a rotation vector).
     #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
@@ -33,13 +27,7 @@ pub struct OperationalError<T, const K: usize> {
 /// The joint correction `[Δq_a; Δq̇_a; Δq̈_a]` N2 returns.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct JointCorrection<T, const NA: usize> {
     /// `Δq_a = J* Δx`.
     #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]

@@ -13,13 +13,7 @@ use crate::linalg::Svd;
 /// [`centring`](SecondaryMotion::centring) is.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct SecondaryMotion<T, const NA: usize> {
     /// `q̇_0`.
     #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]

@@ -17,10 +17,7 @@ use crate::solve::FkOptions;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, P: serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, P: serde::Deserialize<'de>"
-    ))
+    serde(bound = "T: crate::SerdeScalar, P: crate::SerdeValue")
 )]
 pub struct Reference<T, P, const NT: usize> {
     /// Pose to reach (its rows outside the task are not commanded).
@@ -36,13 +33,7 @@ pub struct Reference<T, P, const NT: usize> {
 /// Settings of the control step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct ControlOptions<T, const NT: usize> {
     /// `D_max` of the clamp, in weighted units (a length).
     pub d_max: T,
@@ -62,10 +53,7 @@ pub struct ControlOptions<T, const NT: usize> {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, F: serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, F: serde::Deserialize<'de>"
-    ))
+    serde(bound = "T: crate::SerdeScalar, F: crate::SerdeValue")
 )]
 pub struct ControlStep<
     T,

@@ -11,13 +11,7 @@ use crate::leg::SpaceKind;
 /// length `L` on rotational ones, so that `‖W Δx‖` is a length.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct TaskWeights<T, const K: usize> {
     /// The weight of each task row.
     #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]

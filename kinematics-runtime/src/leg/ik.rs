@@ -16,13 +16,7 @@ use crate::solve::relative_size;
 /// How inverse kinematics iterates, leg by leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct IkOptions<T> {
     /// Iterations per leg at most, besides as many as the way to the target
     /// takes in steps of `max_step` (`‖e‖ / max_step` at the start), so that
@@ -72,13 +66,7 @@ impl<T: RealField + Copy> Default for IkOptions<T> {
 /// Which leg is worst conditioned, and how badly.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct LegConditioning<T> {
     /// Index of the leg (declaration order, from 0).
     pub leg: usize,
@@ -92,8 +80,8 @@ pub struct LegConditioning<T> {
 #[cfg_attr(
     feature = "serde",
     serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, 'de: 'static"
+        serialize = "T: crate::SerdeScalar",
+        deserialize = "T: crate::SerdeScalar, 'de: 'static"
     ))
 )]
 pub struct LegIk<T> {
@@ -117,13 +105,7 @@ pub struct LegIk<T> {
 /// A joint outside its declared travel (`limits(lower, upper)` in `leg!`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'static>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct OutsideLimits<T> {
     /// Its index in `q_c`.
     pub joint: usize,
@@ -143,8 +125,8 @@ pub struct OutsideLimits<T> {
 #[cfg_attr(
     feature = "serde",
     serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, 'de: 'static"
+        serialize = "T: crate::SerdeScalar",
+        deserialize = "T: crate::SerdeScalar, 'de: 'static"
     ))
 )]
 pub struct LegsIk<T> {

@@ -86,7 +86,6 @@ pub enum JointKind {
 /// What the runtime knows of one joint of a leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(bound(serialize = "", deserialize = "")))]
 pub struct Joint {
     /// The joint's name in the leg declaration.
     pub name: &'static str,
@@ -170,10 +169,7 @@ pub struct Limits {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, P: serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, P: serde::Deserialize<'de>"
-    ))
+    serde(bound = "T: crate::SerdeScalar, P: crate::SerdeValue")
 )]
 pub struct LegKinematics<T, P, const M: usize, const N: usize> {
     /// The pose `F_j(q)`.

@@ -196,13 +196,7 @@ pub fn conditioning<T: RealField + Copy, const R: usize, const C: usize>(
 /// The extreme singular values of a matrix.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct Conditioning<T> {
     /// Smallest singular value: zero at a singularity.
     pub sigma_min: T,

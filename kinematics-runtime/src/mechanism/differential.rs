@@ -18,13 +18,7 @@ use crate::linalg::Svd;
 /// counts as singular.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct DifferentialOptions<T> {
     /// Singular when the smallest singular value is under this.
     pub singular_threshold: T,
@@ -44,13 +38,7 @@ impl<T: RealField + Copy> Default for DifferentialOptions<T> {
 /// [conventions](crate::conventions#jacobians-and-their-derivatives)).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct Differential<T, const K: usize, const NA: usize, const NP: usize> {
     /// `∂q_p/∂q_a = −B_p⁺ B_a` (`−B_p⁻¹ B_a` unless the actuators are
     /// redundant).
@@ -78,13 +66,7 @@ pub struct Differential<T, const K: usize, const NA: usize, const NP: usize> {
 /// subspace do, and the actuator values themselves must agree.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct Actuation<T, const NA: usize> {
     /// `P`: the orthogonal projector onto the actuator rates that would
     /// open the loop; `q̇_a` keeps it closed exactly when `P q̇_a = 0`.
@@ -149,13 +131,7 @@ where
 /// it gives (docs/math.md, "Redundant actuation").
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct InverseJacobian<T, const K: usize, const NA: usize> {
     /// `J_inv = (J_c N)⁺`, `N = I − P`: the actuator rates that keep the
     /// loop closed and move the platform at `ẋ`. `J_c⁻¹` for a mechanism

@@ -7,13 +7,7 @@ use crate::linalg::Conditioning;
 /// Distances to the two kinds of singularity at one configuration.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct SingularityReport<T> {
     /// Type II ("parallel"): `B_p` loses rank and the platform gains freedom
     /// with the actuators locked.

@@ -14,13 +14,7 @@ use crate::mechanism::{Closure, Layout};
 /// How forward kinematics iterates.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct FkOptions<T> {
     /// Newton iterations at most.
     pub max_iterations: usize,
@@ -111,10 +105,7 @@ impl FkStatus {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize, P: serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, P: serde::Deserialize<'de>"
-    ))
+    serde(bound = "T: crate::SerdeScalar, P: crate::SerdeValue")
 )]
 pub struct ForwardKinematics<T, P, const NC: usize> {
     /// How the solve ended.

@@ -9,13 +9,7 @@ use crate::leg::{LegsIk, OutsideLimits};
 /// How an inverse kinematics solve ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'static>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub enum IkStatus<T> {
     /// Every leg reached the target.
     Converged,
@@ -58,8 +52,8 @@ pub enum IkStatus<T> {
 #[cfg_attr(
     feature = "serde",
     serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, 'de: 'static"
+        serialize = "T: crate::SerdeScalar",
+        deserialize = "T: crate::SerdeScalar, 'de: 'static"
     ))
 )]
 pub struct InverseKinematics<T, const NC: usize, const NA: usize> {
@@ -82,8 +76,8 @@ pub struct InverseKinematics<T, const NC: usize, const NA: usize> {
 #[cfg_attr(
     feature = "serde",
     serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>, 'de: 'static"
+        serialize = "T: crate::SerdeScalar",
+        deserialize = "T: crate::SerdeScalar, 'de: 'static"
     ))
 )]
 pub struct InverseActuators<T, const NA: usize> {

@@ -54,13 +54,7 @@ pub struct TaskSpaceFk<T: RealField + Copy, P, const K: usize, const NA: usize> 
 /// ([`Kinematics::task_space_differential`](crate::Kinematics::task_space_differential)).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: nalgebra::RealField + Copy + serde::Serialize",
-        deserialize = "T: nalgebra::RealField + Copy + serde::Deserialize<'de>"
-    ))
-)]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct TaskSpaceDifferential<T, const K: usize, const NA: usize> {
     /// `J_c = J_inv⁻¹` (`J_inv⁺` with redundant actuators): `ẋ = J_c q̇_a`.
     #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
