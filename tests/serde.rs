@@ -1,7 +1,8 @@
 //! `serde` on every value type (the `serde` feature, on in the tests):
 //! each survives a JSON round trip unchanged, and matrices are written as
 //! the math writes them, a vector as its entries and a matrix as its rows.
-//! The outcomes come from real solves of the 3-RPR and the Stewart
+//! (`TaskSpaceFk` has no `PartialEq`: its text and what it computes are
+//! compared.) The outcomes come from real solves of the 3-RPR and the Stewart
 //! platform; the other values are built by hand.
 
 #[path = "../examples/stewart/mechanism.rs"]
@@ -104,6 +105,21 @@ fn the_solvers_outcomes_round_trip() {
     .expect("regular");
     round_trip(&d);
     round_trip(&ThreeRpr::singularities(&ik.q_c, &params));
+    // Forward kinematics on the pose holds the factored `J_inv`, which
+    // reading it back factors again: the same text, and the same `J_c`
+    // and `J̇_c` from it.
+    let on_pose =
+        ThreeRpr::forward_kinematics_task_space(&q_a, &guess, &params, &FkOptions::default())
+            .expect("finite");
+    let json = serde_json::to_string(&on_pose).expect("serialises");
+    let back: kinematics::TaskSpaceFk<f64, PlanarPose<f64>, 3, 3> =
+        serde_json::from_str(&json).expect("deserialises");
+    assert_eq!(serde_json::to_string(&back).expect("serialises"), json);
+    let options = DifferentialOptions::default();
+    assert_eq!(
+        ThreeRpr::task_space_differential(&back, Some(&rates), &options),
+        ThreeRpr::task_space_differential(&on_pose, Some(&rates), &options)
+    );
     let state = JointState {
         q: q_a,
         q_dot: rates,

@@ -173,3 +173,55 @@ pub(crate) mod rotation {
         super::deserialize(deserializer).map(Rotation3::from_matrix_unchecked)
     }
 }
+
+/// An array `[Option<A>; N]` as a list of `N` entries, each `null` or the
+/// value, for `#[serde(with = "…")]` (serde derives arrays of a fixed
+/// length only).
+pub(crate) mod options {
+    use super::*;
+
+    pub(crate) fn serialize<A: Serialize, S: Serializer, const N: usize>(
+        values: &[Option<A>; N],
+        serializer: S,
+    ) -> Result<S::Ok, S::Error> {
+        let mut seq = serializer.serialize_seq(Some(N))?;
+        for v in values {
+            seq.serialize_element(v)?;
+        }
+        seq.end()
+    }
+
+    pub(crate) fn deserialize<'de, A, D, const N: usize>(
+        deserializer: D,
+    ) -> Result<[Option<A>; N], D::Error>
+    where
+        A: Deserialize<'de> + Copy,
+        D: Deserializer<'de>,
+    {
+        deserializer.deserialize_seq(Entries::<A, N>(PhantomData))
+    }
+
+    struct Entries<A, const N: usize>(PhantomData<A>);
+
+    impl<'de, A: Deserialize<'de> + Copy, const N: usize> Visitor<'de> for Entries<A, N> {
+        type Value = [Option<A>; N];
+
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            write!(f, "a list of {N} entries")
+        }
+
+        fn visit_seq<S: SeqAccess<'de>>(self, mut seq: S) -> Result<Self::Value, S::Error> {
+            let mut values = [None; N];
+            for (i, v) in values.iter_mut().enumerate() {
+                match seq.next_element::<Option<A>>()? {
+                    Some(entry) => *v = entry,
+                    None => return Err(S::Error::invalid_length(i, &self)),
+                }
+            }
+            if seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+                return Err(S::Error::invalid_length(N + 1, &self));
+            }
+            Ok(values)
+        }
+    }
+}

@@ -17,6 +17,15 @@ use crate::mechanism::{Actuation, Layout};
 /// The answer of forward kinematics on the pose
 /// ([`Kinematics::forward_kinematics_task_space`](crate::Kinematics::forward_kinematics_task_space)).
 #[derive(Clone, Copy, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        bound = "T: crate::SerdeScalar, P: crate::SerdeValue + Copy",
+        from = "TaskSpaceFkWire<T, P, K, NA>",
+        into = "TaskSpaceFkWire<T, P, K, NA>"
+    )
+)]
 pub struct TaskSpaceFk<T: RealField + Copy, P, const K: usize, const NA: usize> {
     /// How the solve ended: `Converged`, `DidNotConverge` (also when the
     /// guess is out of a leg's reach), `Singular` (`σ_min(J_inv)` under the
@@ -48,6 +57,69 @@ pub struct TaskSpaceFk<T: RealField + Copy, P, const K: usize, const NA: usize> 
     qr: Qr<T, NA, K>,
     /// The sign of `det J_inv` at the guess (`0` out of reach).
     pub(crate) guess_branch: i8,
+}
+
+/// [`TaskSpaceFk`] as `serde` writes it: every field but the QR of `J_inv`,
+/// which reading it back factors again (the solve's own is `Qr::new` of
+/// the same matrix).
+#[cfg(feature = "serde")]
+#[derive(Clone, Copy, serde::Serialize, serde::Deserialize)]
+#[serde(bound = "T: crate::SerdeScalar, P: crate::SerdeValue")]
+struct TaskSpaceFkWire<T: RealField + Copy, P, const K: usize, const NA: usize> {
+    status: FkStatus,
+    pose: P,
+    iterations: usize,
+    residual: T,
+    branch: i8,
+    sigma_min: Option<T>,
+    #[serde(with = "crate::serde_rows")]
+    inverse_jacobian: SMatrix<T, NA, K>,
+    #[serde(with = "crate::serde_rows::options")]
+    actuators: [Option<Actuator<T>>; NA],
+    #[serde(with = "crate::serde_rows")]
+    gap: SVector<T, NA>,
+    guess_branch: i8,
+}
+
+#[cfg(feature = "serde")]
+impl<T: RealField + Copy, P, const K: usize, const NA: usize> From<TaskSpaceFk<T, P, K, NA>>
+    for TaskSpaceFkWire<T, P, K, NA>
+{
+    fn from(fk: TaskSpaceFk<T, P, K, NA>) -> Self {
+        TaskSpaceFkWire {
+            status: fk.status,
+            pose: fk.pose,
+            iterations: fk.iterations,
+            residual: fk.residual,
+            branch: fk.branch,
+            sigma_min: fk.sigma_min,
+            inverse_jacobian: fk.inverse_jacobian,
+            actuators: fk.actuators,
+            gap: fk.gap,
+            guess_branch: fk.guess_branch,
+        }
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<T: RealField + Copy, P, const K: usize, const NA: usize> From<TaskSpaceFkWire<T, P, K, NA>>
+    for TaskSpaceFk<T, P, K, NA>
+{
+    fn from(w: TaskSpaceFkWire<T, P, K, NA>) -> Self {
+        TaskSpaceFk {
+            status: w.status,
+            pose: w.pose,
+            iterations: w.iterations,
+            residual: w.residual,
+            branch: w.branch,
+            sigma_min: w.sigma_min,
+            inverse_jacobian: w.inverse_jacobian,
+            actuators: w.actuators,
+            gap: w.gap,
+            qr: Qr::new(w.inverse_jacobian),
+            guess_branch: w.guess_branch,
+        }
+    }
 }
 
 /// `J_c` and `J̇_c` from forward kinematics on the pose

@@ -32,15 +32,20 @@ use crate::pose::wrap_angle;
 /// A leg's distance joint at a platform pose: its value and its first and
 /// second derivatives by the placed point, all in the leg's base frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct Actuator<T: nalgebra::Scalar> {
     /// The joint's value: a revolute joint's angle on the turn nearest the
     /// seed, a prismatic joint's length.
     pub value: T,
     /// `∂v/∂P = d / m`, by the placed point `P`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub gradient: Vector3<T>,
     /// `P − p`: from the end frame's origin to the placed point.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub lever: Vector3<T>,
     /// `C'`, the way the first joint moves the group's point.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     sweep: Vector3<T>,
     /// `(‖C'‖² − d·C'' − ‖D'‖²) / m`.
     curvature: T,
