@@ -171,6 +171,23 @@ fn the_solvers_outcomes_round_trip() {
 }
 
 #[test]
+fn the_generated_parameters_round_trip() {
+    // A leg's, by name. (A mechanism's is a tuple of them: serialise
+    // `(p.0, p.1, …)`.)
+    let p = general_params();
+    let json: serde_json::Value = serde_json::from_str(&round_trip(&p.1)).expect("JSON");
+    assert_eq!(
+        json,
+        serde_json::json!({"bx": 4.0, "by": 0.0, "px": 1.0, "py": 0.0})
+    );
+    let legs = (p.0, p.1, p.2);
+    round_trip(&legs);
+    round_trip(&stewart::params().3);
+    let missing = r#"{"bx": 0, "by": 0, "px": 0}"#;
+    assert!(serde_json::from_str::<three_rpr::RprParams<f64>>(missing).is_err());
+}
+
+#[test]
 fn every_other_value_type_round_trips() {
     for kind in [SpaceKind::Planar, SpaceKind::Spatial] {
         round_trip(&kind);

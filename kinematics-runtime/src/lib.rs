@@ -87,4 +87,51 @@ pub mod __private {
         worst_of,
     };
     pub use nalgebra;
+    #[cfg(feature = "serde")]
+    pub use serde;
+}
+
+/// `Serialize` and `Deserialize` for a parameter struct that `leg!`
+/// generates, when this crate's `serde` feature is on, and
+/// nothing when it is off (generated code cannot test another crate's
+/// features). `$serde` is the path to `serde` through the crate the code
+/// names. Not part of the public API.
+#[doc(hidden)]
+#[cfg(feature = "serde")]
+#[macro_export]
+macro_rules! __serde_params {
+    ($serde:literal, $name:ident { $($field:ident),* $(,)? }) => {
+        const _: () = {
+            use $crate::__private::serde;
+            #[derive(serde::Serialize, serde::Deserialize)]
+            #[serde(crate = $serde)]
+            struct Fields<T> {
+                $($field: T),*
+            }
+            impl<T: serde::Serialize + Copy> serde::Serialize for $name<T> {
+                fn serialize<S: serde::Serializer>(
+                    &self,
+                    serializer: S,
+                ) -> ::core::result::Result<S::Ok, S::Error> {
+                    serde::Serialize::serialize(&Fields { $($field: self.$field),* }, serializer)
+                }
+            }
+            impl<'de, T: serde::Deserialize<'de>> serde::Deserialize<'de> for $name<T> {
+                fn deserialize<D: serde::Deserializer<'de>>(
+                    deserializer: D,
+                ) -> ::core::result::Result<Self, D::Error> {
+                    let f = <Fields<T> as serde::Deserialize>::deserialize(deserializer)?;
+                    ::core::result::Result::Ok($name { $($field: f.$field),* })
+                }
+            }
+        };
+    };
+}
+
+/// Without the `serde` feature: nothing.
+#[doc(hidden)]
+#[cfg(not(feature = "serde"))]
+#[macro_export]
+macro_rules! __serde_params {
+    ($($tokens:tt)*) => {};
 }

@@ -287,13 +287,25 @@ fn params_struct(model: &Model) -> TokenStream {
         let d = format!(" Parameter `{p}`.");
         quote!(#[doc = #d] pub #p: T,)
     });
+    let names = &model.params;
+    let krate = &model.krate;
+    let serde = serde_path(krate);
     quote! {
         #[doc = #doc]
         #[derive(Clone, Copy, Debug, PartialEq)]
         #vis struct #ty<T> {
             #(#fields)*
         }
+
+        #krate::__serde_params!(#serde, #ty { #(#names),* });
     }
+}
+
+/// The path to `serde` through the crate the generated code names, as the
+/// string `#[serde(crate = "…")]` takes.
+pub(crate) fn serde_path(krate: &syn::Path) -> String {
+    let krate = quote!(#krate).to_string().replace(' ', "");
+    format!("{krate}::__private::serde")
 }
 
 /// The generated part of the leg type's docs: its joints.
