@@ -11,8 +11,8 @@
 //! and `Deserialize` on every value type: poses, `LegKinematics`, the
 //! forward and inverse kinematics outcomes, `Differential`, the singularity
 //! report, the control blocks' values, the options and the errors, and the
-//! parameter structs `leg!` generates (a mechanism's parameters serialise
-//! as the tuple of its legs', `(p.0, p.1, …)`). A vector
+//! parameter structs `leg!` and `mechanism!` generate (a leg's by name, a
+//! mechanism's as the list of its legs'). A vector
 //! is written as the list of its entries and a matrix as the list of its
 //! rows, as the math writes them (a rotation as its matrix's rows). The
 //! types that name a joint or a mechanism (`Joint`, `OutsideLimits`,

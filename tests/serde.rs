@@ -172,17 +172,18 @@ fn the_solvers_outcomes_round_trip() {
 
 #[test]
 fn the_generated_parameters_round_trip() {
-    // A leg's, by name. (A mechanism's is a tuple of them: serialise
-    // `(p.0, p.1, …)`.)
+    // A leg's, by name; a mechanism's, one leg's after another.
     let p = general_params();
-    let json: serde_json::Value = serde_json::from_str(&round_trip(&p.1)).expect("JSON");
+    let json: serde_json::Value = serde_json::from_str(&round_trip(&p)).expect("JSON");
     assert_eq!(
-        json,
+        json[1],
         serde_json::json!({"bx": 4.0, "by": 0.0, "px": 1.0, "py": 0.0})
     );
-    let legs = (p.0, p.1, p.2);
-    round_trip(&legs);
-    round_trip(&stewart::params().3);
+    round_trip(&p.2);
+    round_trip(&stewart::params());
+    let two = r#"[{"bx":0,"by":0,"px":0,"py":0},{"bx":4,"by":0,"px":1,"py":0}]"#;
+    let e = serde_json::from_str::<three_rpr::ThreeRprParams<f64>>(two).unwrap_err();
+    assert!(e.to_string().contains("the parameters of 3 legs"), "{e}");
     let missing = r#"{"bx": 0, "by": 0, "px": 0}"#;
     assert!(serde_json::from_str::<three_rpr::RprParams<f64>>(missing).is_err());
 }

@@ -128,6 +128,26 @@ macro_rules! __serde_params {
     };
 }
 
+/// The items given, when this crate's `serde` feature is on; nothing when it
+/// is off: the `serde` impls `mechanism!` writes for its parameters. Not
+/// part of the public API.
+#[doc(hidden)]
+#[cfg(feature = "serde")]
+#[macro_export]
+macro_rules! __with_serde {
+    ($($item:item)*) => {
+        $($item)*
+    };
+}
+
+/// Without the `serde` feature: nothing.
+#[doc(hidden)]
+#[cfg(not(feature = "serde"))]
+#[macro_export]
+macro_rules! __with_serde {
+    ($($item:item)*) => {};
+}
+
 /// Without the `serde` feature: nothing.
 #[doc(hidden)]
 #[cfg(not(feature = "serde"))]

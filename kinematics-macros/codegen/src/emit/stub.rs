@@ -46,11 +46,14 @@ pub(crate) fn stub(shape: &Shape) -> TokenStream {
         (TokenStream::new(), quote!(()))
     } else {
         let ty = format_ident!("{}Params", name);
+        let serde = super::serde_path(krate);
         (
             quote! {
                 #[allow(dead_code, missing_docs)]
                 #[derive(Clone, Copy, Debug, PartialEq)]
                 #vis struct #ty<T> { #(pub #params: T,)* }
+
+                #krate::__serde_params!(#serde, #ty { #(#params),* });
             },
             quote!(#ty<T>),
         )

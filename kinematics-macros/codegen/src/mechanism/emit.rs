@@ -105,6 +105,7 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
     });
     let params_doc =
         format!(" Run-time geometry of [`{name}`]: each leg's parameters, in leg order.");
+    let serde_params = serde_params(decl, &params, &idx);
     quote! {
         #(#attrs)*
         #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -115,6 +116,8 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
         #vis struct #params<T: #na::RealField + Copy>(
             #(#param_fields),*
         );
+
+        #serde_params
 
         impl #name {
             /// Number of legs.
@@ -315,6 +318,65 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
 /// has `NA − (R − NP)` degrees of freedom, which must cover the task rows.
 /// `R > NP` is redundant actuation: more actuators than degrees of
 /// freedom, which the runtime solves in least squares and reports.
+/// `serde` for the parameters, with the runtime's `serde` feature: a list
+/// of the legs' parameters, in leg order. The field types are not named
+/// (the impls hold for each leg's own), so that a leg of the wrong space is
+/// reported once, at the struct.
+fn serde_params(decl: &MechanismDecl, params: &syn::Ident, idx: &[Index]) -> TokenStream {
+    let krate = &decl.krate;
+    let na = quote!(#krate::__private::nalgebra);
+    let serde = quote!(#krate::__private::serde);
+    let n = Literal::usize_unsuffixed(idx.len());
+    let vars: Vec<syn::Ident> = (0..idx.len()).map(|i| format_ident!("leg{}", i)).collect();
+    let at = (0..idx.len()).map(Literal::usize_unsuffixed);
+    let expecting = format!("the parameters of {} legs", idx.len());
+    quote! {
+        #krate::__with_serde! {
+            impl<T: #na::RealField + Copy + #serde::Serialize> #serde::Serialize for #params<T> {
+                fn serialize<S: #serde::Serializer>(
+                    &self,
+                    serializer: S,
+                ) -> ::core::result::Result<S::Ok, S::Error> {
+                    use #serde::ser::SerializeTuple as _;
+                    let mut legs = serializer.serialize_tuple(#n)?;
+                    #(legs.serialize_element(&self.#idx)?;)*
+                    legs.end()
+                }
+            }
+
+            impl<'de, T: #na::RealField + Copy + #serde::Deserialize<'de>> #serde::Deserialize<'de>
+                for #params<T>
+            {
+                fn deserialize<D: #serde::Deserializer<'de>>(
+                    deserializer: D,
+                ) -> ::core::result::Result<Self, D::Error> {
+                    struct Legs<T>(::core::marker::PhantomData<T>);
+                    impl<'de, T: #na::RealField + Copy + #serde::Deserialize<'de>> #serde::de::Visitor<'de>
+                        for Legs<T>
+                    {
+                        type Value = #params<T>;
+                        fn expecting(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
+                            f.write_str(#expecting)
+                        }
+                        fn visit_seq<A: #serde::de::SeqAccess<'de>>(
+                            self,
+                            mut seq: A,
+                        ) -> ::core::result::Result<Self::Value, A::Error> {
+                            #(
+                                let #vars = seq.next_element()?.ok_or_else(|| {
+                                    <A::Error as #serde::de::Error>::invalid_length(#at, &self)
+                                })?;
+                            )*
+                            ::core::result::Result::Ok(#params(#(#vars),*))
+                        }
+                    }
+                    deserializer.deserialize_tuple(#n, Legs(::core::marker::PhantomData))
+                }
+            }
+        }
+    }
+}
+
 fn checks(decl: &MechanismDecl, name: &str, pv: &TokenStream) -> TokenStream {
     let mechanism = &decl.name;
     let m = Literal::usize_unsuffixed(decl.space.task_rows());
