@@ -131,3 +131,33 @@ fn the_report_reads_as_the_math_writes_it() {
     insta::assert_snapshot!("three_rpr_leg", sections[0]);
     insta::assert_snapshot!("three_rpr_forward", sections[3]);
 }
+
+#[test]
+fn a_solve_from_another_guess_reports_the_same_numbers() {
+    // The same forward kinematics computed two ways, from the pose and from
+    // a guess 1% off: the answers differ in their last bits, and (apart
+    // from the Newton steps each took) the reports not at all.
+    let params = general_params();
+    let at = |guess: PlanarPose<f64>| {
+        let mut r = Report::new();
+        for q_a in Q_A {
+            r.section("ThreeRpr").forward(
+                ThreeRpr,
+                &SVector::from(q_a),
+                &SVector::<f64, 3>::new(0.1, -0.05, 0.02),
+                &guess,
+                &params,
+                &FkOptions::default(),
+            );
+        }
+        r.finish()
+            .lines()
+            .filter(|l| !l.starts_with("iterations:"))
+            .map(str::to_owned)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        at(PlanarPose::new(1.5, 1.2, 0.3)),
+        at(PlanarPose::new(1.515, 1.188, 0.303))
+    );
+}
