@@ -10,8 +10,12 @@
 //!   conditioning) moves it across a rounding boundary only when it lies
 //!   within that of one, about once in `10⁵` values or fewer. Fewer digits
 //!   ([`Report::with_digits`]) compare single precision with double: `f32`
-//!   computes a leg's kinematics to about `1e-7` and a closed loop's to
-//!   about `1e-5`, so 4 digits are what both print alike.
+//!   computes a leg's kinematics to about `1e-7` (relative) and a closed
+//!   loop's `J_c` to a few `1e-6`, under a unit of the fourth digit
+//!   (`1e-4` to `1e-3`). At 4 digits the two print alike at the
+//!   configurations `tests/report.rs` checks; a value within that error of
+//!   a rounding boundary would not, so compare precisions at
+//!   configurations you have checked.
 //! - **Zeros**: an entry smaller than `10^−(digits + 2)` of its matrix's (or
 //!   vector's, or pose's) largest entry, and at least of 1, prints as `0`:
 //!   a zero computed by cancellation is noise of either sign, and `−0` is
