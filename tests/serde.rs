@@ -105,6 +105,25 @@ fn the_solvers_outcomes_round_trip() {
     .expect("regular");
     round_trip(&d);
     round_trip(&ThreeRpr::singularities(&ik.q_c, &params));
+    // The closure and its rates (no `PartialEq`: the same text back).
+    let same_text = |json: String, back: String| assert_eq!(json, back);
+    let closure = ThreeRpr::closure(&ik.q_c, &params);
+    let json = serde_json::to_string(&closure).expect("serialises");
+    let back: kinematics::Closure<f64, PlanarPose<f64>, 3, 3, 6, 6> =
+        serde_json::from_str(&json).expect("deserialises");
+    same_text(json, serde_json::to_string(&back).expect("serialises"));
+    let q_c_dot = SVector::<f64, 9>::repeat(0.01);
+    let dq_c =
+        SMatrix::<f64, 9, 3>::from_fn(|r, c| if r % 3 == 1 && r / 3 == c { 1.0 } else { 0.0 });
+    let closure_rates = ThreeRpr::closure_rates(&ik.q_c, &q_c_dot, &dq_c, &params);
+    let json = serde_json::to_string(&closure_rates).expect("serialises");
+    let back: kinematics::ClosureRates<f64, 3, 3, 6> =
+        serde_json::from_str(&json).expect("deserialises");
+    same_text(json, serde_json::to_string(&back).expect("serialises"));
+    round_trip(&Rpr::trig(
+        &SVector::<f64, 3>::new(0.3, 1.2, -0.4),
+        &params.1,
+    ));
     // Forward kinematics on the pose holds the factored `J_inv`, which
     // reading it back factors again: the same text, and the same `J_c`
     // and `J̇_c` from it.
@@ -116,10 +135,25 @@ fn the_solvers_outcomes_round_trip() {
         serde_json::from_str(&json).expect("deserialises");
     assert_eq!(serde_json::to_string(&back).expect("serialises"), json);
     let options = DifferentialOptions::default();
+    let differential = ThreeRpr::task_space_differential(&on_pose, Some(&rates), &options);
     assert_eq!(
         ThreeRpr::task_space_differential(&back, Some(&rates), &options),
-        ThreeRpr::task_space_differential(&on_pose, Some(&rates), &options)
+        differential
     );
+    // The pose tracker's block: the state, that answer and its differential.
+    let block = kinematics::control::PoseBlock {
+        state: kinematics::control::OperationalState {
+            pose: on_pose.pose,
+            velocity: SVector::<f64, 3>::zeros(),
+            acceleration: SVector::zeros(),
+        },
+        fk: on_pose,
+        differential: differential.expect("regular"),
+    };
+    let json = serde_json::to_string(&block).expect("serialises");
+    let back: kinematics::control::PoseBlock<f64, PlanarPose<f64>, 3, 3> =
+        serde_json::from_str(&json).expect("deserialises");
+    assert_eq!(serde_json::to_string(&back).expect("serialises"), json);
     let state = JointState {
         q: q_a,
         q_dot: rates,

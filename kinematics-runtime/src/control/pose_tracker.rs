@@ -16,6 +16,11 @@ use crate::{Kinematics, solve::task_space};
 /// the pose and the `J_c`, `J̇_c` it took. No passive joint is in it:
 /// [`PoseTracker::joints`] solves for them when they are wanted.
 #[derive(Clone, Copy, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound = "T: crate::SerdeScalar, P: crate::SerdeValue + Copy")
+)]
 pub struct PoseBlock<T: RealField + Copy, P, const K: usize, const NA: usize> {
     /// `(x, ẋ, ẍ)`.
     pub state: OperationalState<T, P, K>,

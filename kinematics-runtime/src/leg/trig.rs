@@ -13,10 +13,14 @@ use nalgebra::{RealField, SVector};
 ///
 /// Entries of prismatic joints are `0` and `1` and are never read.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct JointTrig<T, const N: usize> {
     /// `sin φ_i` for each revolute joint `i`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub sin: SVector<T, N>,
     /// `cos φ_i` for each revolute joint `i`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub cos: SVector<T, N>,
 }
 

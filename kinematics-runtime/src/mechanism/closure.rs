@@ -18,18 +18,28 @@ use crate::pose::TaskPose;
 
 /// The assembled closure of a mechanism at `q_c`.
 #[derive(Clone, Copy, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound = "T: crate::SerdeScalar, P: crate::SerdeValue")
+)]
 pub struct Closure<T, P, const K: usize, const NA: usize, const NP: usize, const R: usize> {
     /// The platform pose, `F_1(q_1)`.
     pub pose: P,
     /// `r(q_c) = [F_1 ⊖ F_2; …; F_1 ⊖ F_n]` on the task rows.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub residual: SVector<T, R>,
     /// `B_a = ∂r/∂q_a` at closure.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub b_a: SMatrix<T, R, NA>,
     /// `B_p = ∂r/∂q_p` at closure.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub b_p: SMatrix<T, R, NP>,
     /// `W_a`: leg 1's Jacobian on the task rows, active columns (`ẋ = W_a q̇_a + W_p q̇_p`).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub w_a: SMatrix<T, K, NA>,
     /// `W_p`: the same, passive columns.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub w_p: SMatrix<T, K, NP>,
 }
 
@@ -40,10 +50,14 @@ pub struct Closure<T, P, const K: usize, const NA: usize, const NP: usize, const
 /// each leg computes its share as `J̇_j Q_j` on its own joints' rows of `Q`,
 /// so no `R × n_c` rate matrix is formed.
 #[derive(Clone, Copy, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(bound = "T: crate::SerdeScalar"))]
 pub struct ClosureRates<T, const K: usize, const NA: usize, const R: usize> {
     /// `Ḃ Q`, `R × n_a`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub b_q: SMatrix<T, R, NA>,
     /// `Ẇ Q`, `K × n_a`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_rows"))]
     pub w_q: SMatrix<T, K, NA>,
 }
 
