@@ -21,9 +21,10 @@ mod common;
 use common::Rng;
 use kinematics::prelude::*;
 use kinematics::{
-    DifferentialOptions, FkOptions, FkStatus, IkOptions, IkStatus, PlanarPose, SpatialPose,
+    Differential, DifferentialOptions, FkOptions, FkStatus, IkOptions, IkStatus, PlanarPose,
+    SpatialPose,
 };
-use nalgebra::{SVector, Vector3};
+use nalgebra::{SMatrix, SVector, Vector3};
 use robot_files::StewartFromFile;
 
 kinematics::mechanism! {
@@ -66,28 +67,60 @@ fn relative(a: &[f64], b: &[f64]) -> f64 {
         / scale
 }
 
-/// The bounds every mechanism read from a file meets against the written
-/// one. Inverse kinematics is in closed form and `J_c` one solve, so the
+/// The largest gaps seen between a mechanism read from a file and the
+/// written one, and (`within`) the bounds every such mechanism meets. Inverse kinematics is in closed form and `J_c` one solve, so the
 /// actuators and `J_c` differ by the rounding of the file's numbers (its
 /// decimal angles, the poses composed from them) as the loop's conditioning
 /// carries it: 1e-14. `J̇_c` is a second derivative through two solves, and
 /// forward kinematics stops when its correction is within 2e-14 of the
 /// pose's size (docs/math.md, "When Newton stops"): 5e-14.
-fn within(actuators: f64, pose: f64, jacobian: f64, jacobian_dot: f64) {
-    eprintln!("actuators {actuators:e}, pose {pose:e}, J_c {jacobian:e}, J̇_c {jacobian_dot:e}");
-    assert!(actuators < 1e-14 && jacobian < 1e-14, "actuators or J_c");
-    assert!(
-        pose < 5e-14 && jacobian_dot < 5e-14,
-        "forward kinematics or J̇_c"
-    );
+#[derive(Default)]
+struct Gaps {
+    actuators: f64,
+    pose: f64,
+    jacobian: f64,
+    jacobian_dot: f64,
+}
+
+impl Gaps {
+    /// `J_c` and `J̇_c` of the written mechanism and of the file's, the
+    /// file's columns put in the written one's order by `columns`.
+    fn differentials<const K: usize, const NA: usize, const P: usize, const Q: usize>(
+        &mut self,
+        written: &Differential<f64, K, NA, P>,
+        file: &Differential<f64, K, NA, Q>,
+        columns: impl Fn(&SMatrix<f64, K, NA>) -> SMatrix<f64, K, NA>,
+    ) {
+        let gap = |a: &SMatrix<f64, K, NA>, b: &SMatrix<f64, K, NA>| {
+            relative(a.as_slice(), columns(b).as_slice())
+        };
+        self.jacobian = self.jacobian.max(gap(&written.jacobian, &file.jacobian));
+        self.jacobian_dot = self
+            .jacobian_dot
+            .max(gap(&written.jacobian_dot, &file.jacobian_dot));
+    }
+
+    fn within(&self) {
+        let Gaps {
+            actuators,
+            pose,
+            jacobian,
+            jacobian_dot,
+        } = *self;
+        eprintln!("actuators {actuators:e}, pose {pose:e}, J_c {jacobian:e}, J̇_c {jacobian_dot:e}");
+        assert!(actuators < 1e-14 && jacobian < 1e-14, "actuators or J_c");
+        assert!(
+            pose < 5e-14 && jacobian_dot < 5e-14,
+            "forward kinematics or J̇_c"
+        );
+    }
 }
 
 #[test]
 fn the_stewart_platform_from_its_file_is_the_written_one() {
     let params = stewart::params();
     let mut rng = Rng::new(1702);
-    let (mut actuators, mut pose, mut jacobian, mut jacobian_dot) =
-        (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let mut gaps = Gaps::default();
     // The file's joints at its home pose: every hinge and slide at its
     // reference value, every ball joint at zero.
     let file_seed = StewartFromFile::home();
@@ -111,7 +144,9 @@ fn the_stewart_platform_from_its_file_is_the_written_one() {
         assert_eq!(file_ik.status, IkStatus::Converged, "{target:?}");
         let q_a = stewart::Stewart::active(&ik.q_c);
         let file_q_a = StewartFromFile::active(&file_ik.q_c);
-        actuators = actuators.max(relative(q_a.as_slice(), file_q_a.as_slice()));
+        gaps.actuators = gaps
+            .actuators
+            .max(relative(q_a.as_slice(), file_q_a.as_slice()));
         // Forward kinematics from a guess off the pose, on the file's
         // mechanism: the target again.
         let guess = SpatialPose::new(
@@ -126,7 +161,9 @@ fn the_stewart_platform_from_its_file_is_the_written_one() {
         )
         .expect("finite");
         assert_eq!(fk.status, FkStatus::Converged);
-        pose = pose.max(StewartFromFile::pose_error(&fk.pose, &target).amax());
+        gaps.pose = gaps
+            .pose
+            .max(StewartFromFile::pose_error(&fk.pose, &target).amax());
         let rates = SVector::<f64, 6>::from_fn(|_, _| rng.uniform(-0.1, 0.1));
         let options = DifferentialOptions::default();
         let d = stewart::Stewart::differential(&ik.q_c, Some(&rates), &params, &options)
@@ -138,21 +175,16 @@ fn the_stewart_platform_from_its_file_is_the_written_one() {
             &options,
         )
         .expect("regular");
-        jacobian = jacobian.max(relative(d.jacobian.as_slice(), file_d.jacobian.as_slice()));
-        jacobian_dot = jacobian_dot.max(relative(
-            d.jacobian_dot.as_slice(),
-            file_d.jacobian_dot.as_slice(),
-        ));
+        gaps.differentials(&d, &file_d, |m| *m);
     }
-    within(actuators, pose, jacobian, jacobian_dot);
+    gaps.within();
 }
 
 #[test]
 fn the_three_rpr_from_its_file_is_the_written_one() {
     let params = three_rpr::general_params();
     let mut rng = Rng::new(1703);
-    let (mut actuators, mut pose, mut jacobian, mut jacobian_dot) =
-        (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let mut gaps = Gaps::default();
     for _ in 0..100 {
         let target = PlanarPose::new(
             1.5 + rng.uniform(-0.2, 0.2),
@@ -177,7 +209,7 @@ fn the_three_rpr_from_its_file_is_the_written_one() {
         assert_eq!(ik.status, IkStatus::Converged);
         assert_eq!(file_ik.status, IkStatus::Converged, "{target:?}");
         let q_a = three_rpr::ThreeRpr::active(&ik.q_c);
-        actuators = actuators.max(relative(
+        gaps.actuators = gaps.actuators.max(relative(
             q_a.as_slice(),
             ThreeRprFile::active(&file_ik.q_c).as_slice(),
         ));
@@ -190,7 +222,9 @@ fn the_three_rpr_from_its_file_is_the_written_one() {
         )
         .expect("finite");
         assert_eq!(fk.status, FkStatus::Converged);
-        pose = pose.max(ThreeRprFile::pose_error(&fk.pose, &target).amax());
+        gaps.pose = gaps
+            .pose
+            .max(ThreeRprFile::pose_error(&fk.pose, &target).amax());
         let rates = SVector::<f64, 3>::from_fn(|_, _| rng.uniform(-0.1, 0.1));
         let options = DifferentialOptions::default();
         let d = three_rpr::ThreeRpr::differential(&ik.q_c, Some(&rates), &params, &options)
@@ -198,13 +232,9 @@ fn the_three_rpr_from_its_file_is_the_written_one() {
         let file_d =
             ThreeRprFile::differential(&file_ik.q_c, Some(&rates), &Default::default(), &options)
                 .expect("regular");
-        jacobian = jacobian.max(relative(d.jacobian.as_slice(), file_d.jacobian.as_slice()));
-        jacobian_dot = jacobian_dot.max(relative(
-            d.jacobian_dot.as_slice(),
-            file_d.jacobian_dot.as_slice(),
-        ));
+        gaps.differentials(&d, &file_d, |m| *m);
     }
-    within(actuators, pose, jacobian, jacobian_dot);
+    gaps.within();
 }
 
 /// The angles the file draws the five-bar's shoulders at (its hinges'
@@ -220,8 +250,7 @@ fn the_five_bar_from_its_file_is_the_written_one() {
     assert_eq!(FiveBarFileLeftFore::JOINTS[0].name, "left_shoulder");
     let swap = |v: &SVector<f64, 2>| SVector::<f64, 2>::new(v[1], v[0]);
     let mut rng = Rng::new(1704);
-    let (mut actuators, mut pose, mut jacobian, mut jacobian_dot) =
-        (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let mut gaps = Gaps::default();
     for _ in 0..100 {
         let target = five_bar::pose([rng.uniform(0.0, 1.0), rng.uniform(0.0, 1.0)]);
         let options = IkOptions::default();
@@ -242,7 +271,9 @@ fn the_five_bar_from_its_file_is_the_written_one() {
         let file_q_a = swap(&FiveBarFile::active(&file_ik.q_c));
         for i in 0..2 {
             let turn = q_a[i] - (file_q_a[i] + FIVE_BAR_SHOULDERS[i]);
-            actuators = actuators.max((turn - TAU * (turn / TAU).round()).abs());
+            gaps.actuators = gaps
+                .actuators
+                .max((turn - TAU * (turn / TAU).round()).abs());
         }
         let guess = PlanarPose::new(target.x + 0.01, target.y - 0.01, 0.0);
         let fk = FiveBarFile::forward_kinematics_from_pose(
@@ -253,7 +284,7 @@ fn the_five_bar_from_its_file_is_the_written_one() {
         )
         .expect("finite");
         assert_eq!(fk.status, FkStatus::Converged);
-        pose = pose.max(
+        gaps.pose = gaps.pose.max(
             (fk.pose.x - target.x)
                 .abs()
                 .max((fk.pose.y - target.y).abs()),
@@ -269,19 +300,11 @@ fn the_five_bar_from_its_file_is_the_written_one() {
             &options,
         )
         .expect("regular");
-        let columns_swapped = |m: &nalgebra::SMatrix<f64, 2, 2>| {
-            nalgebra::SMatrix::<f64, 2, 2>::from_columns(&[m.column(1), m.column(0)])
-        };
-        jacobian = jacobian.max(relative(
-            d.jacobian.as_slice(),
-            columns_swapped(&file_d.jacobian).as_slice(),
-        ));
-        jacobian_dot = jacobian_dot.max(relative(
-            d.jacobian_dot.as_slice(),
-            columns_swapped(&file_d.jacobian_dot).as_slice(),
-        ));
+        gaps.differentials(&d, &file_d, |m| {
+            SMatrix::<f64, 2, 2>::from_columns(&[m.column(1), m.column(0)])
+        });
     }
-    within(actuators, pose, jacobian, jacobian_dot);
+    gaps.within();
 }
 
 #[test]
