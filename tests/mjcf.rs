@@ -68,7 +68,8 @@ fn relative(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// The largest gaps seen between a mechanism read from a file and the
-/// written one, and (`within`) the bounds every such mechanism meets. Inverse kinematics is in closed form and `J_c` one solve, so the
+/// written one, and (`within`) the bounds every such mechanism meets.
+/// Inverse kinematics is in closed form and `J_c` one solve, so the
 /// actuators and `J_c` differ by the rounding of the file's numbers (its
 /// decimal angles, the poses composed from them) as the loop's conditioning
 /// carries it: 1e-14. `J̇_c` is a second derivative through two solves, and
