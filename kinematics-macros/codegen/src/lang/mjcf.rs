@@ -371,6 +371,30 @@ impl<'a, 'i> Reader<'a, 'i> {
         None
     }
 
+    /// The `N` numbers of a joint's `attribute`, from the joint or its
+    /// classes (`joint_attribute`).
+    fn joint_numbers<const N: usize>(
+        &self,
+        joint: Node<'a, 'i>,
+        class: &'a str,
+        attribute: &str,
+    ) -> syn::Result<Option<[f64; N]>> {
+        match self.joint_attribute(joint, class, attribute) {
+            Some(node) => self.numbers::<N>(node, attribute),
+            None => Ok(None),
+        }
+    }
+
+    /// The elements in each `<tag>` section of the file (`<equality>`,
+    /// `<actuator>`).
+    fn section(&self, tag: &'static str) -> impl Iterator<Item = Node<'a, 'i>> + 'a {
+        self.doc
+            .root_element()
+            .children()
+            .filter(move |n| n.has_tag_name(tag))
+            .flat_map(|e| e.children().filter(|n| n.is_element()))
+    }
+
     /// A `<joint>` or `<freejoint>` under `frame` in its body.
     fn joint(
         &self,
@@ -386,24 +410,6 @@ impl<'a, 'i> Reader<'a, 'i> {
             self.joint_attribute(node, class, attribute)
                 .and_then(|n| n.attribute(attribute).map(|v| (v, n)))
         };
-        let numbers = |attribute: &str| -> syn::Result<Option<Vec<f64>>> {
-            let Some((_, n)) = value(attribute) else {
-                return Ok(None);
-            };
-            let count = match attribute {
-                "range" => 2,
-                "ref" => 1,
-                _ => 3,
-            };
-            Ok(Some(
-                match count {
-                    1 => self.numbers::<1>(n, attribute)?.map(Vec::from),
-                    2 => self.numbers::<2>(n, attribute)?.map(Vec::from),
-                    _ => self.numbers::<3>(n, attribute)?.map(Vec::from),
-                }
-                .unwrap_or_default(),
-            ))
-        };
         let motion = if node.has_tag_name("freejoint") {
             Motion::Free
         } else {
@@ -415,8 +421,9 @@ impl<'a, 'i> Reader<'a, 'i> {
                 other => return Err(self.fail(node, format!("unknown joint type `{other}`"))),
             }
         };
-        let pos = numbers("pos")?.map_or([0.0; 3], |v| [v[0], v[1], v[2]]);
-        let axis = numbers("axis")?.map_or([0.0, 0.0, 1.0], |v| [v[0], v[1], v[2]]);
+        let numbers = |attribute| self.joint_numbers(node, class, attribute);
+        let pos = numbers("pos")?.unwrap_or([0.0; 3]);
+        let axis = numbers("axis")?.unwrap_or([0.0, 0.0, 1.0]);
         let axis = match motion {
             Motion::Hinge | Motion::Slide => {
                 rigid::unit(axis).ok_or_else(|| self.fail(node, "its axis is zero"))?
@@ -430,8 +437,12 @@ impl<'a, 'i> Reader<'a, 'i> {
                 v
             }
         };
-        let reference = numbers("ref")?.map_or(0.0, |v| in_angles(v[0]));
-        let range = numbers("range")?.map(|v| (in_angles(v[0]), in_angles(v[1])));
+        let reference = self
+            .joint_numbers::<1>(node, class, "ref")?
+            .map_or(0.0, |[v]| in_angles(v));
+        let range = self
+            .joint_numbers::<2>(node, class, "range")?
+            .map(|[lower, upper]| (in_angles(lower), in_angles(upper)));
         let limited = match value("limited") {
             Some((_, n)) => self.choice(n, "limited", &["true", "false", "auto"])?,
             None => None,
@@ -588,12 +599,7 @@ impl<'a, 'i> Reader<'a, 'i> {
     /// coincide on each side.
     fn loops(&self, bodies: &[Body<'a, 'i>]) -> syn::Result<Vec<Loop<'a, 'i>>> {
         let mut loops = Vec::new();
-        let root = self.doc.root_element();
-        let elements = root
-            .children()
-            .filter(|n| n.has_tag_name("equality"))
-            .flat_map(|e| e.children().filter(|n| n.is_element()));
-        for node in elements {
+        for node in self.section("equality") {
             let kind = match node.tag_name().name() {
                 "connect" => Constraint::Connect,
                 "weld" => Constraint::Weld,
@@ -673,13 +679,8 @@ impl<'a, 'i> Reader<'a, 'i> {
 
     /// The joints an `<actuator>` drives, by name, with the actuator.
     fn actuated(&self, bodies: &[Body<'a, 'i>]) -> syn::Result<Vec<(&'a str, Node<'a, 'i>)>> {
-        let root = self.doc.root_element();
         let mut actuated = Vec::new();
-        let actuators = root
-            .children()
-            .filter(|n| n.has_tag_name("actuator"))
-            .flat_map(|e| e.children().filter(|n| n.is_element()));
-        for node in actuators {
+        for node in self.section("actuator") {
             let joint = node
                 .attribute("joint")
                 .or_else(|| node.attribute("jointinparent"));
