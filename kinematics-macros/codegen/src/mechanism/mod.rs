@@ -48,7 +48,11 @@ pub(crate) fn expand(input: TokenStream) -> TokenStream {
         }
         match mjcf::read(source, &decl.name, decl.space) {
             Ok(read) => {
-                let home_values: Vec<f64> = read.legs.iter().flat_map(|l| l.home.clone()).collect();
+                let home_values: Vec<f64> = read
+                    .legs
+                    .iter()
+                    .flat_map(|l| l.home.iter().copied())
+                    .collect();
                 from_file(&mut decl, read, &mut legs);
                 at_home = home(&decl, &home_values);
             }
