@@ -17,11 +17,12 @@
 //!
 //! | module | what |
 //! |---|---|
-//! | `error`, `pose` | typed errors; planar and spatial poses and their difference |
 //! | [`scalar`] | sines, cosines and square roots at the scalar type's cost (single-precision in `f32`) |
+//! | `error`, `pose` | typed errors; planar and spatial poses and their difference |
 //! | [`linalg`] | Householder QR, the closure's block QR, Jacobi SVD |
+//! | `stopping` | when Newton stops: a correction's size relative to the values it corrects |
 //! | `leg` | the [`Leg`] trait, joint sines and cosines, a leg's own inverse kinematics |
-//! | `mechanism` | the [`Mechanism`] description, the loop closure, `J_c` and `J̇_c`, the singularity report |
+//! | `mechanism` | the [`Mechanism`] description, each leg's place in it, the loop closure, `J_c` and `J̇_c`, the singularity report |
 //! | `solve` | forward kinematics (Newton on the closure) and inverse kinematics |
 //! | `closed_loop` | [`Kinematics`], the solvers on every mechanism |
 //! | [`control`] | N1 and its [`Tracker`] (and [`PoseTracker`], on the pose), N2, the clamp, the control step: [`Control`] |
@@ -51,6 +52,7 @@ mod serde_rows;
 #[cfg(feature = "serde")]
 pub use serde_rows::{SerdeScalar, SerdeValue};
 mod solve;
+mod stopping;
 
 pub use closed_loop::Kinematics;
 pub use control::{Control, PoseTracker, Tracker};
@@ -83,8 +85,8 @@ pub mod __private {
     pub use crate::leg::{leg_ik, leg_jacobian_conditioning, put, slice, slice_trig};
     pub use crate::linalg::BlockColumns;
     pub use crate::mechanism::{
-        Layout, LegSlot, Message, concat_flags, concat_joints, has_joint, indices, with_branch,
-        worst_of,
+        Layout, LegSlot, Message, concat_flags, concat_joints, has_joint, indices, leg_actuator,
+        with_branch, worst_of,
     };
     pub use nalgebra;
     #[cfg(feature = "serde")]

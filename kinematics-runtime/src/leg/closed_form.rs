@@ -50,7 +50,7 @@ mod actuator;
 
 use nalgebra::{Matrix3, RealField, SVector, Vector3};
 
-pub use actuator::{Actuator, leg_actuator, on_seed_turn, pick, pick_length, task_space_leg};
+pub use actuator::{Actuator, on_seed_turn, pick, pick_length, task_space_leg};
 
 use super::ik::within_turn;
 use super::{Joint, JointKind, Leg, PoseOf};

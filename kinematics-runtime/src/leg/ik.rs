@@ -11,7 +11,7 @@ use crate::error::all_finite;
 use crate::linalg::{Conditioning, Qr, conditioning};
 use crate::pose::{TaskPose, wrap_angle};
 use crate::scalar::{larger, smaller};
-use crate::solve::relative_size;
+use crate::stopping::relative_size;
 
 /// How inverse kinematics iterates, leg by leg.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -12,7 +12,7 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use super::layout::LegSlot;
+use super::slot::LegSlot;
 use crate::leg::{JointTrig, Leg, TaskSpace, slice, slice_trig, task_rows};
 use crate::pose::TaskPose;
 

@@ -335,29 +335,6 @@ pub trait Layout<const K: usize, const NC: usize, const NA: usize, const NP: usi
     }
 }
 
-/// Where one leg's joints go: its first joint in `q_c`, `q_a` and `q_p`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct LegSlot {
-    /// Index in `q_c` of the leg's first joint.
-    pub joint: usize,
-    /// Index in `q_a` of the leg's first active joint.
-    pub active: usize,
-    /// Index in `q_p` of the leg's first passive joint.
-    pub passive: usize,
-}
-
-impl LegSlot {
-    /// The slot of a leg that comes after `joints` joints, `active` of them
-    /// active.
-    pub const fn after(joints: usize, active: usize) -> Self {
-        LegSlot {
-            joint: joints,
-            active,
-            passive: joints.saturating_sub(active),
-        }
-    }
-}
-
 /// Concatenates the joints' flags of each leg, in leg order.
 pub const fn concat_flags<const NC: usize>(legs: &[&[bool]]) -> [bool; NC] {
     concat(legs, false)

@@ -30,6 +30,7 @@ mod closure;
 mod differential;
 mod layout;
 mod singularity;
+mod slot;
 
 use core::fmt::Debug;
 
@@ -38,10 +39,10 @@ use nalgebra::RealField;
 pub use closure::{Closure, ClosureRates};
 pub use differential::{Actuation, Differential, DifferentialOptions, InverseJacobian};
 pub use layout::{
-    Layout, LegSlot, Message, concat_flags, concat_joints, has_joint, indices, with_branch,
-    worst_of,
+    Layout, Message, concat_flags, concat_joints, has_joint, indices, with_branch, worst_of,
 };
 pub use singularity::SingularityReport;
+pub use slot::{LegSlot, leg_actuator};
 
 use crate::leg::{Joint, SpaceKind};
 

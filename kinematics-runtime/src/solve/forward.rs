@@ -5,11 +5,11 @@
 
 use nalgebra::{RealField, SMatrix, SVector};
 
-use super::stopping::{Corrections, closes, reach, relative_size};
 use crate::error::KinematicsError;
 use crate::leg::{JointTrig, outside_limits, select};
 use crate::linalg::{BlockQr, Qr, gated_sigma_min};
 use crate::mechanism::{Closure, Layout};
+use crate::stopping::{Corrections, closes, reach, relative_size};
 
 /// How forward kinematics iterates.
 #[derive(Clone, Copy, Debug, PartialEq)]

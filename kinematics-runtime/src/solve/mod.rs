@@ -6,11 +6,9 @@
 
 mod forward;
 mod inverse;
-mod stopping;
 pub(crate) mod task_space;
 
 pub(crate) use forward::Newton;
 pub use forward::{FkOptions, FkStatus, ForwardKinematics};
 pub use inverse::{IkStatus, InverseActuators, InverseKinematics};
-pub(crate) use stopping::relative_size;
 pub use task_space::{TaskSpaceDifferential, TaskSpaceFk};

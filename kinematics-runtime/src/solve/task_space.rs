@@ -6,13 +6,13 @@
 
 use nalgebra::{RealField, SMatrix, SVector, Vector3};
 
-use super::stopping::{Corrections, closes, reach, relative_size};
 use super::{FkOptions, FkStatus};
 use crate::closed_form::Actuator;
 use crate::error::KinematicsError;
 use crate::leg::SpaceKind;
 use crate::linalg::{Qr, gated_sigma_min};
 use crate::mechanism::{Actuation, Layout};
+use crate::stopping::{Corrections, closes, reach, relative_size};
 
 /// The answer of forward kinematics on the pose
 /// ([`Kinematics::forward_kinematics_task_space`](crate::Kinematics::forward_kinematics_task_space)).

@@ -244,7 +244,7 @@ pub(crate) fn emit(decl: &MechanismDecl, rows: &Rows) -> TokenStream {
             ) {
                 let (position, rotation) = <#krate::#space as #krate::TaskSpace<#m>>::frame(pose);
                 let joints = &<Self as #krate::Mechanism<#sizes>>::JOINTS;
-                #(#krate::closed_form::leg_actuator::<#legs, T, #m, #leg_n, #nc, #na_>(
+                #(#krate::__private::leg_actuator::<#legs, T, #m, #leg_n, #nc, #na_>(
                     &position, &rotation, #slots, joints, &params.#idx, inverses[#idx].as_ref(), q_a, out,
                 );)*
             }

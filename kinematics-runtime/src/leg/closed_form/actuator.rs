@@ -19,14 +19,13 @@
 //! `m = d·C' + D·D'`, the gradient is `∂v/∂u = d / m` and the Hessian
 //! `(I − C' gᵀ − g C'ᵀ + (‖C'‖² − d·C'' − ‖D'‖² − D·D'') g gᵀ) / m`.
 
-use nalgebra::{Matrix3, RealField, SVector, Vector3};
+use nalgebra::{Matrix3, RealField, Vector3};
 
 use super::{
     Angle, Group, Lead, LegInverse, Placement, Solves, Wrist, in_declared_mode, length,
     slide_to_distance, those_that, turn_to_distance,
 };
-use crate::leg::{Joint, Leg};
-use crate::mechanism::LegSlot;
+use crate::leg::Joint;
 use crate::pose::wrap_angle;
 
 /// A leg's distance joint at a platform pose: its value and its first and
@@ -364,36 +363,4 @@ pub const fn task_space_leg(
         i += 1;
     }
     active == 1
-}
-
-/// The actuator of leg `L`, whose closed form at `params` is `inverse`
-/// (`None`: it has none), at the end frame (`position`, `rotation`), into
-/// `out` at its place in `q_a` (`slot`), seeded by `q_a` there; `None`
-/// there when it is out of reach. `joints` are the mechanism's, working
-/// modes included.
-#[allow(clippy::too_many_arguments)]
-#[inline]
-pub fn leg_actuator<L, T, const M: usize, const N: usize, const NC: usize, const NA: usize>(
-    position: &Vector3<T>,
-    rotation: &Matrix3<T>,
-    slot: LegSlot,
-    joints: &[Joint; NC],
-    params: &L::Params<T>,
-    inverse: Option<&LegInverse<T>>,
-    q_a: &SVector<T, NA>,
-    out: &mut [Option<Actuator<T>>; NA],
-) where
-    L: Leg<M, N>,
-    T: RealField + Copy,
-{
-    let (Some(_), Some(inverse)) = (L::DISTANCE_JOINT, inverse) else {
-        return;
-    };
-    if let (Some(leg), Some(&seed), Some(at)) = (
-        joints.get(slot.joint..),
-        q_a.get(slot.active),
-        out.get_mut(slot.active),
-    ) {
-        *at = L::actuator(position, rotation, params, inverse, leg, seed);
-    }
 }
