@@ -2,9 +2,8 @@
 //!
 //! Run with `cargo run --example inspect`.
 
-#[path = "three_rpr/legs.rs"]
-#[allow(dead_code)]
-mod legs;
+// The legs and mechanisms: `tests/fixtures/src/three_rpr.rs`, shared with the tests.
+use fixtures::three_rpr as legs;
 
 fn main() {
     print!("{}", legs::PaperRpr::SOURCE);

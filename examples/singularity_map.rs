@@ -7,9 +7,8 @@
 //!
 //! `cargo run --release --example singularity_map [output directory]`
 
-#[path = "three_rpr/legs.rs"]
-#[allow(dead_code)]
-mod legs;
+// The legs and mechanisms: `tests/fixtures/src/three_rpr.rs`, shared with the tests.
+use fixtures::three_rpr as legs;
 
 use kinematics::{IkOptions, IkStatus, Kinematics, PlanarPose};
 use legs::ThreeRpr;

@@ -3,12 +3,8 @@
 //! Stewart platform. It counts on the test's own thread only: the test
 //! harness's threads allocate when they please.
 
-#[path = "../examples/three_rpr/legs.rs"]
-#[allow(dead_code)]
-mod legs;
-#[path = "../examples/stewart/mechanism.rs"]
-#[allow(dead_code)]
-mod stewart;
+use fixtures::stewart;
+use fixtures::three_rpr as legs;
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

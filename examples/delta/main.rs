@@ -2,7 +2,8 @@
 //!
 //! `cargo run --example delta`
 
-mod mechanism;
+// The mechanism: `tests/fixtures/src/delta.rs`, shared with the tests.
+use fixtures::delta as mechanism;
 #[path = "../common/report.rs"]
 mod report;
 

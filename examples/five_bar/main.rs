@@ -2,7 +2,8 @@
 //!
 //! `cargo run --example five_bar`
 
-mod mechanism;
+// The mechanism: `tests/fixtures/src/five_bar.rs`, shared with the tests.
+use fixtures::five_bar as mechanism;
 #[path = "../common/report.rs"]
 mod report;
 

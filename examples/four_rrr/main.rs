@@ -11,8 +11,12 @@
 mod cli;
 #[path = "../common/json.rs"]
 mod json;
-mod mechanism;
+// The mechanism: `tests/fixtures/src/four_rrr.rs`, shared with the tests.
+use fixtures::four_rrr as mechanism;
 mod report;
+
+#[cfg(test)]
+mod tests;
 
 fn main() {
     cli::print(&report::json(), report::text);

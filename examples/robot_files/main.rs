@@ -5,9 +5,10 @@
 //!
 //! `cargo run --example robot_files`
 
-mod mechanism;
-#[path = "../stewart/mechanism.rs"]
-mod stewart;
+// The mechanism: `tests/fixtures/src/robot_files.rs`, shared with the tests.
+use fixtures::robot_files as mechanism;
+// The Stewart platform: `tests/fixtures/src/stewart.rs`, shared with the tests.
+use fixtures::stewart;
 
 use kinematics::prelude::*;
 use kinematics::{DifferentialOptions, FkOptions, IkOptions, SpatialPose};

@@ -7,7 +7,8 @@
 //! numbers and writes `six_rus_track.svg` (by default into
 //! `examples/pictures/`); `-- --json` prints the numbers as JSON instead.
 
-mod mechanism;
+// The mechanism: `tests/fixtures/src/six_rus.rs`, shared with the tests.
+use fixtures::six_rus as mechanism;
 mod plot;
 mod run;
 
@@ -82,6 +83,9 @@ pub(crate) fn json(samples: &[run::Sample]) -> Value {
         },
     })
 }
+
+#[cfg(test)]
+mod tests;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

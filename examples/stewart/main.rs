@@ -2,7 +2,8 @@
 //!
 //! `cargo run --example stewart`
 
-mod mechanism;
+// The mechanism: `tests/fixtures/src/stewart.rs`, shared with the tests.
+use fixtures::stewart as mechanism;
 #[path = "../common/report.rs"]
 mod report;
 

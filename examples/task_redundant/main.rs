@@ -9,9 +9,8 @@
 //! draws them; `cargo run --release --example task_redundant -- --json`
 //! prints the runs' numbers as JSON instead.
 
-#[path = "../three_rpr/legs.rs"]
-#[allow(dead_code)]
-pub(crate) mod legs;
+// The legs and mechanisms: `tests/fixtures/src/three_rpr.rs`, shared with the tests.
+pub(crate) use fixtures::three_rpr as legs;
 
 use core::f64::consts::PI;
 
@@ -371,6 +370,9 @@ pub(crate) fn json(plain: &[Sample], guided: &[Sample]) -> serde_json::Value {
         "runs": runs,
     })
 }
+
+#[cfg(test)]
+mod tests;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

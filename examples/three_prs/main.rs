@@ -8,8 +8,12 @@
 mod cli;
 #[path = "../common/json.rs"]
 mod json;
-mod mechanism;
+// The mechanism: `tests/fixtures/src/three_prs.rs`, shared with the tests.
+use fixtures::three_prs as mechanism;
 mod report;
+
+#[cfg(test)]
+mod tests;
 
 fn main() {
     cli::print(&report::json(), report::text);

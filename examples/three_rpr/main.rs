@@ -5,8 +5,12 @@
 
 #[path = "../common/cli.rs"]
 mod cli;
-mod legs;
+// The legs and mechanisms: `tests/fixtures/src/three_rpr.rs`, shared with the tests.
+use fixtures::three_rpr as legs;
 mod report;
+
+#[cfg(test)]
+mod tests;
 
 fn main() {
     cli::print(&report::json(), report::text);

@@ -2,7 +2,8 @@
 //!
 //! `cargo run --example three_rrr`
 
-mod mechanism;
+// The mechanism: `tests/fixtures/src/three_rrr.rs`, shared with the tests.
+use fixtures::three_rrr as mechanism;
 #[path = "../common/report.rs"]
 mod report;
 

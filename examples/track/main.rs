@@ -5,14 +5,16 @@
 //! `track_3rpr.svg`, `track_3rpr_out_of_reach.svg` and `track_stewart.svg`
 //! (by default into `examples/pictures/`).
 
-#[path = "../three_rpr/legs.rs"]
-mod legs;
+// The legs and mechanisms: `tests/fixtures/src/three_rpr.rs`, shared with the tests.
+use fixtures::three_rpr as legs;
 mod plot;
 mod scenarios;
 mod sim;
-#[path = "../stewart/mechanism.rs"]
-#[allow(dead_code)]
-mod stewart;
+// The Stewart platform: `tests/fixtures/src/stewart.rs`, shared with the tests.
+use fixtures::stewart;
+
+#[cfg(test)]
+mod tests;
 
 fn main() {
     let dir = std::env::args()

@@ -9,8 +9,12 @@
 mod cli;
 #[path = "../common/json.rs"]
 mod json;
-mod mechanism;
+// The mechanism: `tests/fixtures/src/tricept.rs`, shared with the tests.
+use fixtures::tricept as mechanism;
 mod report;
+
+#[cfg(test)]
+mod tests;
 
 fn main() {
     cli::print(&report::json(), report::text);

@@ -35,11 +35,7 @@ kinematics_macros::leg! {
 }
 
 // The UR5 arm of the tests, declared once for both.
-#[path = "../../tests/fixtures/legs.rs"]
-#[allow(dead_code)]
-mod fixtures;
-
-pub use fixtures::Ur5;
+pub use fixtures::reference_legs::Ur5;
 
 #[derive(Clone, Copy)]
 pub enum Elem {

@@ -1,17 +1,9 @@
-// The benchmarked mechanisms, as the examples declare them: the
-// well-conditioned 3-RPR, the 6-UPS Stewart-Gough platform and the 6-RUS
-// head, with the
-// examples' geometry.
+// The benchmarked mechanisms, as the examples declare them (`tests/fixtures`):
+// the well-conditioned 3-RPR, the 6-UPS Stewart-Gough platform and the 6-RUS
+// head, with the examples' geometry.
 #![allow(dead_code, unused_imports)]
 
-#[path = "../../examples/three_rpr/legs.rs"]
-mod three_rpr;
-
-#[path = "../../examples/stewart/mechanism.rs"]
-mod stewart;
-
-#[path = "../../examples/six_rus/mechanism.rs"]
-mod six_rus;
+use fixtures::{six_rus, stewart, three_rpr};
 
 pub(crate) use six_rus::{
     HOME_HEIGHT, SixRus, level as six_rus_level, params as six_rus_params, seed as six_rus_seed,

@@ -13,7 +13,7 @@
 //!   computes a leg's kinematics to about `1e-7` (relative) and a closed
 //!   loop's `J_c` to a few `1e-6`, under a unit of the fourth digit
 //!   (`1e-4` to `1e-3`). At 4 digits the two print alike at the
-//!   configurations `tests/report.rs` checks; a value within that error of
+//!   configurations `tests/suite/report.rs` checks; a value within that error of
 //!   a rounding boundary would not, so compare precisions at
 //!   configurations you have checked.
 //! - **Zeros**: an entry smaller than `10^−(digits + 2)` of its matrix's (or

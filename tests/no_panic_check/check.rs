@@ -10,16 +10,12 @@ use kinematics::{Control, FkOptions, IkOptions, Kinematics, Leg, PlanarPose};
 use no_panic::no_panic;
 
 // The general 3-RPR, as the example declares it.
-#[path = "../../examples/three_rpr/legs.rs"]
-#[allow(dead_code)]
-mod legs;
+use fixtures::three_rpr as legs;
 use legs::{Rpr, RprParams, ThreeRpr, ThreeRprJointState, ThreeRprJoints, ThreeRprParams};
 use legs::{ThreeRprControlOptions, ThreeRprReference};
 
 // The 4-RRR, as its example declares it.
-#[path = "../../examples/four_rrr/mechanism.rs"]
-#[allow(dead_code)]
-mod four_rrr;
+use fixtures::four_rrr;
 use four_rrr::{FourRrr, FourRrrControlOptions, FourRrrJoints, FourRrrParams, FourRrrReference};
 
 #[no_panic]

@@ -11,14 +11,8 @@ use kinematics::{Control, FkOptions, IkOptions, Kinematics, Leg, PlanarPose};
 
 // The paper's R-P-R leg and the 3-RPR of the `three_rpr` example, and the
 // general U-P-S leg of the tests, as they are declared there.
-#[path = "../fixtures/legs.rs"]
-#[allow(dead_code)]
-mod fixtures;
-#[path = "../../examples/three_rpr/legs.rs"]
-#[allow(dead_code)]
-mod three_rpr;
-
-use fixtures::{Ups, UpsParams};
+use fixtures::reference_legs::{Ups, UpsParams};
+use fixtures::three_rpr;
 use three_rpr::{
     PaperRpr, PaperRprParams, RprParams, ThreeRpr, ThreeRprJoints, ThreeRprParams,
     ThreeRprPassiveJoints,

@@ -53,7 +53,7 @@ fn rank_lost<'a, T: RealField + Copy>(
 
 /// The project's seeded test generator, for the unit tests of this module.
 #[cfg(test)]
-#[path = "../../../tests/common/rng.rs"]
+#[path = "../../../tests/suite/common/rng.rs"]
 #[allow(unreachable_pub, missing_docs)]
 mod rng;
 #[cfg(test)]

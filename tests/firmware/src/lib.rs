@@ -15,12 +15,7 @@ use kinematics::__private::nalgebra::{self, RealField, SVector, Vector3};
 use kinematics::control::{ControlOptions, Damping, ForwardOutput, JointState, Reference};
 use kinematics::{Control, DifferentialOptions, FkOptions, IkOptions, PlanarPose, SpatialPose};
 
-#[path = "../../../examples/stewart/mechanism.rs"]
-#[allow(dead_code)]
-mod stewart;
-#[path = "../../../examples/three_rpr/legs.rs"]
-#[allow(dead_code)]
-mod three_rpr;
+use fixtures::{stewart, three_rpr};
 
 use stewart::{Stewart, StewartParams, UpsParams};
 use three_rpr::{RprParams, ThreeRpr, ThreeRprParams};

@@ -21,8 +21,8 @@ fn declaration(source: &str, name: &str) -> TokenStream {
         .unwrap_or_else(|| panic!("no `leg {name}` in the fixture file"))
 }
 
-const EXAMPLE_LEGS: &str = include_str!("../../../../examples/three_rpr/legs.rs");
-const FIXTURE_LEGS: &str = include_str!("../../../../tests/fixtures/legs.rs");
+const EXAMPLE_LEGS: &str = include_str!("../../../../tests/fixtures/src/three_rpr.rs");
+const FIXTURE_LEGS: &str = include_str!("../../../../tests/fixtures/src/reference_legs.rs");
 
 pub(crate) fn paper_rpr() -> TokenStream {
     declaration(EXAMPLE_LEGS, "PaperRpr")
