@@ -13,7 +13,7 @@
 //! to the repository (the default target directory).
 
 #[test]
-fn ui() {
+fn every_mistake_is_a_compile_error_at_its_token() {
     let t = trybuild::TestCases::new();
     t.compile_fail("tests/ui/*/*.rs");
 }

@@ -384,7 +384,7 @@ const SPATIAL: [usize; 6] = [0, 1, 2, 3, 4, 5];
 const PLANAR: [usize; 3] = [0, 1, 2];
 
 #[test]
-fn ups() {
+fn tilted_u_p_s_leg_inverts_its_poses() {
     let p = UpsParams {
         bx: 0.3,
         by: -0.2,
@@ -410,7 +410,7 @@ fn ups() {
 }
 
 #[test]
-fn rus() {
+fn r_u_s_leg_inverts_its_poses() {
     let p = RusParams {
         azimuth: 0.8,
         crank: 0.1,
@@ -431,7 +431,7 @@ fn rus() {
 }
 
 #[test]
-fn pus() {
+fn p_u_s_leg_inverts_its_poses() {
     let p = PusParams {
         bx: 0.2,
         by: 0.1,
@@ -452,7 +452,7 @@ fn pus() {
 }
 
 #[test]
-fn prs_with_five_joints() {
+fn five_joint_p_r_s_leg_reaches_its_positions() {
     let p = PrsParams {
         azimuth: 2.1,
         link: 0.3,
@@ -470,7 +470,7 @@ fn prs_with_five_joints() {
 }
 
 #[test]
-fn rps_with_five_joints() {
+fn five_joint_r_p_s_leg_reaches_its_positions() {
     let p = RpsParams { bx: 0.25 };
     check::<Rps, 6, 5>(&p, &SPATIAL, 5, |rng| {
         SVector::from([
@@ -504,7 +504,7 @@ fn column_places_its_end() {
 }
 
 #[test]
-fn planar_rpr() {
+fn planar_r_p_r_leg_inverts_its_poses() {
     let p = RprParams { bx: 1.0, by: -0.5 };
     check::<Rpr, 3, 3>(&p, &PLANAR, 8, |rng| {
         SVector::from([
@@ -516,7 +516,7 @@ fn planar_rpr() {
 }
 
 #[test]
-fn planar_rrr() {
+fn planar_r_r_r_leg_inverts_its_poses() {
     let p = RrrParams { bx: 0.2, by: 0.3 };
     check::<Rrr, 3, 3>(&p, &PLANAR, 9, |rng| {
         SVector::from([rng.uniform(-3.0, 3.0), bent(rng), rng.uniform(-3.0, 3.0)])
@@ -524,7 +524,7 @@ fn planar_rrr() {
 }
 
 #[test]
-fn planar_prr() {
+fn planar_p_r_r_leg_inverts_its_poses() {
     let p = PrrParams { bx: 0.2, rail: 0.5 };
     check::<Prr, 3, 3>(&p, &PLANAR, 10, |rng| {
         SVector::from([rng.uniform(-1.0, 1.0), bent(rng), rng.uniform(-3.0, 3.0)])

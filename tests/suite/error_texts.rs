@@ -24,7 +24,7 @@ fn text<V>(result: Result<V, KinematicsError<f64>>) -> String {
 }
 
 #[test]
-fn error_texts() {
+fn each_error_names_its_input_and_numbers() {
     let params = general_params();
     let target = PlanarPose::new(1.5, 1.2, 0.3);
     let q_c =

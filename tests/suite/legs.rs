@@ -447,7 +447,7 @@ fn every_leg_in_f32() {
 }
 
 #[test]
-fn leg_metadata() {
+fn a_leg_names_its_joints_kinds_and_space() {
     assert_eq!(PaperRpr::NAME, "PaperRpr");
     assert_eq!(<PaperRpr as Leg<_, _>>::N_ACTIVE, 1);
     let names: Vec<_> = <Ups as Leg<_, _>>::JOINTS

@@ -202,7 +202,7 @@ where
 }
 
 #[test]
-fn three_rrr() {
+fn three_rrr_passes_every_check_of_the_examples() {
     use three_rrr::*;
     let p = params();
     let leg = |l: RrrParams<f64>| RrrParams {
@@ -216,7 +216,7 @@ fn three_rrr() {
 }
 
 #[test]
-fn five_bar() {
+fn five_bar_passes_every_check_of_the_examples() {
     use five_bar::*;
     let p = params();
     let arm = |a: ArmParams<f64>| ArmParams {
@@ -229,7 +229,7 @@ fn five_bar() {
 }
 
 #[test]
-fn delta() {
+fn delta_passes_every_check_of_the_examples() {
     use delta::*;
     let p = params();
     let leg = |l: DeltaLegParams<f64>| DeltaLegParams {
@@ -240,7 +240,7 @@ fn delta() {
 }
 
 #[test]
-fn stewart() {
+fn stewart_passes_every_check_of_the_examples() {
     use stewart::*;
     let p = params();
     let leg = |l: UpsParams<f64>| UpsParams {
@@ -254,7 +254,7 @@ fn stewart() {
 }
 
 #[test]
-fn stewart_from_its_file() {
+fn stewart_from_its_mjcf_file_passes_every_check_of_the_examples() {
     use robot_files::StewartFromFile;
     let home = StewartFromFile::home();
     check::<StewartFromFile, _, _, _, _, _, _, _>(
