@@ -4,7 +4,7 @@
 # Usage: kinematics-runtime/benches/callgrind.sh   (needs valgrind)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-bin=$(cargo bench -p kinematics-runtime --bench instructions --no-run --message-format=json 2>/dev/null \
+bin=$(cargo bench -p kinematics-benches --bench instructions --no-run --message-format=json 2>/dev/null \
     | sed -n 's/.*"executable":"\([^"]*instructions[^"]*\)".*/\1/p' | tail -1)
 count() {
     valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$1" "$2" 2>&1 \

@@ -8,7 +8,7 @@ use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 
-#[path = "../src/tests/legs.rs"]
+#[path = "../../kinematics-macros/codegen/src/tests/legs.rs"]
 mod legs;
 
 fn expand(c: &mut Criterion) {

@@ -7,9 +7,8 @@
 use proptest::prelude::*;
 use proptest::test_runner::Config;
 
-/// One valid declaration, as space-separated tokens.
-fn declaration() -> impl Strategy<Value = Vec<String>> {
-    let planar = any::<bool>();
+/// One valid declaration, planar or spatial, as space-separated tokens.
+fn declaration(planar: bool) -> impl Strategy<Value = Vec<String>> {
     let joints = prop::collection::vec(
         (
             any::<bool>(),
@@ -20,7 +19,7 @@ fn declaration() -> impl Strategy<Value = Vec<String>> {
         ),
         1..5,
     );
-    (planar, joints, any::<bool>()).prop_map(|(planar, joints, with_param)| {
+    (joints, any::<bool>()).prop_map(move |(joints, with_param)| {
         let mut t: Vec<String> = Vec::new();
         let push = |t: &mut Vec<String>, s: &str| t.extend(s.split(' ').map(String::from));
         push(
@@ -177,26 +176,43 @@ fn apply(mut tokens: Vec<String>, mutations: &[Mutation]) -> Vec<String> {
     tokens
 }
 
+/// Expands `tokens` with `edits` applied: the expansion must parse, a
+/// valid declaration must not be refused, and code that is not refused
+/// must have the leg's kinematics.
+fn expands(tokens: Vec<String>, edits: &[Mutation]) -> Result<(), TestCaseError> {
+    let valid = edits.is_empty();
+    let text = apply(tokens, edits).join(" ");
+    // Unbalanced delimiters do not even lex: the compiler refuses those
+    // before the macro sees them.
+    let Ok(stream) = text.parse::<proc_macro2::TokenStream>() else {
+        return Err(TestCaseError::reject("does not lex"));
+    };
+    let expanded = kinematics_codegen::leg(stream);
+    let parsed = syn::parse2::<syn::File>(expanded.clone());
+    prop_assert!(parsed.is_ok(), "the expansion of {text} does not parse");
+    let refused = expanded.to_string().contains("compile_error");
+    prop_assert!(
+        !(valid && refused),
+        "a valid declaration was refused: {text}\n{expanded}"
+    );
+    if !refused {
+        prop_assert!(expanded.to_string().contains("fn kinematics"));
+    }
+    Ok(())
+}
+
+// Planar and spatial declarations apart, 5,000 of each, so that the two
+// run side by side.
 proptest! {
-    #![proptest_config(Config { cases: 10_000, max_global_rejects: 50_000, failure_persistence: None, ..Config::default() })]
+    #![proptest_config(Config { cases: 5_000, max_global_rejects: 25_000, failure_persistence: None, ..Config::default() })]
 
     #[test]
-    fn the_generator_never_panics(tokens in declaration(), edits in mutations()) {
-        let valid = edits.is_empty();
-        let text = apply(tokens, &edits).join(" ");
-        // Unbalanced delimiters do not even lex: the compiler refuses those
-        // before the macro sees them.
-        let Ok(stream) = text.parse::<proc_macro2::TokenStream>() else {
-            prop_assume!(false);
-            unreachable!()
-        };
-        let expanded = kinematics_codegen::leg(stream);
-        let parsed = syn::parse2::<syn::File>(expanded.clone());
-        prop_assert!(parsed.is_ok(), "the expansion of {text} does not parse");
-        let refused = expanded.to_string().contains("compile_error");
-        prop_assert!(!(valid && refused), "a valid declaration was refused: {text}\n{expanded}");
-        if !refused {
-            prop_assert!(expanded.to_string().contains("fn kinematics"));
-        }
+    fn no_planar_declaration_panics_the_generator(tokens in declaration(true), edits in mutations()) {
+        expands(tokens, &edits)?;
+    }
+
+    #[test]
+    fn no_spatial_declaration_panics_the_generator(tokens in declaration(false), edits in mutations()) {
+        expands(tokens, &edits)?;
     }
 }
