@@ -1,7 +1,7 @@
 //! The integration tests, in one crate so that each mechanism's code is
 //! compiled once (from the `fixtures` crate, `tests/fixtures`). The tests
 //! that must stand alone have crates of their own: the compile-fail cases
-//! (`tests/compile_fail.rs`) and the allocation counter, which replaces the
+//! (`tests/ui`) and the allocation counter, which replaces the
 //! global allocator (`tests/no_alloc.rs`). The examples check their own
 //! output (`examples/*/tests.rs`).
 
