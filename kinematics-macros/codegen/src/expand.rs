@@ -1,10 +1,15 @@
-//! The pipeline of `leg!`: parse → model → expressions → emit.
+//! The pipelines of `leg!` (parse → model → expressions → emit) and of
+//! `mechanism!` (parse → its file's legs, if it is read from one → model →
+//! emit).
 
-use proc_macro2::TokenStream;
+use proc_macro2::{Ident, TokenStream};
 use quote::quote;
+use syn::Path;
 
 use crate::expr::print::Symbols;
 use crate::lang::ast::{LegDecl, Stmt};
+use crate::lang::mechanism::{Header, MechanismDecl};
+use crate::lang::{description, mjcf};
 use crate::{emit, kin, model};
 
 /// Expands one `leg!` invocation. Errors become `compile_error!`s pointing
@@ -140,4 +145,89 @@ pub(crate) fn op_counts(
             (f.name(), ops(generated), ops(naive))
         })
         .collect())
+}
+
+/// Expands one `mechanism!` invocation. Errors come back as
+/// `compile_error!`s at the user's tokens, next to a bare mechanism type
+/// when its name could be read, so that code using it does not add a
+/// cascade of "cannot find type" errors.
+pub(crate) fn mechanism(input: TokenStream) -> TokenStream {
+    let stub = || {
+        syn::parse2::<Header>(input.clone())
+            .map(|h| {
+                let (vis, name) = (h.vis, h.name);
+                quote!(#[allow(dead_code)] #vis struct #name;)
+            })
+            .unwrap_or_default()
+    };
+    let checked = syn::parse2::<MechanismDecl>(input.clone())
+        .and_then(|decl| Ok((model::mechanism_attributes(&decl)?, decl)));
+    let (attributes, mut decl) = match checked {
+        Ok(checked) => checked,
+        Err(e) => {
+            let (errors, stub) = (e.into_compile_error(), stub());
+            return quote!(#errors #stub);
+        }
+    };
+    // A mechanism read from a file: its legs first, and the build reruns
+    // when the file changes.
+    let (mut legs, mut at_home) = (TokenStream::new(), TokenStream::new());
+    if let Some(source) = &decl.source {
+        let file = description::file_of(&source.path);
+        if let Some(file) = file.to_str().filter(|_| file.is_file()) {
+            legs.extend(quote!(
+                const _: &[u8] = ::core::include_bytes!(#file);
+            ));
+        }
+        match mjcf::read(source, &decl.name, decl.space) {
+            Ok(read) => {
+                let home_values: Vec<f64> = read
+                    .legs
+                    .iter()
+                    .flat_map(|l| l.home.iter().copied())
+                    .collect();
+                from_file(&mut decl, &attributes.1, read, &mut legs);
+                at_home = emit::home(&decl, &attributes.1, &home_values);
+            }
+            Err(e) => {
+                let (errors, stub) = (e.into_compile_error(), stub());
+                return quote!(#legs #errors #stub);
+            }
+        }
+    }
+    match model::check_mechanism(&decl, attributes) {
+        Ok(checked) => {
+            let items = emit::mechanism_items(&checked);
+            quote!(#legs #items #at_home)
+        }
+        Err(e) => {
+            let (errors, stub) = (e.into_compile_error(), stub());
+            quote!(#legs #errors #stub)
+        }
+    }
+}
+
+/// The legs read from a file declared, each as `leg!` would (into
+/// `items`), and named in `decl` with the closure rows they meet on.
+fn from_file(
+    decl: &mut MechanismDecl,
+    krate: &Path,
+    read: mjcf::MjcfMechanism,
+    items: &mut TokenStream,
+) {
+    let at = decl.legs_kw.span();
+    let vis = &decl.vis;
+    let space = Ident::new(decl.space.keyword(), at);
+    for read_leg in read.legs {
+        let (name, doc, statements) = (&read_leg.name, &read_leg.doc, &read_leg.statements);
+        items.extend(leg(quote! {
+            #[doc = #doc]
+            #[kinematics(crate = #krate)]
+            #vis #space leg #name { #statements }
+        }));
+        decl.legs.push(Path::from(read_leg.name));
+        decl.modes.push(Vec::new());
+    }
+    let rows = read.closure.iter().map(|r| Ident::new(r, at)).collect();
+    decl.closure = Some((Ident::new("closure", at), rows));
 }

@@ -5,8 +5,9 @@
 //! One module per layer: `lang` reads the leg language (and the robot
 //! description files, URDF and MJCF, which it writes out in that language),
 //! `model` checks it, `kin` builds the kinematics on the expression graph of
-//! `expr`, and `emit` writes Rust; `expand` is the pipeline, `mechanism` the
-//! assembly macro.
+//! `expr`, and `emit` writes Rust; `expand` is the pipeline of each macro.
+//! `mechanism!` goes through the same layers: its grammar in `lang`, its
+//! rows in `model`, its items in `emit`.
 
 #![forbid(unsafe_code)]
 #![cfg_attr(
@@ -19,7 +20,6 @@ mod expand;
 mod expr;
 mod kin;
 mod lang;
-mod mechanism;
 mod model;
 #[cfg(test)]
 mod tests;
@@ -34,7 +34,7 @@ pub fn leg(input: TokenStream) -> TokenStream {
 
 /// Expands the body of a `mechanism!` invocation.
 pub fn mechanism(input: TokenStream) -> TokenStream {
-    mechanism::expand(input)
+    expand::mechanism(input)
 }
 
 /// The formatted code a leg declaration expands to (without its `SOURCE`

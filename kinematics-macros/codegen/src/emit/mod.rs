@@ -10,12 +10,14 @@ mod body;
 mod closed_form;
 mod docs;
 mod function;
+mod mechanism;
 mod schedule;
 mod solve;
 mod stub;
 mod written;
 
 pub(crate) use function::LegFn;
+pub(crate) use mechanism::{home, mechanism_items};
 pub(crate) use schedule::{OpCounts, Schedule, naive_counts};
 pub(crate) use stub::{Shape, stub};
 

@@ -20,6 +20,7 @@
 pub(crate) mod ast;
 pub(crate) mod description;
 mod expr;
+pub(crate) mod mechanism;
 pub(crate) mod mjcf;
 mod parse;
 mod rigid;

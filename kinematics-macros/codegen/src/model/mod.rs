@@ -7,6 +7,7 @@
 mod check;
 mod consts;
 mod errors;
+mod mechanism;
 
 use syn::{Attribute, Ident, Path, Visibility};
 
@@ -14,6 +15,7 @@ pub(crate) use crate::lang::ast::{JointKind, Space};
 pub(crate) use check::{attributes, check, crate_path};
 pub(crate) use consts::Const;
 pub(crate) use errors::Errors;
+pub(crate) use mechanism::{Mechanism, check_mechanism, mechanism_attributes};
 
 /// One joint of the leg, in chain order.
 pub(crate) struct Joint {

@@ -1,13 +1,30 @@
-//! The mechanism declaration and its checks.
+//! The `mechanism!` language: what a user writes inside `mechanism! { … }`.
+//!
+//! ```text
+//! mechanism := attr* vis ("planar" | "spatial") "mechanism" IDENT source? "{" body "}"
+//! source    := "from" "mjcf" "(" STRING ("," IDENT "=" STRING)* ")"
+//! body      := legs closure? task            (without a source)
+//!            | task                          (with one: the file gives the legs)
+//! legs      := "legs" ":" leg ("," leg)* ";"
+//! leg       := PATH ("(" IDENT ":" IDENT ("," IDENT ":" IDENT)* ")")?
+//! closure   := "closure" ":" IDENT ("," IDENT)* ";"
+//! task      := "task" ":" IDENT ("," IDENT)* ";"
+//! ```
+//!
+//! Like the leg language, this layer reads tokens only; the rows, the
+//! working modes and the attributes are checked by the model layer.
 
 use syn::parse::{Parse, ParseStream};
 use syn::{Attribute, Ident, Path, Result, Token, Visibility, braced};
 
-use crate::lang::description;
-use crate::lang::mjcf::MjcfSource;
-use crate::model::{Errors, Space, attributes};
+use super::ast::Space;
+use super::description;
+use super::mjcf::MjcfSource;
 
+/// A mechanism declaration as written.
 pub(crate) struct MechanismDecl {
+    /// Its attributes, unchecked: doc comments and
+    /// `#[kinematics(crate = path)]` are the only ones the model accepts.
     pub(crate) attrs: Vec<Attribute>,
     pub(crate) vis: Visibility,
     pub(crate) space: Space,
@@ -24,7 +41,6 @@ pub(crate) struct MechanismDecl {
     /// The `task` keyword, where the degree-of-freedom check points.
     pub(crate) task_kw: Ident,
     pub(crate) task: Vec<Ident>,
-    pub(crate) krate: Path,
     /// `from mjcf(…)`: the file the legs and the closure are read from
     /// (the declaration then holds only its task).
     pub(crate) source: Option<MjcfSource>,
@@ -125,9 +141,6 @@ impl Parse for MechanismDecl {
         if !content.is_empty() {
             return Err(content.error("expected the end of the mechanism after `task: …;`"));
         }
-        let mut errors = Errors::default();
-        let (attrs, krate) = attributes(attrs, "a mechanism", &mut errors);
-        errors.finish()?;
         Ok(MechanismDecl {
             attrs,
             vis,
@@ -139,7 +152,6 @@ impl Parse for MechanismDecl {
             closure,
             task_kw,
             task,
-            krate,
             source,
         })
     }
@@ -194,82 +206,4 @@ fn parse_source(input: ParseStream) -> Result<MjcfSource> {
         base,
         platform,
     })
-}
-
-/// The rows a declaration names, resolved: the closure rows as indices
-/// into the legs' pose rows (planar `x, y, phi`; spatial `x, y, z`, then
-/// `rx, ry, rz` of the rotation), and the task rows as indices into the
-/// closure rows.
-pub(crate) struct Rows {
-    pub(crate) closure: Vec<usize>,
-    pub(crate) task: Vec<usize>,
-}
-
-/// Resolves and checks the closure and task rows.
-pub(crate) fn check(decl: &MechanismDecl) -> Result<Rows> {
-    let mut errors = Errors::default();
-    for (joint, sign) in decl.modes.iter().flatten() {
-        if sign != "positive" && sign != "negative" {
-            errors.at(
-                sign,
-                format!(
-                    "expected `{joint}: positive` or `{joint}: negative`: the working mode in which the joint's sine (or value, if prismatic) keeps that sign"
-                ),
-            );
-        }
-    }
-    if decl.legs.len() < 2 {
-        errors.at(&decl.name, "a parallel mechanism needs at least two legs");
-    }
-    let names: &[&str] = match decl.space {
-        Space::Planar => &["x", "y", "phi"],
-        Space::Spatial => &["x", "y", "z", "rx", "ry", "rz"],
-    };
-    let resolve = |what: &str, rows: &[Ident], errors: &mut Errors| {
-        let mut out = Vec::new();
-        for t in rows {
-            match names.iter().position(|n| t == n) {
-                Some(i) if out.contains(&i) => {
-                    errors.at(t, format!("{what} row `{t}` is listed twice"))
-                }
-                Some(i) => out.push(i),
-                None => errors.at(
-                    t,
-                    format!(
-                        "unknown {what} row `{t}`: expected one of {}",
-                        names.join(", ")
-                    ),
-                ),
-            }
-        }
-        out
-    };
-    let task_pose_rows = resolve("task", &decl.task, &mut errors);
-    if decl.task.is_empty() {
-        errors.at(&decl.name, "the task needs at least one row");
-    }
-    let closure = match &decl.closure {
-        None => task_pose_rows.clone(),
-        Some((keyword, rows)) => {
-            if rows.is_empty() {
-                errors.at(keyword, "the closure needs at least one row");
-            }
-            resolve("closure", rows, &mut errors)
-        }
-    };
-    let mut task = Vec::new();
-    for (t, row) in decl.task.iter().zip(&task_pose_rows) {
-        match closure.iter().position(|c| c == row) {
-            Some(i) => task.push(i),
-            None => errors.at(
-                t,
-                format!(
-                    "task row `{t}` is not among the closure rows ({}): the controller commands rows the legs meet on",
-                    closure.iter().map(|&c| names[c]).collect::<Vec<_>>().join(", ")
-                ),
-            ),
-        }
-    }
-    errors.finish()?;
-    Ok(Rows { closure, task })
 }
