@@ -21,8 +21,8 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use super::closed_form::{ChainShape, PlaceShape};
 use super::written::{self, Code, M, V};
+use crate::kin::{ChainShape, PlaceShape};
 use crate::model::{JointKind, Model, Space};
 
 /// The `fn actuator` of the `Leg` impl for the chain `shape`, whose

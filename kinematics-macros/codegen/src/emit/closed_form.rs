@@ -1,35 +1,18 @@
-//! Closed-form inverse kinematics for the chains that have one.
-//!
-//! A leg is recognised by its shape, whatever its axes, offsets and
-//! parameters (docs/math.md, "Closed-form leg inverses"): a *placement*
-//! that puts one point where the target puts it, then a *wrist* at that
-//! point. Consecutive revolute joints with no translation between them turn
-//! about one point, and that is all the recognition needs:
-//!
-//! - wrist: spatial, the last three joints revolute through one point (a
-//!   spherical joint), in legs of six or five joints; planar, the last
-//!   joint revolute, in legs of three; none in spatial legs of three joints
-//!   and planar legs of two, which place their end point;
-//! - placement, the joints before the wrist (three, or two):
-//!   - *swing*: a first joint of either kind, then one or two revolute
-//!     joints through one point swinging a rod of constant length to the
-//!     placed point (R-U-S, P-U-S, the Delta's R-U arm, P-R-S, planar R-R,
-//!     P-R);
-//!   - *slide*: one or two revolute joints through one point turning a
-//!     prismatic joint (U-P-S, R-P-S, planar R-P).
+//! Closed-form inverse kinematics for the chains that have one, of the
+//! shapes the kinematics layer recognises ([`recognise`](crate::kin)).
 //!
 //! The expansion writes the leg as a `closed_form::LegInverse` of constant
 //! transforms (literal ones multiplied out here; those of parameters
 //! evaluated from `params` at run time), which the runtime's subproblems
 //! solve, and writes the same steps out for the chain with its constants
 //! folded: the actuator at a pose ([`actuator`](super::actuator)) and the
-//! whole inverse ([`solve`](super::solve)), both from the [`ChainShape`]
-//! found here.
+//! whole inverse ([`solve`](super::solve)), both from the chain's shape.
 
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use crate::model::{Axis, Const, Element, JointKind, Model, Space};
+use crate::kin::{ChainShape, GroupShape, PlaceShape, WristShape, cut, recognise};
+use crate::model::{Const, Element, JointKind, Model};
 
 /// A recognised chain: the `closed_form::LegInverse` that describes it,
 /// and what it solves (the name of a `closed_form::Solves` variant).
@@ -48,237 +31,92 @@ pub(crate) struct ClosedForm {
     pub(crate) solve: Option<TokenStream>,
 }
 
-/// A leg's chain, as the recognition cut it.
-pub(crate) struct ChainShape<'a> {
-    /// The constants before the first joint.
-    pub(crate) base: &'a [&'a Element],
-    /// The constants after the wrist's last joint; `None` without a wrist.
-    pub(crate) end: Option<&'a [&'a Element]>,
-    pub(crate) placement: PlaceShape<'a>,
-    pub(crate) wrist: WristShape<'a>,
-}
-
-/// A group of one or two revolute joints at one point: the first axis,
-/// and for two the constants after it and the second axis.
-pub(crate) type GroupShape<'a> = (Axis, Option<(&'a [&'a Element], Axis)>);
-
-/// The placement, by its joints and constants.
-pub(crate) enum PlaceShape<'a> {
-    /// The group turns the prismatic joint along `axis`.
-    Slide {
-        group: GroupShape<'a>,
-        /// From the group's last joint to the prismatic one.
-        between: &'a [&'a Element],
-        axis: Axis,
-        /// From the prismatic joint to the placed point.
-        offset: &'a [&'a Element],
-    },
-    /// The first joint (`lead`, about or along `axis`) carries the group,
-    /// which swings the rod to the placed point.
-    Swing {
-        lead: JointKind,
-        axis: Axis,
-        /// From the first joint to the group.
-        offset: &'a [&'a Element],
-        group: GroupShape<'a>,
-        /// From the group's last joint to the placed point.
-        rod: &'a [&'a Element],
-    },
-}
-
-/// The wrist, by its axes and the constants between them.
-pub(crate) enum WristShape<'a> {
-    None,
-    Planar,
-    Spherical {
-        axes: [Axis; 3],
-        after_first: &'a [&'a Element],
-        after_second: &'a [&'a Element],
-    },
-}
-
-/// The chain cut at its joints: the constants before the first, and each
-/// joint with the constants after it.
-struct Cut<'a> {
-    before: Vec<&'a Element>,
-    joints: Vec<(JointKind, [f64; 3], Vec<&'a Element>)>,
-}
-
-fn cut(model: &Model) -> Cut<'_> {
-    let mut before = Vec::new();
-    let mut joints: Vec<(JointKind, [f64; 3], Vec<&Element>)> = Vec::new();
-    for element in &model.chain {
-        match element {
-            Element::Joint { index, axis } => {
-                joints.push((model.joints[*index].kind, *axis, Vec::new()));
-            }
-            other => match joints.last_mut() {
-                Some((_, _, after)) => after.push(other),
-                None => before.push(other),
-            },
-        }
-    }
-    Cut { before, joints }
-}
-
-/// Whether constants move no point: rotations only.
-fn turns_only(elements: &[&Element]) -> bool {
-    elements.iter().all(|e| match e {
-        Element::Translate(t) => t.iter().all(|c| c.number() == Some(0.0)),
-        _ => true,
+/// The closed-form inverse of `model`, when its chain is of a shape the
+/// kinematics layer recognises.
+pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
+    let cut = cut(model);
+    let recognised = recognise(model.space, &cut)?;
+    let shape = &recognised.shape;
+    let n = model.joints.len();
+    Some(ClosedForm {
+        inverse: leg_inverse(model, shape, na),
+        distance_joint: recognised.distance_joint,
+        solves: recognised.solves,
+        actuator: super::actuator::emit(model, shape, recognised.distance_joint, na),
+        solve: super::solve::emit(model, shape, model.space.task_rows(), n, na),
+        shape: recognised.words,
     })
 }
 
-/// The closed-form inverse of `model`, when its chain is one of the shapes
-/// above.
-pub(crate) fn inverse(model: &Model, na: &TokenStream) -> Option<ClosedForm> {
+/// The `closed_form::LegInverse` of the chain `shape`: its constants as
+/// `Rigid`s and rotations, its axes as vectors.
+fn leg_inverse(model: &Model, shape: &ChainShape<'_>, na: &TokenStream) -> TokenStream {
     let krate = &model.krate;
     let cf = quote!(#krate::closed_form);
-    let Cut { before, joints } = cut(model);
-    let n = joints.len();
-    let revolute = |i: usize| joints.get(i).is_some_and(|j| j.0 == JointKind::Revolute);
-    let after = |i: usize| joints[i].2.as_slice();
-    let (placing_joints, wrist, solves, wrist_words) = match (model.space, n) {
-        (Space::Spatial, 5 | 6)
-            if (n - 3..n).all(revolute) && turns_only(after(n - 3)) && turns_only(after(n - 2)) =>
-        {
-            let k2 = rotation(after(n - 3), model, na);
-            let k3 = rotation(after(n - 2), model, na);
-            let [a1, a2, a3] = [n - 3, n - 2, n - 1].map(|i| vector(joints[i].1, na));
-            let wrist = quote!(#cf::Wrist::spherical(#a1, #k2, #a2, #k3, #a3));
-            let words = "then a spherical wrist (its last three joints)";
-            (
-                n - 3,
-                wrist,
-                if n == 6 { "Pose" } else { "Reachable" },
-                words,
-            )
-        }
-        (Space::Planar, 3) if revolute(2) => (
-            2,
-            quote!(#cf::Wrist::Planar),
-            "Pose",
-            "then its last joint turning the end frame",
-        ),
-        (Space::Spatial, 3) | (Space::Planar, 2) => (
-            n,
-            quote!(#cf::Wrist::None),
-            "Position",
-            "placing its end point",
-        ),
-        _ => return None,
-    };
-    let last = placing_joints - 1;
-    let group_of = |first: usize, count: usize| -> Option<TokenStream> {
-        let a = vector(joints[first].1, na);
-        match count {
-            1 => Some(quote!(#cf::Group::one(#a))),
-            2 if turns_only(after(first)) => {
-                let between = rotation(after(first), model, na);
-                let b = vector(joints[first + 1].1, na);
-                Some(quote!(#cf::Group::two(#a, #between, #b)))
+    let group = |(a, second): &GroupShape<'_>| {
+        let a = vector(*a, na);
+        match second {
+            None => quote!(#cf::Group::one(#a)),
+            Some((between, b)) => {
+                let (between, b) = (rotation(between, model, na), vector(*b, na));
+                quote!(#cf::Group::two(#a, #between, #b))
             }
-            _ => None,
         }
     };
-    let placement_words;
-    let distance_joint;
-    let place;
-    let placement = if joints[last].0 == JointKind::Prismatic
-        && (0..last).all(revolute)
-        && (0..last).all(|i| turns_only(after(i)))
-        && last >= 1
-    {
-        // Slide: the group, the prismatic joint, the offset to the point.
-        let group = group_of(0, last)?;
-        let between = rotation(after(last - 1), model, na);
-        let axis = vector(joints[last].1, na);
-        let offset = rigid(after(last), model, na);
-        distance_joint = last;
-        placement_words = format!(
-            "a slide: {} revolute joint{} at one point turning the prismatic joint",
-            if last == 1 { "one" } else { "two" },
-            if last == 1 { "" } else { "s" },
-        );
-        place = PlaceShape::Slide {
-            group: (joints[0].1, (last == 2).then(|| (after(0), joints[1].1))),
-            between: after(last - 1),
-            axis: joints[last].1,
-            offset: after(last),
-        };
-        quote!(#cf::Placement::Slide { group: #group, between: #between, axis: #axis, offset: #offset })
-    } else if (1..=last).all(revolute) && (1..last).all(|i| turns_only(after(i))) && last >= 1 {
-        // Swing: the first joint, its offset, the group, the rod.
-        let rod = after(last);
-        if turns_only(rod) {
-            return None;
+    let placement = match &shape.placement {
+        PlaceShape::Slide {
+            group: g,
+            between,
+            axis,
+            offset,
+        } => {
+            let (group, between) = (group(g), rotation(between, model, na));
+            let (axis, offset) = (vector(*axis, na), rigid(offset, model, na));
+            quote!(#cf::Placement::Slide { group: #group, between: #between, axis: #axis, offset: #offset })
         }
-        let lead_axis = vector(joints[0].1, na);
-        let lead = match joints[0].0 {
-            JointKind::Revolute => quote!(#cf::Lead::Revolute(#lead_axis)),
-            JointKind::Prismatic => quote!(#cf::Lead::Prismatic(#lead_axis)),
-        };
-        let offset = rigid(after(0), model, na);
-        let group = group_of(1, last)?;
-        place = PlaceShape::Swing {
-            lead: joints[0].0,
-            axis: joints[0].1,
-            offset: after(0),
-            group: (joints[1].1, (last == 2).then(|| (after(1), joints[2].1))),
+        PlaceShape::Swing {
+            lead,
+            axis,
+            offset,
+            group: g,
             rod,
-        };
-        let rod = rigid(rod, model, na);
-        distance_joint = 0;
-        placement_words = format!(
-            "a swing: the {} first joint, then {} revolute joint{} at one point swinging a rod",
-            joints[0].0.keyword(),
-            if last == 1 { "one" } else { "two" },
-            if last == 1 { "" } else { "s" },
-        );
-        quote!(#cf::Placement::Swing { lead: #lead, offset: #offset, group: #group, rod: #rod })
-    } else {
-        return None;
+        } => {
+            let lead_axis = vector(*axis, na);
+            let lead = match lead {
+                JointKind::Revolute => quote!(#cf::Lead::Revolute(#lead_axis)),
+                JointKind::Prismatic => quote!(#cf::Lead::Prismatic(#lead_axis)),
+            };
+            let (offset, group, rod) = (rigid(offset, model, na), group(g), rigid(rod, model, na));
+            quote!(#cf::Placement::Swing { lead: #lead, offset: #offset, group: #group, rod: #rod })
+        }
     };
-    let base = rigid(&before, model, na);
-    let end = if placing_joints == n {
-        quote!(#cf::Rigid::identity())
-    } else {
-        rigid(after(n - 1), model, na)
+    let wrist = match &shape.wrist {
+        WristShape::Spherical {
+            axes,
+            after_first,
+            after_second,
+        } => {
+            let k2 = rotation(after_first, model, na);
+            let k3 = rotation(after_second, model, na);
+            let [a1, a2, a3] = axes.map(|a| vector(a, na));
+            quote!(#cf::Wrist::spherical(#a1, #k2, #a2, #k3, #a3))
+        }
+        WristShape::Planar => quote!(#cf::Wrist::Planar),
+        WristShape::None => quote!(#cf::Wrist::None),
     };
-    let inverse = quote! {
+    let base = rigid(shape.base, model, na);
+    let end = match shape.end {
+        None => quote!(#cf::Rigid::identity()),
+        Some(end) => rigid(end, model, na),
+    };
+    quote! {
         #cf::LegInverse {
             base: #base,
             placement: #placement,
             wrist: #wrist,
             end: #end,
         }
-    };
-    let shape = format!("{placement_words}, {wrist_words}");
-    let wrist = match (model.space, n - placing_joints) {
-        (Space::Spatial, 3) => WristShape::Spherical {
-            axes: [joints[n - 3].1, joints[n - 2].1, joints[n - 1].1],
-            after_first: after(n - 3),
-            after_second: after(n - 2),
-        },
-        (Space::Planar, 1) => WristShape::Planar,
-        _ => WristShape::None,
-    };
-    let chain = ChainShape {
-        base: &before,
-        end: (placing_joints != n).then(|| after(n - 1)),
-        placement: place,
-        wrist,
-    };
-    let actuator = super::actuator::emit(model, &chain, distance_joint, na);
-    let solve = super::solve::emit(model, &chain, model.space.task_rows(), n, na);
-    Some(ClosedForm {
-        inverse,
-        distance_joint,
-        solves,
-        shape,
-        actuator,
-        solve,
-    })
+    }
 }
 
 /// A unit axis as a vector expression.

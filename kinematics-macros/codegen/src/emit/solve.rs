@@ -25,9 +25,9 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::actuator::{end_frame, placed_point};
-use super::closed_form::{ChainShape, GroupShape, PlaceShape, WristShape};
 use super::written::{self, Code, M, V};
 use crate::expr::{ExprId, Graph, Node};
+use crate::kin::{ChainShape, GroupShape, PlaceShape, WristShape};
 use crate::model::{JointKind, Model};
 
 /// The `fn closed_form_inverse` of the `Leg` impl, or `None` where a

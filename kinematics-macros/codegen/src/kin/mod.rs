@@ -3,13 +3,18 @@
 //!
 //! Produces, for one leg, the graph nodes of the pose `F`, the Jacobian `J`,
 //! every `∂J/∂q_k` and `J̇ = Σ_k ∂J/∂q_k q̇_k`, all in one graph so that they
-//! share subexpressions. Knows the kinematics, not the Rust that is emitted.
+//! share subexpressions; and recognises the shape of a chain that has a
+//! closed-form inverse ([`recognise`]). Knows the kinematics, not the Rust
+//! that is emitted.
 
 mod planar;
 mod screw;
+mod shape;
 mod spatial;
 
 use std::collections::HashMap;
+
+pub(crate) use shape::{ChainShape, GroupShape, PlaceShape, WristShape, cut, recognise};
 
 use crate::expr::diff::Var;
 use crate::expr::print::Symbols;
