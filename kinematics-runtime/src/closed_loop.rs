@@ -4,16 +4,14 @@
 use nalgebra::{RealField, SMatrix, SVector};
 
 use crate::error::{Input, KinematicsError, all_finite, check_finite};
-use crate::leg::{
-    IkOptions, JointKind, LegsIk, OutsideLimits, outside_limits, select, within_turn,
-};
+use crate::leg::{IkOptions, OutsideLimits, outside_limits, select};
 use crate::linalg::{BlockQr, conditioning};
 use crate::mechanism::{
     Closure, ClosureRates, Differential, DifferentialOptions, Layout, SingularityReport,
 };
 use crate::solve::{
-    FkOptions, FkStatus, ForwardKinematics, IkStatus, InverseActuators, InverseKinematics, Newton,
-    TaskSpaceDifferential, TaskSpaceFk, task_space,
+    FkOptions, FkStatus, ForwardKinematics, InverseActuators, InverseKinematics, LegsInverse,
+    NewtonOf, PoseNewton, TaskSpaceDifferential, TaskSpaceFk,
 };
 
 /// The closed-loop kinematics of a [`Mechanism`](crate::Mechanism):
@@ -42,7 +40,7 @@ pub trait Kinematics<
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         check_finite(q_a.as_slice(), Input::ActiveJoints)?;
         check_finite(q_p.as_slice(), Input::PassiveJoints)?;
-        let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
+        let mut newton = Self::newton::<T>();
         newton.start(Self::compose(q_a, q_p), params);
         newton.run(params, options)
     }
@@ -79,8 +77,7 @@ pub trait Kinematics<
         check_finite(q_a.as_slice(), Input::ActiveJoints)?;
         Self::check_pose(pose_guess, Input::TargetPose)?;
         if Self::TASK_SPACE {
-            let on_pose =
-                task_space::solve::<Self, T, K, NC, NA, NP, R>(q_a, pose_guess, params, options)?;
+            let on_pose = Self::pose_newton(q_a, pose_guess, params, options)?;
             if on_pose.status == FkStatus::Converged && on_pose.branch == on_pose.guess_branch {
                 let fk = Self::joints_at_pose(q_a, &on_pose.pose, params, options)?;
                 if fk.status.closed() {
@@ -91,10 +88,10 @@ pub trait Kinematics<
         // The passive joints unknown: each leg's inverse kinematics takes
         // the solution whose actuators are at q_a (in closed form), or
         // starts them inside their working modes (iterating).
-        let q_c = legs_at::<Self, T, K, NC, NA, NP, R>(q_a, pose_guess, params)?;
+        let q_c = Self::legs_at(q_a, pose_guess, params)?;
         let direct = Self::forward_kinematics(q_a, &Self::passive(&q_c), params, options)?;
         // The guess's own assembly mode, at the legs' joints there.
-        let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
+        let mut newton = Self::newton::<T>();
         newton.start(q_c, params);
         let mode = newton.qr.determinant_sign();
         if direct.status.closed() && !direct.changed_mode_from(mode) {
@@ -122,7 +119,7 @@ pub trait Kinematics<
     ) -> Result<ForwardKinematics<T, Self::Pose<T>, NC>, KinematicsError<T>> {
         check_finite(q_a.as_slice(), Input::ActiveJoints)?;
         Self::check_pose(pose, Input::TargetPose)?;
-        let q_c = legs_at::<Self, T, K, NC, NA, NP, R>(q_a, pose, params)?;
+        let q_c = Self::legs_at(q_a, pose, params)?;
         Self::forward_kinematics(q_a, &Self::passive(&q_c), params, options)
     }
 
@@ -146,7 +143,7 @@ pub trait Kinematics<
     ) -> Result<TaskSpaceFk<T, Self::Pose<T>, K, NA>, KinematicsError<T>> {
         check_finite(q_a.as_slice(), Input::ActiveJoints)?;
         Self::check_pose(pose_guess, Input::TargetPose)?;
-        task_space::solve::<Self, T, K, NC, NA, NP, R>(q_a, pose_guess, params, options)
+        Self::pose_newton(q_a, pose_guess, params, options)
     }
 
     /// `J_c = J_inv⁻¹` and, given `q̇_a`, `J̇_c = −J_c J̇_inv J_c` at an
@@ -210,7 +207,7 @@ pub trait Kinematics<
         if !all_finite(previous_q_c.as_slice()) {
             return Ok(fk);
         }
-        let mut newton = Newton::<Self, T, K, NC, NA, NP, R>::zeroed();
+        let mut newton = Self::newton::<T>();
         Ok(newton
             .homotopy(*previous_q_c, q_a, params, options)?
             .unwrap_or(fk))
@@ -309,7 +306,7 @@ pub trait Kinematics<
     ) -> Result<InverseKinematics<T, NC, NA>, KinematicsError<T>> {
         Self::check_pose(target, Input::TargetPose)?;
         check_finite(seed.as_slice(), Input::AllJoints)?;
-        legs_solved::<Self, T, K, NC, NA, NP, R>(target, *seed, params, options)
+        Self::legs_solved(target, *seed, params, options)
     }
 
     /// The actuator set points for `target`: the inverse kinematics a
@@ -335,60 +332,15 @@ pub trait Kinematics<
         Self::check_pose(target, Input::TargetPose)?;
         check_finite(seed.as_slice(), Input::ActiveJoints)?;
         if !(Self::TASK_SPACE && options.closed_form && !options.singularity_report) {
-            let q_c = passive_unknown::<Self, T, K, NC, NA, NP, R>(seed);
-            let ik = legs_solved::<Self, T, K, NC, NA, NP, R>(target, q_c, params, options)?;
+            let q_c = Self::passive_unknown(seed);
+            let ik = Self::legs_solved(target, q_c, params, options)?;
             return Ok(InverseActuators {
                 status: ik.status,
                 q_a: ik.q_a,
                 at_pose: false,
             });
         }
-        let mut actuators = [None; NA];
-        Self::actuators_at(
-            target,
-            seed,
-            params,
-            &Self::leg_inverses(params),
-            &mut actuators,
-        );
-        // One actuator a leg: actuator `i` is leg `i`'s.
-        let mut q_a = *seed;
-        let mut failed = None;
-        for (leg, (a, q)) in actuators.iter().zip(q_a.iter_mut()).enumerate() {
-            match a {
-                Some(a) => *q = a.value,
-                None => failed = failed.or(Some(leg)),
-            }
-        }
-        Self::check_kinematics(q_a.as_slice(), params)?;
-        let mut other_branch = None;
-        let mut outside = None;
-        for (leg, (q, &at)) in q_a.iter_mut().zip(Self::ACTIVE.iter()).enumerate() {
-            let Some(joint) = Self::JOINTS.get(at) else {
-                continue;
-            };
-            if let (Some(limits), JointKind::Revolute) = (joint.limits, joint.kind) {
-                *q = within_turn(*q, limits);
-            }
-            if joint.branch.is_some_and(|b| !b.holds(joint.kind, *q)) {
-                other_branch = other_branch.or(Some((leg, at)));
-            }
-            if let Some(mut o) = outside_limits(core::slice::from_ref(joint), &[*q]) {
-                o.joint = at;
-                outside = outside.or(Some((leg, o)));
-            }
-        }
-        let legs = LegsIk {
-            failed,
-            other_branch,
-            outside,
-            ..LegsIk::new()
-        };
-        Ok(InverseActuators {
-            status: status_of::<Self, T, K, NC, NA, NP, R>(&legs, options.singular_threshold),
-            q_a,
-            at_pose: true,
-        })
+        Self::actuators_on_pose(target, seed, params, options)
     }
 
     /// The first joint of `q_c` outside its declared travel (`limits(…)` in
@@ -503,118 +455,4 @@ impl<M, const K: usize, const NC: usize, const NA: usize, const NP: usize, const
 where
     M: Layout<K, NC, NA, NP, R>,
 {
-}
-
-/// The joints each leg's inverse kinematics gives at `pose`, the actuators
-/// sought `q_a` and the passive joints unknown (in closed form, the
-/// solution whose actuators are at `q_a`; iterating, from each joint with a
-/// declared mode well inside it).
-fn legs_at<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    q_a: &SVector<T, NA>,
-    pose: &M::Pose<T>,
-    params: &M::Params<T>,
-) -> Result<SVector<T, NC>, KinematicsError<T>>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    let q_c = passive_unknown::<M, T, K, NC, NA, NP, R>(q_a);
-    legs_solved::<M, T, K, NC, NA, NP, R>(pose, q_c, params, &IkOptions::default()).map(|ik| ik.q_c)
-}
-
-/// All the joints, the actuators `q_a` and the passive joints unknown (not
-/// a number: a seed that tells no solution from another).
-fn passive_unknown<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    q_a: &SVector<T, NA>,
-) -> SVector<T, NC>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    let unknown = T::zero() / T::zero();
-    M::compose_joints(q_a, &SVector::repeat(unknown))
-}
-
-/// Each leg solved for `target` from its joints in `q_c`, and the outcome
-/// of the whole.
-fn legs_solved<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    target: &M::Pose<T>,
-    mut q_c: SVector<T, NC>,
-    params: &M::Params<T>,
-    options: &IkOptions<T>,
-) -> Result<InverseKinematics<T, NC, NA>, KinematicsError<T>>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    let legs = M::solve_each_leg(target, &mut q_c, params, options);
-    M::check_kinematics(q_c.as_slice(), params)?;
-    Ok(InverseKinematics {
-        status: status_of::<M, T, K, NC, NA, NP, R>(&legs, options.singular_threshold),
-        q_c,
-        q_a: select(&q_c, &M::ACTIVE),
-        legs,
-    })
-}
-
-/// The outcome of every leg's inverse kinematics: the first leg that did
-/// not converge, else the first in another working mode, else the first
-/// outside its travel, else the worst-conditioned leg when it is under
-/// `singular_threshold` (with the singularity report).
-fn status_of<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    legs: &LegsIk<T>,
-    singular_threshold: T,
-) -> IkStatus<T>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    match (legs.failed, legs.other_branch, legs.outside) {
-        (Some(leg), _, _) => IkStatus::DidNotConverge { leg },
-        (None, Some((leg, joint)), _) => IkStatus::OtherBranch {
-            leg,
-            joint,
-            name: M::joint_name(joint),
-        },
-        (None, None, Some((leg, outside))) => IkStatus::OutOfLimits { leg, outside },
-        (None, None, None)
-            if let Some(worst) = legs.worst
-                && worst.conditioning.sigma_min < singular_threshold =>
-        {
-            IkStatus::Singular { leg: worst.leg }
-        }
-        (None, None, None) => IkStatus::Converged,
-    }
 }

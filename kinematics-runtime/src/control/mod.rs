@@ -33,7 +33,7 @@ use crate::closed_loop::Kinematics;
 use crate::error::{Input, KinematicsError, check_finite};
 use crate::leg::{select, task_rows};
 use crate::mechanism::{Actuation, Differential, Task};
-use crate::solve::{FkOptions, Newton};
+use crate::solve::{FkOptions, NewtonOf};
 use forward_block::check_state;
 
 /// N1, N2, the clamp, the control step and the torque mapping for every
@@ -60,12 +60,7 @@ pub trait Control<
         params: &Self::Params<T>,
         options: &FkOptions<T>,
     ) -> Result<ForwardBlock<T, Self::Pose<T>, K, NC, NA, NP>, KinematicsError<T>> {
-        Newton::<Self, T, K, NC, NA, NP, R>::zeroed().forward_block(
-            state,
-            &Self::passive(q_c_guess),
-            params,
-            options,
-        )
+        Self::newton::<T>().forward_block(state, &Self::passive(q_c_guess), params, options)
     }
 
     /// N1 warm-started from the previous cycle's output: the first guess of
@@ -80,7 +75,7 @@ pub trait Control<
         check_finite(state.q.as_slice(), Input::ActiveJoints)?;
         let guess =
             Self::predict_passive(&state.q, &previous.fk.q_c, &previous.differential.dqp_dqa);
-        Newton::<Self, T, K, NC, NA, NP, R>::zeroed().forward_block(state, &guess, params, options)
+        Self::newton::<T>().forward_block(state, &guess, params, options)
     }
 
     /// A [`Tracker`]: N1 for a control loop, which keeps the last cycle's
@@ -137,8 +132,7 @@ pub trait Control<
         forward: &F,
         options: &ControlOptions<T, NT>,
     ) -> Result<ControlStep<T, Self::Pose<T>, K, NC, NA, NP, NT, F>, KinematicsError<T>> {
-        let (error, unclamped_norm, j, j_dot) =
-            task_error::<Self, T, K, NC, NA, NP, R, NT, F>(reference, forward, options)?;
+        let (error, unclamped_norm, j, j_dot) = Self::task_error(reference, forward, options)?;
         let (mut correction, inverse) =
             inverse_block(&error, &j, &j_dot, options.damping, &options.weights)?;
         if let Some(actuation) = forward.actuation() {
@@ -177,8 +171,7 @@ pub trait Control<
         check_state(state)?;
         // The null space of the task rows of J_c is that of the weighted ones,
         // whose SVD N2 has taken.
-        let (error, unclamped_norm, j, j_dot) =
-            task_error::<Self, T, K, NC, NA, NP, R, NT, F>(reference, forward, options)?;
+        let (error, unclamped_norm, j, j_dot) = Self::task_error(reference, forward, options)?;
         let (mut correction, inverse, svd) =
             inverse_block_svd(&error, &j, &j_dot, options.damping, &options.weights)?;
         let mut n = null_space_of(&svd, crate::scalar::sqrt(T::default_epsilon()));
@@ -242,63 +235,73 @@ fn correct_actuation<T: RealField + Copy, const NA: usize>(
     correction.dq_ddot += actuation.acceleration_correction;
 }
 
-/// The operational error of the control step on the task rows (clamped),
-/// its norm before the clamp, and the task rows of `J_c` and `J̇_c`. With
-/// redundant actuators (docs/math.md, "Redundant actuation"), the task rows
-/// of `J_c N` instead, along which N2's corrections keep the loop closed,
-/// and the errors from the state made consistent: the pose and
-/// acceleration errors less what the actuation's corrections (which
-/// [`correct_actuation`] adds to N2's) move the task by.
-#[allow(clippy::type_complexity)]
-#[inline(always)]
-fn task_error<
-    M,
-    T,
+/// The operational error of the control step, for every mechanism.
+pub(crate) trait TaskError<
     const K: usize,
     const NC: usize,
     const NA: usize,
     const NP: usize,
     const R: usize,
     const NT: usize,
-    F,
->(
-    reference: &Reference<T, M::Pose<T>, NT>,
-    forward: &F,
-    options: &ControlOptions<T, NT>,
-) -> Result<
-    (
-        OperationalError<T, NT>,
-        T,
-        SMatrix<T, NT, NA>,
-        SMatrix<T, NT, NA>,
-    ),
-    KinematicsError<T>,
->
+>: Kinematics<K, NC, NA, NP, R> + Task<NT>
+{
+    /// The operational error of the control step on the task rows (clamped),
+    /// its norm before the clamp, and the task rows of `J_c` and `J̇_c`. With
+    /// redundant actuators (docs/math.md, "Redundant actuation"), the task rows
+    /// of `J_c N` instead, along which N2's corrections keep the loop closed,
+    /// and the errors from the state made consistent: the pose and
+    /// acceleration errors less what the actuation's corrections (which
+    /// [`correct_actuation`] adds to N2's) move the task by.
+    #[allow(clippy::type_complexity)]
+    #[inline(always)]
+    fn task_error<T: RealField + Copy, F: ForwardOutput<T, Self::Pose<T>, K, NA>>(
+        reference: &Reference<T, Self::Pose<T>, NT>,
+        forward: &F,
+        options: &ControlOptions<T, NT>,
+    ) -> Result<
+        (
+            OperationalError<T, NT>,
+            T,
+            SMatrix<T, NT, NA>,
+            SMatrix<T, NT, NA>,
+        ),
+        KinematicsError<T>,
+    > {
+        Self::check_pose(&reference.pose, Input::TargetPose)?;
+        let task = &Self::TASK;
+        let state = forward.state();
+        let dx = select(&Self::pose_error(&reference.pose, &state.pose), task);
+        let unclamped_norm = crate::scalar::norm(&options.weights.apply(&dx));
+        let mut error = OperationalError {
+            dx: clamp(&dx, options.d_max, &options.weights),
+            dx_dot: reference.velocity - select(&state.velocity, task),
+            dx_ddot: reference.acceleration - select(&state.acceleration, task),
+        };
+        let mut j = task_rows(forward.jacobian(), task);
+        if let Some(a) = forward.actuation() {
+            error.dx -= j * a.position_correction;
+            error.dx_ddot -= j * a.acceleration_correction;
+            j *= SMatrix::<T, NA, NA>::identity() - a.forbidden;
+        }
+        Ok((
+            error,
+            unclamped_norm,
+            j,
+            task_rows(forward.jacobian_dot(), task),
+        ))
+    }
+}
+
+impl<
+    M,
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+    const NT: usize,
+> TaskError<K, NC, NA, NP, R, NT> for M
 where
     M: Kinematics<K, NC, NA, NP, R> + Task<NT>,
-    T: RealField + Copy,
-    F: ForwardOutput<T, M::Pose<T>, K, NA>,
 {
-    M::check_pose(&reference.pose, Input::TargetPose)?;
-    let task = &M::TASK;
-    let state = forward.state();
-    let dx = select(&M::pose_error(&reference.pose, &state.pose), task);
-    let unclamped_norm = crate::scalar::norm(&options.weights.apply(&dx));
-    let mut error = OperationalError {
-        dx: clamp(&dx, options.d_max, &options.weights),
-        dx_dot: reference.velocity - select(&state.velocity, task),
-        dx_ddot: reference.acceleration - select(&state.acceleration, task),
-    };
-    let mut j = task_rows(forward.jacobian(), task);
-    if let Some(a) = forward.actuation() {
-        error.dx -= j * a.position_correction;
-        error.dx_ddot -= j * a.acceleration_correction;
-        j *= SMatrix::<T, NA, NA>::identity() - a.forbidden;
-    }
-    Ok((
-        error,
-        unclamped_norm,
-        j,
-        task_rows(forward.jacobian_dot(), task),
-    ))
 }

@@ -7,10 +7,12 @@ use core::marker::PhantomData;
 use nalgebra::{RealField, SMatrix, SVector};
 
 use super::forward_block::{ForwardOutput, JointState, OperationalState, check_state, operational};
+use crate::Kinematics;
 use crate::error::{Input, KinematicsError};
 use crate::mechanism::{Actuation, Layout};
-use crate::solve::{FkOptions, FkStatus, ForwardKinematics, TaskSpaceDifferential, TaskSpaceFk};
-use crate::{Kinematics, solve::task_space};
+use crate::solve::{
+    FkOptions, FkStatus, ForwardKinematics, Maybe, PoseNewton, TaskSpaceDifferential, TaskSpaceFk,
+};
 
 /// N1's output on the pose: `(x, ẋ, ẍ)`, with the forward kinematics on
 /// the pose and the `J_c`, `J̇_c` it took. No passive joint is in it:
@@ -103,8 +105,7 @@ where
     ) -> Result<Self, KinematicsError<T>> {
         check_state(state)?;
         M::check_pose(pose_guess, Input::TargetPose)?;
-        let fk =
-            task_space::solve::<M, T, K, NC, NA, NP, R>(&state.q, pose_guess, params, options)?;
+        let fk = M::pose_newton(&state.q, pose_guess, params, options)?;
         Ok(PoseTracker {
             block: Self::block_at(fk, state, options)?,
             q_a: state.q,
@@ -128,8 +129,7 @@ where
         let guess = M::closure_moved(&previous.state.pose, &self.predicted_step(&state.q));
         // Borrowed in the result, not moved out of it: the answer is copied
         // once, into the block.
-        let mut solved =
-            task_space::solve::<M, T, K, NC, NA, NP, R>(&state.q, &guess, params, options);
+        let mut solved = M::pose_newton(&state.q, &guess, params, options);
         let fk = match &mut solved {
             Ok(fk) => fk,
             Err(e) => return Err(*e),
@@ -251,7 +251,7 @@ where
         q_a: &SVector<T, NA>,
         params: &M::Params<T>,
         options: &FkOptions<T>,
-    ) -> task_space::Maybe<T, M::Pose<T>, K, NA> {
+    ) -> Maybe<T, M::Pose<T>, K, NA> {
         let from = self.q_a;
         let (mut pose, mut jacobian) = (self.block.state.pose, self.block.differential.jacobian);
         let (mut done, mut step) = (T::zero(), nalgebra::convert::<f64, T>(0.25));
@@ -261,7 +261,7 @@ where
             let t = (done + step).min(T::one());
             let at = from + (q_a - from) * t;
             let guess = M::closure_moved(&pose, &(jacobian * (q_a - from) * (t - done)));
-            let fk = task_space::solve::<M, T, K, NC, NA, NP, R>(&at, &guess, params, options)?;
+            let fk = M::pose_newton(&at, &guess, params, options)?;
             let differential = (fk.status == FkStatus::Converged && !changed(fk.branch, mode))
                 .then(|| {
                     fk.differential(M::SPACE, &M::CLOSURE, None, None, T::zero())

@@ -158,6 +158,30 @@ pub(crate) struct Newton<
     pub(crate) qr: BlockQr<T, M, K, R, NP>,
 }
 
+/// Newton on the closure for every mechanism, so that no call spells the
+/// sizes: `Self::newton()` is [`Newton::zeroed`].
+pub(crate) trait NewtonOf<
+    const K: usize,
+    const NC: usize,
+    const NA: usize,
+    const NP: usize,
+    const R: usize,
+>: Layout<K, NC, NA, NP, R>
+{
+    /// A solver with everything zero, to be started from a guess.
+    #[inline(always)]
+    fn newton<T: RealField + Copy>() -> Newton<Self, T, K, NC, NA, NP, R> {
+        Newton::zeroed()
+    }
+}
+
+impl<M, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
+    NewtonOf<K, NC, NA, NP, R> for M
+where
+    M: Layout<K, NC, NA, NP, R>,
+{
+}
+
 impl<M, T, const K: usize, const NC: usize, const NA: usize, const NP: usize, const R: usize>
     Newton<M, T, K, NC, NA, NP, R>
 where

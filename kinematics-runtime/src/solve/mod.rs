@@ -6,9 +6,13 @@
 
 mod forward;
 mod inverse;
+mod legs;
+mod pose_newton;
 pub(crate) mod task_space;
 
-pub(crate) use forward::Newton;
 pub use forward::{FkOptions, FkStatus, ForwardKinematics};
+pub(crate) use forward::{Newton, NewtonOf};
 pub use inverse::{IkStatus, InverseActuators, InverseKinematics};
+pub(crate) use legs::LegsInverse;
+pub(crate) use pose_newton::{Maybe, PoseNewton};
 pub use task_space::{TaskSpaceDifferential, TaskSpaceFk};

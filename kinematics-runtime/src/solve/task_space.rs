@@ -6,13 +6,12 @@
 
 use nalgebra::{RealField, SMatrix, SVector, Vector3};
 
-use super::{FkOptions, FkStatus};
+use super::FkStatus;
 use crate::closed_form::Actuator;
 use crate::error::KinematicsError;
 use crate::leg::SpaceKind;
 use crate::linalg::{Qr, gated_sigma_min};
-use crate::mechanism::{Actuation, Layout};
-use crate::stopping::{Corrections, closes, reach, relative_size};
+use crate::mechanism::Actuation;
 
 /// The answer of forward kinematics on the pose
 /// ([`Kinematics::forward_kinematics_task_space`](crate::Kinematics::forward_kinematics_task_space)).
@@ -50,11 +49,11 @@ pub struct TaskSpaceFk<T: RealField + Copy, P, const K: usize, const NA: usize> 
     /// `J_inv = ∂q_a/∂x` on the closure rows at the answer.
     pub inverse_jacobian: SMatrix<T, NA, K>,
     /// Each leg's actuator there, with the derivatives `J̇_inv` needs.
-    actuators: [Option<Actuator<T>>; NA],
+    pub(super) actuators: [Option<Actuator<T>>; NA],
     /// `g = IK_a(x) − q_a` there.
-    gap: SVector<T, NA>,
+    pub(super) gap: SVector<T, NA>,
     /// `J_inv`, factored.
-    qr: Qr<T, NA, K>,
+    pub(super) qr: Qr<T, NA, K>,
     /// The sign of `det J_inv` at the guess (`0` out of reach).
     pub(crate) guess_branch: i8,
 }
@@ -75,9 +74,9 @@ struct TaskSpaceFkWire<T: RealField + Copy, P, const K: usize, const NA: usize> 
     #[serde(with = "crate::serde_rows")]
     inverse_jacobian: SMatrix<T, NA, K>,
     #[serde(with = "crate::serde_rows::options")]
-    actuators: [Option<Actuator<T>>; NA],
+    pub(super) actuators: [Option<Actuator<T>>; NA],
     #[serde(with = "crate::serde_rows")]
-    gap: SVector<T, NA>,
+    pub(super) gap: SVector<T, NA>,
     guess_branch: i8,
 }
 
@@ -146,7 +145,7 @@ pub struct TaskSpaceDifferential<T, const K: usize, const NA: usize> {
 /// The closure rows of a velocity of the end frame given by its linear and
 /// angular parts (planar: `(ẋ, ẏ, φ̇)` from the first two and the third).
 #[inline(always)]
-fn on_rows<T: RealField + Copy, const K: usize>(
+pub(super) fn on_rows<T: RealField + Copy, const K: usize>(
     space: SpaceKind,
     closure: &[usize; K],
     linear: &Vector3<T>,
@@ -197,298 +196,10 @@ fn from_rows<T: RealField + Copy, const K: usize>(
     )
 }
 
-/// `g(x) = IK_a(x) − q_a` and `J_inv(x)` at `pose`, the actuators into
-/// `actuators`, with the actuator `left_out`'s row of both zero; `None`
-/// when a leg cannot reach it.
-#[inline(always)]
-fn evaluate<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    pose: &M::Pose<T>,
-    q_a: &SVector<T, NA>,
-    params: &M::Params<T>,
-    inverses: &M::LegInverses<T>,
-    actuators: &mut [Option<Actuator<T>>; NA],
-    left_out: Option<usize>,
-) -> Option<(SVector<T, NA>, SMatrix<T, NA, K>)>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    M::actuators_at(pose, q_a, params, inverses, actuators);
-    let mut g = SVector::<T, NA>::zeros();
-    // J_inv by its columns' transposes, its rows.
-    let mut rows = SMatrix::<T, K, NA>::zeros();
-    let each = actuators.iter().zip(q_a.iter());
-    let rows_of = g.iter_mut().zip(rows.column_iter_mut());
-    for (i, ((a, &q), (g, mut row))) in each.zip(rows_of).enumerate() {
-        let a = a.as_ref()?;
-        if left_out == Some(i) {
-            continue;
-        }
-        *g = a.value - q;
-        row.copy_from(&on_rows(
-            M::SPACE,
-            &M::CLOSURE,
-            &a.gradient,
-            &a.lever.cross(&a.gradient),
-        ));
-    }
-    Some((g, rows.transpose()))
-}
-
-/// Newton on the pose from `guess` (docs/math.md, "Task-space forward
-/// kinematics").
-pub(crate) fn solve<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    q_a: &SVector<T, NA>,
-    guess: &M::Pose<T>,
-    params: &M::Params<T>,
-    options: &FkOptions<T>,
-) -> Result<TaskSpaceFk<T, M::Pose<T>, K, NA>, KinematicsError<T>>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    if !M::TASK_SPACE {
-        return Err(KinematicsError::NotTaskSpace { mechanism: M::NAME });
-    }
-    let inverses = M::leg_inverses(params);
-    let solved = solve_from::<M, T, K, NC, NA, NP, R>(q_a, guess, params, &inverses, None, options);
-    // (Returned as it is, not taken out of its `Result` and put back.)
-    match &solved {
-        Ok(fk) if NA > K && fk.status == FkStatus::Inconsistent => {
-            Ok(
-                without_one::<M, T, K, NC, NA, NP, R>(q_a, guess, params, &inverses, options)?
-                    .unwrap_or(*fk),
-            )
-        }
-        _ => solved,
-    }
-}
-
-/// An answer on the pose, if one was found.
-pub(crate) type Maybe<T, P, const K: usize, const NA: usize> =
-    Result<Option<TaskSpaceFk<T, P, K, NA>>, KinematicsError<T>>;
-
-/// Redundant actuators that Gauss-Newton leaves `Inconsistent`: each
-/// actuator left out in turn, Newton on the others (square) from `guess`,
-/// then Gauss-Newton on all from there. A least-squares minimum of `‖g‖`
-/// that is not zero may be a local one, where the actuators do agree
-/// elsewhere; the first answer that closes on all of them, or `None`.
-#[cold]
-#[inline(never)]
-fn without_one<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    q_a: &SVector<T, NA>,
-    guess: &M::Pose<T>,
-    params: &M::Params<T>,
-    inverses: &M::LegInverses<T>,
-    options: &FkOptions<T>,
-) -> Maybe<T, M::Pose<T>, K, NA>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    for left_out in 0..NA {
-        let fewer = solve_from::<M, T, K, NC, NA, NP, R>(
-            q_a,
-            guess,
-            params,
-            inverses,
-            Some(left_out),
-            options,
-        )?;
-        if fewer.status != FkStatus::Converged {
-            continue;
-        }
-        let all = solve_from::<M, T, K, NC, NA, NP, R>(
-            q_a,
-            &fewer.pose,
-            params,
-            inverses,
-            None,
-            options,
-        )?;
-        if all.status == FkStatus::Converged {
-            return Ok(Some(all));
-        }
-    }
-    Ok(None)
-}
-
-/// Newton (Gauss-Newton) on the pose from `guess` with the legs' closed
-/// forms `inverses`, on every actuator but `left_out`.
-#[inline(always)]
-fn solve_from<
-    M,
-    T,
-    const K: usize,
-    const NC: usize,
-    const NA: usize,
-    const NP: usize,
-    const R: usize,
->(
-    q_a: &SVector<T, NA>,
-    guess: &M::Pose<T>,
-    params: &M::Params<T>,
-    inverses: &M::LegInverses<T>,
-    left_out: Option<usize>,
-    options: &FkOptions<T>,
-) -> Result<TaskSpaceFk<T, M::Pose<T>, K, NA>, KinematicsError<T>>
-where
-    M: Layout<K, NC, NA, NP, R>,
-    T: RealField + Copy,
-{
-    let mut actuators = [None; NA];
-    let mut pose = *guess;
-    let Some((mut g, mut j)) =
-        evaluate::<M, T, K, NC, NA, NP, R>(&pose, q_a, params, inverses, &mut actuators, left_out)
-    else {
-        M::check_kinematics(q_a.as_slice(), params)?;
-        let unreached = T::one() / T::zero();
-        let qr = Qr::new(SMatrix::zeros());
-        return Ok(TaskSpaceFk {
-            status: FkStatus::DidNotConverge,
-            pose,
-            iterations: 0,
-            residual: unreached,
-            branch: 0,
-            sigma_min: None,
-            inverse_jacobian: SMatrix::zeros(),
-            actuators,
-            gap: SVector::repeat(unreached),
-            qr,
-            guess_branch: 0,
-        });
-    };
-    let half = nalgebra::convert::<f64, T>(0.5);
-    let mut norm = crate::scalar::norm(&g);
-    let mut iterations = 0;
-    let mut qr = Qr::new(j);
-    let guess_branch = branch_of(&qr);
-    let mut corrections = Corrections::new();
-    // What each correction is measured against: the pose's coordinates at
-    // the guess (a solve moves them by far less than their size).
-    let x = M::closure_magnitudes(&pose);
-    let status = loop {
-        let mut step = qr.solve(&g);
-        let size = relative_size(step.as_slice(), x.as_slice());
-        if !size.is_finite() {
-            // A correction that is not finite (`relative_size` keeps NaN).
-            break FkStatus::Singular;
-        }
-        if corrections.stop(size, options.tolerance) {
-            // Redundant actuators: the corrections stop at the
-            // least-squares pose, which meets them all only if they agree.
-            let reach = || reach(j.as_slice().chunks_exact(NA), x.as_slice());
-            break if NA > K && !closes(norm, reach()) {
-                FkStatus::Inconsistent
-            } else {
-                FkStatus::Converged
-            };
-        }
-        if qr.rank_lost() {
-            // `J_inv` is singular to rounding: the correction is noise
-            // along the direction it lost, and no step is taken.
-            break FkStatus::Singular;
-        }
-        if iterations >= options.max_iterations {
-            break FkStatus::DidNotConverge;
-        }
-        let largest = step.amax();
-        if largest > options.max_step {
-            step *= options.max_step / largest;
-        }
-        iterations += 1;
-        // A step that makes ‖g‖ larger goes half as far, up to four times
-        // (but not within rounding's reach, where ‖g‖ is noise); one that
-        // leaves a leg's reach, up to ten.
-        let mut halvings = 0;
-        let moved = loop {
-            let next = M::closure_moved(&pose, &(-step));
-            let at = evaluate::<M, T, K, NC, NA, NP, R>(
-                &next,
-                q_a,
-                params,
-                inverses,
-                &mut actuators,
-                left_out,
-            );
-            match at {
-                Some((g2, j2))
-                    if crate::scalar::norm(&g2) <= norm
-                        || halvings >= 4
-                        || corrections.in_rounding(size) =>
-                {
-                    break Some((next, g2, j2));
-                }
-                _ if halvings >= 10 => break None,
-                _ => {}
-            }
-            step *= half;
-            halvings += 1;
-        };
-        let Some((next, g2, j2)) = moved else {
-            // Out of reach every way it was tried: the last pose in reach
-            // is the answer, and its actuators are those at it.
-            evaluate::<M, T, K, NC, NA, NP, R>(
-                &pose,
-                q_a,
-                params,
-                inverses,
-                &mut actuators,
-                left_out,
-            );
-            break FkStatus::DidNotConverge;
-        };
-        (pose, g, j) = (next, g2, j2);
-        norm = crate::scalar::norm(&g);
-        qr = Qr::new(j);
-    };
-    M::check_kinematics(j.as_slice(), params)?;
-    let sigma_min = gated_sigma_min(qr.min_abs_diagonal(), &j, options.singular_threshold);
-    let status = match sigma_min {
-        Some(sigma) if sigma < options.singular_threshold => FkStatus::Singular,
-        _ => status,
-    };
-    Ok(TaskSpaceFk {
-        status,
-        pose,
-        iterations,
-        residual: norm,
-        branch: branch_of(&qr),
-        sigma_min,
-        inverse_jacobian: j,
-        actuators,
-        gap: g,
-        qr,
-        guess_branch,
-    })
-}
-
 /// The sign of `det J_inv` from its QR; `0` when it is not square.
-fn branch_of<T: RealField + Copy, const NA: usize, const K: usize>(qr: &Qr<T, NA, K>) -> i8 {
+pub(super) fn branch_of<T: RealField + Copy, const NA: usize, const K: usize>(
+    qr: &Qr<T, NA, K>,
+) -> i8 {
     if NA == K { qr.determinant_sign() } else { 0 }
 }
 
