@@ -26,9 +26,11 @@
 //! `mechanism!` names the types sized for each mechanism (`ThreeRprJoints`,
 //! `ThreeRprTracker`, …), so that user code need not spell them.
 
+mod assemble;
 mod closure;
 mod differential;
 mod layout;
+mod message;
 mod singularity;
 mod slot;
 
@@ -36,11 +38,11 @@ use core::fmt::Debug;
 
 use nalgebra::RealField;
 
+pub use assemble::{concat_flags, concat_joints, has_joint, indices, with_branch, worst_of};
 pub use closure::{Closure, ClosureRates};
 pub use differential::{Actuation, Differential, DifferentialOptions, InverseJacobian};
-pub use layout::{
-    Layout, Message, concat_flags, concat_joints, has_joint, indices, with_branch, worst_of,
-};
+pub use layout::Layout;
+pub use message::Message;
 pub use singularity::SingularityReport;
 pub use slot::{LegSlot, leg_actuator};
 
