@@ -4,15 +4,19 @@
 //!
 //! This layer knows what is meaningful, not how kinematics is computed.
 
+mod attributes;
 mod check;
 mod consts;
 mod errors;
+mod frame;
+mod joint;
 mod mechanism;
 
 use syn::{Attribute, Ident, Path, Visibility};
 
 pub(crate) use crate::lang::ast::{JointKind, Space};
-pub(crate) use check::{attributes, check, crate_path};
+pub(crate) use attributes::{attributes, crate_path};
+pub(crate) use check::check;
 pub(crate) use consts::Const;
 pub(crate) use errors::Errors;
 pub(crate) use mechanism::{Mechanism, check_mechanism, mechanism_attributes};
