@@ -160,8 +160,10 @@ pub(crate) fn mechanism(input: TokenStream) -> TokenStream {
             })
             .unwrap_or_default()
     };
-    let checked = syn::parse2::<MechanismDecl>(input.clone())
-        .and_then(|decl| Ok((model::mechanism_attributes(&decl)?, decl)));
+    let checked = syn::parse2::<MechanismDecl>(input.clone()).and_then(|mut decl| {
+        let attrs = std::mem::take(&mut decl.attrs);
+        Ok((model::mechanism_attributes(attrs)?, decl))
+    });
     let (attributes, mut decl) = match checked {
         Ok(checked) => checked,
         Err(e) => {

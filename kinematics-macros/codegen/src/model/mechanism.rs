@@ -17,11 +17,12 @@ pub(crate) struct Mechanism<'d> {
     pub(crate) rows: Rows,
 }
 
-/// The declaration's doc comments and crate path; anything else is an
-/// error. Checked before a file is read, so that its errors come first.
-pub(crate) fn mechanism_attributes(decl: &MechanismDecl) -> Result<(Vec<Attribute>, Path)> {
+/// A declaration's attributes (taken out of it: nothing reads them after)
+/// as its doc comments and crate path; anything else is an error. Checked
+/// before a file is read, so that its errors come first.
+pub(crate) fn mechanism_attributes(attrs: Vec<Attribute>) -> Result<(Vec<Attribute>, Path)> {
     let mut errors = Errors::default();
-    let (docs, krate) = attributes(decl.attrs.clone(), "a mechanism", &mut errors);
+    let (docs, krate) = attributes(attrs, "a mechanism", &mut errors);
     errors.finish()?;
     Ok((docs, krate))
 }
